@@ -1,0 +1,46 @@
+# The two commands a user needs: `make demo` and `make test`. Both install what is missing first.
+JOBS ?= $(shell nproc)
+SCENARIO ?= scenarios/demo/simple.edl
+DURATION ?= 10
+
+.PHONY: all deps build demo test test-asan format format-check tidy fuzz bench clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+build: deps
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+demo: build
+	build/bin/aerie run $(SCENARIO) --duration $(DURATION) --realtime
+
+test: build format-check
+	ctest --preset release -j $(JOBS)
+
+test-asan: deps
+	@cmake --preset asan-ubsan >/dev/null
+	@cmake --build --preset asan-ubsan -j $(JOBS)
+	ctest --preset asan-ubsan -j $(JOBS)
+
+format:
+	@git ls-files '*.cpp' '*.hpp' | xargs -r clang-format -i
+
+format-check: deps
+	@scripts/check-format.sh
+
+tidy: build
+	@scripts/run-tidy.sh
+
+fuzz: deps
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	@scripts/run-fuzzers.sh $(FUZZ_SECONDS)
+
+bench: build
+	@for b in build/bin/bench_*; do [ -x "$$b" ] && "$$b"; done
+
+clean:
+	rm -rf build build-debug build-asan build-fuzz

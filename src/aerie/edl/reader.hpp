@@ -1,0 +1,34 @@
+#pragma once
+// Reading an EDL/EPP scenario: preprocess (#include, #define, #if...), tokenise, parse.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "aerie/edl/source.hpp"
+#include "aerie/edl/syntax.hpp"
+
+namespace aerie::edl {
+
+struct ReadOptions {
+  std::vector<std::filesystem::path> include_dirs;               // -I, searched after the includer's folder
+  std::vector<std::pair<std::string, std::string>> defines;      // -D NAME[=VALUE] (VALUE defaults to 1)
+  std::size_t max_include_depth = 64;
+  std::size_t max_macro_expansion_depth = 256;
+};
+
+// Reads and parses a file. On any error returns std::nullopt; the problems are in `diags`,
+// and `sources` holds every file that was read (for formatting the messages).
+std::optional<Document> read_file(const std::filesystem::path& path, const ReadOptions& options,
+                                  SourceManager& sources, Diagnostics& diags);
+
+// The same for text in memory; `name` is what messages call it. Includes resolve relative to
+// the current directory, then include_dirs.
+std::optional<Document> read_string(std::string_view text, std::string_view name,
+                                    const ReadOptions& options, SourceManager& sources,
+                                    Diagnostics& diags);
+
+}  // namespace aerie::edl
