@@ -7,6 +7,10 @@ target_compile_options(aerie_options INTERFACE
 if(AERIE_WERROR)
   target_compile_options(aerie_options INTERFACE -Werror)
 endif()
+if(AERIE_BUILD_FUZZERS)
+  # Module libraries get coverage instrumentation so libFuzzer can steer into them.
+  target_compile_options(aerie_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
+endif()
 if(AERIE_SANITIZE)
   target_compile_options(aerie_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                  -fno-sanitize-recover=undefined)

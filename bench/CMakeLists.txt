@@ -1,0 +1,13 @@
+# Every bench_<name>.cpp here is one Google Benchmark executable, linked against every module.
+file(GLOB AERIE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${AERIE_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark aerie_options)
+  target_compile_definitions(${name} PRIVATE AERIE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  foreach(module base edl fdm mavlink core flight hil dis view)
+    if(TARGET aerie_${module})
+      target_link_libraries(${name} PRIVATE aerie_${module})
+    endif()
+  endforeach()
+endforeach()

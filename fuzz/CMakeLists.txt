@@ -1,0 +1,15 @@
+# Every fuzz_<name>.cpp here is one libFuzzer target (clang: cmake --preset fuzz).
+# Its seed corpus lives in fuzz/corpus/<name>/; scripts/run-fuzzers.sh runs each for a bounded time.
+file(GLOB AERIE_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(src ${AERIE_FUZZ_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE aerie_options)
+  foreach(module base edl fdm mavlink core flight hil dis view)
+    if(TARGET aerie_${module})
+      target_link_libraries(${name} PRIVATE aerie_${module})
+    endif()
+  endforeach()
+endforeach()
