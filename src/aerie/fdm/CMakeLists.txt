@@ -1,0 +1,14 @@
+# aerie_fdm: the flight dynamics engine (JSBSim-format aircraft). Depends only on base + pugixml.
+# fdm-fcs: xml, property, function, fcs. fdm-core: append your sources on your own lines below.
+set(AERIE_FDM_SOURCES
+  xml.cpp
+  property.cpp
+  function.cpp
+  fcs.cpp
+)
+aerie_add_library(fdm SOURCES ${AERIE_FDM_SOURCES} DEPS aerie_base pugixml::pugixml)
+
+# fdm-fcs tests
+aerie_add_test(aerie_fdm_fcs_tests
+  SOURCES test/xml_test.cpp test/property_test.cpp
+  DEPS aerie_fdm)

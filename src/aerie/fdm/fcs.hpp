@@ -1,0 +1,95 @@
+#pragma once
+// The flight control system: JSBSim's <flight_control>, <autopilot> and <system> elements
+// compiled into an ordered list of components over the per-aircraft property array.
+//
+// Components (JSBSim FGFCS semantics): summer, pure_gain, scheduled_gain, aerosurface_scale,
+// lag_filter, lead_lag_filter, washout, second_order_filter, integrator, deadband, switch,
+// kinematic, actuator, pid, fcs_function; plus <property value=...> declarations, input signs
+// ('-'), <clipto> (numbers or properties), <output> properties, <bias>, <gain>, and the automatic
+// output property "fcs/<name>" of each component (name lower-cased, blanks to '-').
+// `<system file="X">` is found as JSBSim finds it: X.xml (or X) in the aircraft folder, then in
+// its Systems/ subfolder.
+//
+// The loaded object is immutable and shared by every aircraft of the type; component memory
+// (filter history, integrator sums, actuator state) lives in hidden slots of each aircraft's
+// property array, so run() is const, does no allocation and no string work.
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <pugixml.hpp>
+
+#include "aerie/fdm/property.hpp"
+#include "aerie/fdm/xml.hpp"
+
+namespace aerie::fdm {
+
+// One compiled component; the concrete kinds live in fcs.cpp (and fcs_*.cpp).
+class FcsComponent {
+ public:
+  virtual ~FcsComponent() = default;
+  FcsComponent() = default;
+  FcsComponent(const FcsComponent&) = delete;
+  FcsComponent& operator=(const FcsComponent&) = delete;
+  FcsComponent(FcsComponent&&) = delete;
+  FcsComponent& operator=(FcsComponent&&) = delete;
+
+  // One pass with time step dt (s) as JSBSim's FGFCSComponent::Run.
+  virtual void run(double* props, double dt) const = 0;
+  // Forget the history (JSBSim's ResetPastStates): filters then start from their input again.
+  virtual void reset(double* props) const = 0;
+
+  std::string type;       // XML element name, e.g. "lag_filter"
+  std::string name;       // name= attribute
+  PropertyId output = 0;  // the automatic output property fcs/<name> (or the given one)
+};
+
+class FlightControlSystem final {
+ public:
+  FlightControlSystem();
+  ~FlightControlSystem();
+  FlightControlSystem(FlightControlSystem&&) noexcept;
+  FlightControlSystem& operator=(FlightControlSystem&&) noexcept;
+  FlightControlSystem(const FlightControlSystem&) = delete;
+  FlightControlSystem& operator=(const FlightControlSystem&) = delete;
+
+  // Loads the given elements (each a <flight_control>, <autopilot> or <system>, in the order
+  // JSBSim runs them) from `doc`; <system file=...> references are read from aircraft_dir.
+  // Problems go to `report` with file:line: <element>; a bad component is left out.
+  static FlightControlSystem load(const std::vector<pugi::xml_node>& elements,
+                                  const XmlDocument& doc, const std::filesystem::path& aircraft_dir,
+                                  PropertyCatalog& catalog, LoadReport& report);
+
+  // Before the channels, copy `from` into `to` each pass, as FGFCS::Run copies the default
+  // engine commands (fcs/throttle-cmd-norm[i] -> fcs/throttle-pos-norm[i], mixture, ...).
+  // Load-time only.
+  void add_passthrough(PropertyId from, PropertyId to);
+
+  // One FCS pass with step dt (s): pass-throughs, then every channel and component in order,
+  // as FGFCS::Run. No allocation.
+  void run(double* props, double dt) const;
+
+  // Clears every component's history so the next run() behaves as JSBSim's first pass after
+  // initialisation/trim (filters start from their input, actuators from their input, ...).
+  void initialize(double* props) const;
+
+  [[nodiscard]] std::size_t component_count() const { return components_.size(); }
+  [[nodiscard]] const FcsComponent& component(std::size_t i) const { return *components_[i]; }
+
+ private:
+  friend class FcsLoader;
+  struct Channel {
+    std::string name;
+    std::size_t first = 0, count = 0;  // range in components_
+    int exec_rate = 1;                 // run every exec_rate-th pass, with dt * exec_rate
+    PropertyId counter = 0;            // hidden slot counting passes (exec_rate > 1)
+  };
+  std::vector<std::unique_ptr<const FcsComponent>> components_;
+  std::vector<Channel> channels_;
+  std::vector<std::pair<PropertyId, PropertyId>> passthrough_;
+};
+
+}  // namespace aerie::fdm

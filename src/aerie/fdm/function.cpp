@@ -1,0 +1,2 @@
+// FIRST COMMIT STUB: declarations only; the compiler follows.
+#include "aerie/fdm/function.hpp"

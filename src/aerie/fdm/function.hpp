@@ -1,0 +1,93 @@
+#pragma once
+// Compiled JSBSim functions and tables. A <function> tree (or a bare <table>) is compiled at load
+// time into a flat program: a tape of opcodes evaluated over a small fixed-size stack, with
+// properties already resolved to slots of the per-aircraft array. Evaluation never allocates,
+// never throws and does no string work, so one compiled Function is shared by every aircraft.
+//
+// Supported elements (JSBSim FGFunction semantics): product, sum, difference, quotient, pow, exp,
+// log2, ln, log10, abs, sign, sin, cos, tan, asin, acos, atan, atan2, min, max, avg, fraction,
+// mod, floor, ceil, integer, lt, le, gt, ge, eq, nq, and, or, not, ifthen, switch,
+// interpolate1d, table (1, 2 or 3 independent variables), property (a leading '-' negates), p,
+// value, v, pi, and <description> (ignored). random/urandom are deterministic per model (see
+// docs/fdm-format.md). Anything else is a LoadReport error naming file:line and the element.
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <pugixml.hpp>
+
+#include "aerie/fdm/property.hpp"
+#include "aerie/fdm/xml.hpp"
+
+namespace aerie::fdm {
+
+class Function final {
+ public:
+  // The deepest evaluation stack a compiled function may need; deeper trees are a load error.
+  static constexpr int kMaxStack = 64;
+
+  // An empty function: evaluates to 0 and has no output.
+  Function() = default;
+
+  // Compiles a <function> element (its single child is the expression; <description> ignored).
+  // With a name= attribute the function also defines that property: output() is its slot. On
+  // error the report says why and the result evaluates to 0.
+  static Function compile(pugi::xml_node function_element, const XmlDocument& doc,
+                          PropertyCatalog& catalog, LoadReport& report);
+  // Compiles a bare <table> element (e.g. a propeller's C_THRUST table, or an FCS scheduled_gain
+  // table). A name= attribute defines an output property as for functions.
+  static Function compile_table(pugi::xml_node table_element, const XmlDocument& doc,
+                                PropertyCatalog& catalog, LoadReport& report);
+  // Compiles any single expression element (<product>, <table>, <property>, <value>, ...), with
+  // no output property: the building block the FCS uses for component inputs.
+  static Function compile_expression(pugi::xml_node expression_element, const XmlDocument& doc,
+                                     PropertyCatalog& catalog, LoadReport& report);
+
+  // Small programs built directly, without XML.
+  static Function constant(double value);
+  static Function property(PropertyId id, bool negate = false);
+
+  // The value for the given per-aircraft property array.
+  [[nodiscard]] double eval(const double* props) const;
+  // eval(), and the value written to output() if there is one. Returns the value.
+  double eval_and_store(double* props) const;
+
+  [[nodiscard]] std::optional<PropertyId> output() const { return output_; }
+  [[nodiscard]] bool empty() const { return code_.empty(); }
+  // True if the program reads no property (it is a constant).
+  [[nodiscard]] bool is_constant() const;
+  // Size of the compiled program (for tests and benchmarks).
+  [[nodiscard]] std::size_t program_size() const { return code_.size(); }
+  [[nodiscard]] int stack_depth() const { return max_depth_; }
+
+  // Opcodes of the tape; public only so the compiler in function.cpp can name them.
+  enum class Op : std::uint8_t;
+  struct Instr {
+    Op op;
+    std::uint32_t arg;  // slot, jump target, table index or argument count
+    double value;       // constant operand (value, sign of a property, ...)
+  };
+  // A compiled FGTable: breakpoints and data flattened; lookups are property slots.
+  struct Table {
+    int dims = 1;                      // 1, 2 or 3
+    std::uint32_t rows = 0, cols = 0;  // of each 2-D page (cols = 1 for 1-D)
+    std::uint32_t pages = 0;           // 3-D: number of 2-D sub-tables
+    PropertyId row_var = 0, col_var = 0, page_var = 0;
+    std::uint32_t row_bp = 0, col_bp = 0, page_bp = 0;  // offsets of breakpoints in data_
+    std::uint32_t values = 0;                           // offset of the values in data_
+  };
+
+ private:
+  friend class FunctionCompiler;
+  double run(const double* props) const;
+
+  std::vector<Instr> code_;
+  std::vector<Table> tables_;
+  std::vector<double> data_;  // table breakpoints and values
+  std::optional<PropertyId> output_;
+  int max_depth_ = 0;
+};
+
+}  // namespace aerie::fdm

@@ -1,0 +1,104 @@
+#include "aerie/fdm/property.hpp"
+
+#include <string>
+
+#include "aerie/fdm/xml.hpp"
+
+namespace aerie::fdm {
+
+std::string PropertyCatalog::normalize(std::string_view name) {
+  auto is_blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!name.empty() && is_blank(name.front())) name.remove_prefix(1);
+  while (!name.empty() && is_blank(name.back())) name.remove_suffix(1);
+  while (!name.empty() && name.front() == '/') name.remove_prefix(1);
+  constexpr std::string_view kRoot = "fdm/jsbsim/";
+  if (name.substr(0, kRoot.size()) == kRoot) name.remove_prefix(kRoot.size());
+  std::string out;
+  out.reserve(name.size());
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    // "[0]" is the default index in JSBSim's property tree: "a[0]/b" is the node "a/b".
+    if (name.substr(i, 3) == "[0]") {
+      i += 2;
+      continue;
+    }
+    out.push_back(name[i]);
+  }
+  return out;
+}
+
+PropertyId PropertyCatalog::intern(std::string_view name) {
+  std::string key = normalize(name);
+  if (auto it = index_.find(key); it != index_.end()) return it->second;
+  auto id = static_cast<PropertyId>(names_.size());
+  names_.push_back(key);
+  slots_.emplace_back();
+  index_.emplace(std::move(key), id);
+  return id;
+}
+
+std::optional<PropertyId> PropertyCatalog::find(std::string_view name) const {
+  if (auto it = index_.find(normalize(name)); it != index_.end()) return it->second;
+  return std::nullopt;
+}
+
+const std::string& PropertyCatalog::name(PropertyId id) const {
+  return names_.at(id);
+}
+
+void PropertyCatalog::set_initial(PropertyId id, double value) {
+  Slot& s = slots_.at(id);
+  s.initial = value;
+  s.has_initial = true;
+}
+
+double PropertyCatalog::initial(PropertyId id) const {
+  return slots_.at(id).initial;
+}
+bool PropertyCatalog::has_initial(PropertyId id) const {
+  return slots_.at(id).has_initial;
+}
+
+std::vector<double> PropertyCatalog::initial_values() const {
+  std::vector<double> values;
+  values.reserve(slots_.size());
+  for (const Slot& s : slots_) values.push_back(s.initial);
+  return values;
+}
+
+PropertyId PropertyCatalog::add_hidden(std::string_view owner) {
+  auto id = static_cast<PropertyId>(names_.size());
+  // The '#' cannot come from a file's property name lookup, since hidden names are not indexed.
+  names_.push_back(std::string(owner) + "#hidden" + std::to_string(id));
+  slots_.emplace_back();
+  slots_.back().hidden = true;
+  return id;
+}
+
+bool PropertyCatalog::is_hidden(PropertyId id) const {
+  return slots_.at(id).hidden;
+}
+
+void PropertyCatalog::note_read(PropertyId id, std::string_view where) {
+  Slot& s = slots_.at(id);
+  if (s.first_read.empty()) s.first_read = where.empty() ? std::string("?") : std::string(where);
+}
+
+void PropertyCatalog::note_written(PropertyId id, std::string_view where) {
+  Slot& s = slots_.at(id);
+  if (s.first_write.empty()) s.first_write = where.empty() ? std::string("?") : std::string(where);
+}
+
+bool PropertyCatalog::is_written(PropertyId id) const {
+  return !slots_.at(id).first_write.empty();
+}
+
+void PropertyCatalog::report_unwritten(LoadReport& report) const {
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    const Slot& s = slots_[i];
+    if (s.hidden || s.first_read.empty() || !s.first_write.empty() || s.has_initial) continue;
+    report.warning(s.first_read, "property " + names_[i] + " is read at " + s.first_read +
+                                     " but never written (it stays 0)");
+  }
+}
+
+}  // namespace aerie::fdm

@@ -1,0 +1,64 @@
+#include "aerie/fdm/property.hpp"
+
+#include <gtest/gtest.h>
+
+#include "aerie/fdm/xml.hpp"
+
+namespace aerie::fdm {
+namespace {
+
+TEST(PropertyCatalog, NormalizesJsbsimSpellings) {
+  EXPECT_EQ(PropertyCatalog::normalize("  /fdm/jsbsim/aero/qbar-psf "), "aero/qbar-psf");
+  EXPECT_EQ(PropertyCatalog::normalize("propulsion/engine[0]/thrust-lbs"),
+            "propulsion/engine/thrust-lbs");
+  EXPECT_EQ(PropertyCatalog::normalize("propulsion/engine[1]/thrust-lbs"),
+            "propulsion/engine[1]/thrust-lbs");
+}
+
+TEST(PropertyCatalog, InternFindsExistingSlots) {
+  PropertyCatalog c;
+  PropertyId a = c.intern("aero/alpha-rad");
+  PropertyId b = c.intern("/aero/alpha-rad");
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(c.size(), 1U);
+  EXPECT_EQ(c.find("fdm/jsbsim/aero/alpha-rad"), a);
+  EXPECT_FALSE(c.find("aero/beta-rad").has_value());
+  EXPECT_EQ(c.name(a), "aero/alpha-rad");
+}
+
+TEST(PropertyCatalog, InitialValuesAndHiddenSlots) {
+  PropertyCatalog c;
+  PropertyId a = c.intern("fcs/x");
+  PropertyId h = c.add_hidden("fcs/lag");
+  c.set_initial(a, 2.5);
+  c.set_initial(h, -1.0);
+  EXPECT_TRUE(c.is_hidden(h));
+  EXPECT_FALSE(c.is_hidden(a));
+  EXPECT_FALSE(c.find(c.name(h)).has_value());
+  std::vector<double> v = c.initial_values();
+  ASSERT_EQ(v.size(), 2U);
+  EXPECT_EQ(v[a], 2.5);
+  EXPECT_EQ(v[h], -1.0);
+}
+
+TEST(PropertyCatalog, WarnsAboutReadButNeverWritten) {
+  PropertyCatalog c;
+  PropertyId r = c.intern("fcs/read-only");
+  PropertyId w = c.intern("fcs/written");
+  PropertyId d = c.intern("fcs/declared");
+  c.note_read(r, "a.xml:3: <input>");
+  c.note_read(w, "a.xml:4: <input>");
+  c.note_written(w, "engine");
+  c.note_read(d, "a.xml:5: <input>");
+  c.set_initial(d, 1.0);
+  LoadReport report;
+  c.report_unwritten(report);
+  EXPECT_EQ(report.warning_count(), 1U);
+  EXPECT_FALSE(report.has_errors());
+  ASSERT_EQ(report.diagnostics().size(), 1U);
+  EXPECT_NE(report.diagnostics()[0].message.find("fcs/read-only is read at a.xml:3"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace aerie::fdm

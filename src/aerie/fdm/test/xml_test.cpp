@@ -1,0 +1,1 @@
+#include "aerie/fdm/xml.hpp"
