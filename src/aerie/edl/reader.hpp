@@ -14,10 +14,22 @@
 namespace aerie::edl {
 
 struct ReadOptions {
-  std::vector<std::filesystem::path> include_dirs;               // -I, searched after the includer's folder
-  std::vector<std::pair<std::string, std::string>> defines;      // -D NAME[=VALUE] (VALUE defaults to 1)
+  std::vector<std::filesystem::path> include_dirs;  // -I, searched after the includer's folder
+  std::vector<std::pair<std::string, std::string>>
+      defines;  // -D NAME[=VALUE] (VALUE defaults to 1)
   std::size_t max_include_depth = 64;
   std::size_t max_macro_expansion_depth = 256;
+
+  // Syntax-only checking of foreign files (the MIXR corpus): an include that cannot be found
+  // is a warning naming the file and the folders tried, and is skipped.
+  bool missing_includes_are_warnings = false;
+  // False forbids #include altogether (an error each time): for untrusted text, e.g. fuzzing.
+  bool allow_includes = true;
+  // Limits that keep hostile input from exhausting memory or the stack.
+  std::size_t max_file_size_bytes = 64u << 20;
+  std::size_t max_tokens = 4'000'000;   // after preprocessing, all files together
+  std::size_t max_nesting_depth = 256;  // ( { [ nested inside each other
+  std::size_t max_errors = 50;          // stop reading after this many errors
 };
 
 // Reads and parses a file. On any error returns std::nullopt; the problems are in `diags`,

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 #include <vector>
 
 #include "aerie/edl/syntax.hpp"
@@ -13,7 +14,7 @@
 namespace aerie::edl {
 
 struct SourceFile {
-  std::string name;        // as shown in messages: the path as given, or "<string>"
+  std::string name;  // as shown in messages: the path as given, or "<string>"
   std::string text;
   Location included_from;  // line 0 when this file is the root
 };
@@ -43,7 +44,8 @@ struct Diagnostic {
 };
 
 // Collects diagnostics; prints them as `file:line:col: error: message` followed by the
-// include chain (`  included from file:line:col`).
+// include chain (`  included from file:line:col`). A diagnostic identical to an earlier one
+// (same severity, place and message) is dropped, so one problem is reported once.
 class Diagnostics {
  public:
   void error(const Location& loc, std::string message);
@@ -57,7 +59,10 @@ class Diagnostics {
   std::string format(const SourceManager& sources) const;
 
  private:
+  bool add(Severity severity, const Location& loc, std::string message);
+
   std::vector<Diagnostic> diagnostics_;
+  std::unordered_set<std::string> seen_;  // keys of diagnostics_, for dropping repeats
   std::size_t error_count_ = 0;
 };
 

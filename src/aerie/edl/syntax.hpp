@@ -48,9 +48,9 @@ struct Node {
   std::string text;
   double number = 0.0;
   bool is_integer = false;
-  std::vector<NodePtr> args;     // Form: positional arguments, e.g. 14000 in ( Feet 14000 )
-  std::vector<Slot> slots;       // Form: named slots in source order
-  std::vector<ListItem> items;   // List
+  std::vector<NodePtr> args;    // Form: positional arguments, e.g. 14000 in ( Feet 14000 )
+  std::vector<Slot> slots;      // Form: named slots in source order
+  std::vector<ListItem> items;  // List
 };
 
 // The whole parsed input. A scenario file is normally one form; included fragments may be a
