@@ -3,6 +3,7 @@
 set(AERIE_FDM_SOURCES
   xml.cpp
   property.cpp
+  table.cpp
   function.cpp
   fcs.cpp
 )
@@ -10,5 +11,10 @@ aerie_add_library(fdm SOURCES ${AERIE_FDM_SOURCES} DEPS aerie_base pugixml::pugi
 
 # fdm-fcs tests
 aerie_add_test(aerie_fdm_fcs_tests
-  SOURCES test/xml_test.cpp test/property_test.cpp
+  SOURCES test/xml_test.cpp test/property_test.cpp test/table_test.cpp test/function_test.cpp
   DEPS aerie_fdm)
+
+# fdm-core: physics, aircraft, trim, flight files
+target_sources(aerie_fdm PRIVATE
+  atmosphere.cpp earth.cpp eom.cpp propulsion.cpp ground.cpp
+  aircraft_load.cpp aircraft_step.cpp)

@@ -1,0 +1,167 @@
+#pragma once
+// A JSBSim-format aircraft compiled for stepping many copies of it.
+//
+// AircraftModel is loaded once from the XML (aircraft, engine and thruster files, systems) and is
+// immutable afterwards: every property name is a slot, every function a compiled program, and
+// the mass properties are precomputed. It is shared (std::shared_ptr<const AircraftModel>) by any
+// number of aircraft. AircraftState is the per-aircraft part: the property array (one contiguous
+// vector of doubles) and the equations-of-motion state. step() advances one aircraft exactly
+// as one FGFDMExec::Run() does (Propagate, then gravity, atmosphere, FCS, mass balance,
+// auxiliary, propulsion, aerodynamics, ground reactions, accelerations), without allocating.
+//
+// Units inside are JSBSim's: ft, s, slug, lbf, rad, Rankine, psf.
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "aerie/base/vec3.hpp"
+#include "aerie/fdm/atmosphere.hpp"
+#include "aerie/fdm/eom.hpp"
+#include "aerie/fdm/fcs.hpp"
+#include "aerie/fdm/function.hpp"
+#include "aerie/fdm/ground.hpp"
+#include "aerie/fdm/model_slots.hpp"
+#include "aerie/fdm/property.hpp"
+#include "aerie/fdm/propulsion.hpp"
+#include "aerie/fdm/xml.hpp"
+
+namespace aerie::fdm {
+
+// Pilot commands (normalised as JSBSim's fcs/*-cmd-norm; throttle 0..1 for every engine).
+struct Controls {
+  double aileron = 0.0;
+  double elevator = 0.0;
+  double rudder = 0.0;
+  double throttle = 0.0;
+};
+
+// An initial condition in the reference's terms (JSBSim's IC): geodetic latitude, h-sl,
+// Euler angles relative to the local NED frame, body velocities and rates relative to the Earth.
+struct InitialState {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double alt_msl_ft = 0.0;
+  double phi_rad = 0.0, theta_rad = 0.0, psi_rad = 0.0;
+  Vec3 uvw_fps;
+  Vec3 pqr_rad_s;
+  double prop_rpm = 0.0;  // every propeller
+  Controls controls;
+};
+
+struct AircraftState {
+  EomState eom;
+  std::vector<double> props;
+  double lift_lbf = 0.0;  // wind-axis lift of the last step, for aero/cl-squared
+  bool failed = false;    // a value went non-finite; the aircraft is no longer stepped
+};
+
+// Values reported for logs (the reference CSV columns), in the reference's units.
+struct FlightData {
+  double time_s = 0.0;
+  double lat_deg = 0.0, lon_deg = 0.0, alt_msl_ft = 0.0, lat_gc_deg = 0.0, alt_geod_ft = 0.0;
+  double phi_deg = 0.0, theta_deg = 0.0, psi_deg = 0.0;
+  Vec3 uvw_fps, pqr_rad_s, vned_fps, ecef_ft;
+  double vtrue_kts = 0.0, alpha_deg = 0.0, beta_deg = 0.0, qbar_psf = 0.0;
+  double prop_rpm = 0.0, thrust_lbs = 0.0, engine_power_hp = 0.0;
+};
+
+class AircraftModel final {
+ public:
+  // Loads X.xml, or folder X/ holding X.xml (a case-insensitive name match is accepted).
+  // Returns null with errors in `report` when the model cannot be used.
+  static std::shared_ptr<const AircraftModel> load(const std::filesystem::path& path,
+                                                   LoadReport& report);
+  // Loads from XML text; engine/system files are looked up relative to `aircraft_dir`.
+  static std::shared_ptr<const AircraftModel> load_string(std::string_view xml,
+                                                          const std::filesystem::path& aircraft_dir,
+                                                          LoadReport& report);
+
+  AircraftModel(const AircraftModel&) = delete;
+  AircraftModel& operator=(const AircraftModel&) = delete;
+  AircraftModel(AircraftModel&&) = delete;
+  AircraftModel& operator=(AircraftModel&&) = delete;
+  ~AircraftModel();
+
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] const PropertyCatalog& catalog() const { return catalog_; }
+  [[nodiscard]] std::size_t engine_count() const { return engines_.size(); }
+  [[nodiscard]] double mass_slug() const { return mass_slug_; }
+  [[nodiscard]] double weight_lbf() const { return weight_lbf_; }
+  [[nodiscard]] const Vec3& cg_in() const { return cg_in_; }
+  [[nodiscard]] const Mat3& inertia() const { return j_; }
+  [[nodiscard]] double wing_area_ft2() const { return wing_area_; }
+  [[nodiscard]] const StandardAtmosphere& atmosphere() const { return atmosphere_; }
+
+  // A new aircraft with the model's initial property values, not yet initialised.
+  [[nodiscard]] AircraftState make_state() const;
+  // Places the aircraft at `ic`, sets the commands and the propeller RPM, evaluates the forces
+  // and derivatives (as JSBSim's RunIC with integration suspended, repeated until the one-step
+  // lags - lift for cl-squared, udot/wdot for alphadot - have settled) and fills the integrator
+  // history (FGPropagate::InitializeDerivatives).
+  void initialize(AircraftState& s, const InitialState& ic) const;
+  // Re-evaluates forces and derivatives at the current state without integrating (dt = 0).
+  void evaluate(AircraftState& s) const;
+  void set_controls(AircraftState& s, const Controls& c) const;
+  // One step of dt seconds. A failed aircraft is left as it is.
+  void step(AircraftState& s, double dt) const;
+  // Steps every aircraft of the span (all of this model).
+  void step_all(std::span<AircraftState> aircraft, double dt) const;
+
+  [[nodiscard]] FlightData data(const AircraftState& s) const;
+  // Slot of a property, or nullopt.
+  [[nodiscard]] std::optional<PropertyId> find_property(std::string_view name) const {
+    return catalog_.find(name);
+  }
+  // Accelerations at the current state (body, relative to ECEF): udot..., pdot...
+  [[nodiscard]] static Vec3 uvw_dot(const AircraftState& s) { return s.eom.uvw_dot; }
+  [[nodiscard]] static Vec3 pqr_dot(const AircraftState& s) { return s.eom.pqr_dot; }
+  // RPM derivative of engine i at the current state (rpm/s), from the power balance.
+  // Shaft power minus the power the propeller absorbs (ft*lbf/s) at the last evaluation: zero
+  // when the RPM is steady.
+  [[nodiscard]] double excess_power(const AircraftState& s, std::size_t engine) const;
+  void set_prop_rpm(AircraftState& s, double rpm) const;
+  // Bytes of per-aircraft state (struct plus property array).
+  [[nodiscard]] std::size_t state_bytes() const;
+
+  // Aerodynamic force axes as JSBSim names them.
+  enum class ForceAxes { kWind, kBody, kBodyAxialNormal, kStability };
+  enum class MomentAxes { kBody, kWind, kStability };
+
+ private:
+  AircraftModel() = default;
+  friend class AircraftLoader;
+  void run_forces(AircraftState& s, const Kinematics& k, double dt) const;
+
+  std::string name_;
+  PropertyCatalog catalog_;
+  StandardAtmosphere atmosphere_;
+  FlightControlSystem fcs_;
+
+  // metrics
+  double wing_area_ = 0.0, wing_span_ = 0.0, chord_ = 0.0, wing_incidence_ = 0.0;
+  Vec3 aero_rp_in_, eyepoint_in_, vrp_in_;
+  // mass balance (constant: electric engines burn no fuel)
+  double weight_lbf_ = 0.0, mass_slug_ = 0.0;
+  Vec3 cg_in_;
+  Mat3 j_, jinv_;
+  // aerodynamics
+  ForceAxes force_axes_ = ForceAxes::kWind;
+  MomentAxes moment_axes_ = MomentAxes::kBody;
+  std::vector<Function> aero_pre_;
+  std::vector<Function> aero_[6];
+  std::vector<Function> aero_at_cg_[3];
+  // propulsion
+  std::vector<Engine> engines_;
+  // ground reactions
+  std::vector<GearContact> gear_;
+
+  // Slots the engine writes each step (pre-interned before any function is compiled).
+  ModelSlots slots_;
+};
+
+}  // namespace aerie::fdm

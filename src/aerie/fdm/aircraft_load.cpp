@@ -1,0 +1,791 @@
+// Loading a JSBSim <fdm_config> into an AircraftModel: metrics, mass balance, propulsion (engine
+// and thruster files), ground reactions, flight control, aerodynamics.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "aerie/fdm/aircraft.hpp"
+#include "aerie/fdm/earth.hpp"
+
+namespace aerie::fdm {
+
+namespace {
+
+constexpr double kLbToSlug = 1.0 / 32.174049;
+
+std::string lower(std::string_view s) {
+  std::string r(s);
+  for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return r;
+}
+
+std::string indexed(std::string_view base, std::size_t i, std::string_view leaf) {
+  std::string r(base);
+  r += '[';
+  r += std::to_string(i);
+  r += ']';
+  r += leaf;
+  return r;
+}
+
+// FGMassBalance::GetPointmassInertia: parallel-axis contribution of a point mass.
+Mat3 point_mass_inertia(double mass_slug, const Vec3& loc_in, const Vec3& cg_in) {
+  const Vec3 v = structural_to_body(loc_in, cg_in);
+  const Vec3 sv = mass_slug * v;
+  const double xx = sv.x * v.x, yy = sv.y * v.y, zz = sv.z * v.z;
+  const double xy = -sv.x * v.y, xz = -sv.x * v.z, yz = -sv.y * v.z;
+  Mat3 m;
+  m.m[0][0] = yy + zz;
+  m.m[0][1] = m.m[1][0] = xy;
+  m.m[0][2] = m.m[2][0] = xz;
+  m.m[1][1] = xx + zz;
+  m.m[1][2] = m.m[2][1] = yz;
+  m.m[2][2] = xx + yy;
+  return m;
+}
+
+// Reads a propeller <table> (type internal, lookup by value) into a LookupTable.
+LookupTable read_lookup_table(pugi::xml_node table, const XmlDocument& doc, LoadReport& report) {
+  LookupTable t;
+  pugi::xml_node data = table.child("tableData");
+  if (!data) {
+    report.error(doc.where(table), "table without <tableData>");
+    return t;
+  }
+  std::istringstream in{std::string(data.text().get())};
+  std::vector<std::vector<double>> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::vector<double> row;
+    std::string tok;
+    while (ls >> tok) {
+      char* end = nullptr;
+      const double v = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || *end != '\0') {
+        report.error(doc.where(data), "bad number '" + tok + "' in table");
+        return LookupTable{};
+      }
+      row.push_back(v);
+    }
+    if (!row.empty()) lines.push_back(std::move(row));
+  }
+  if (lines.empty()) {
+    report.error(doc.where(data), "empty table");
+    return t;
+  }
+  if (lines[0].size() == 2 &&
+      std::all_of(lines.begin(), lines.end(), [](const auto& r) { return r.size() == 2; })) {
+    for (const auto& r : lines) {
+      t.row_bp.push_back(r[0]);
+      t.values.push_back(r[1]);
+    }
+  } else {
+    // 2-D: first line holds the column breakpoints.
+    t.col_bp = lines[0];
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      if (lines[i].size() != t.col_bp.size() + 1) {
+        report.error(doc.where(data), "table row " + std::to_string(i) + " has " +
+                                          std::to_string(lines[i].size()) + " values, expected " +
+                                          std::to_string(t.col_bp.size() + 1));
+        return LookupTable{};
+      }
+      t.row_bp.push_back(lines[i][0]);
+      t.values.insert(t.values.end(), lines[i].begin() + 1, lines[i].end());
+    }
+    if (t.row_bp.empty()) {
+      report.error(doc.where(data), "2-D table without rows");
+      return LookupTable{};
+    }
+  }
+  for (std::size_t i = 1; i < t.row_bp.size(); ++i) {
+    if (!(t.row_bp[i] > t.row_bp[i - 1])) {
+      report.error(doc.where(data), "table breakpoints must increase");
+      return LookupTable{};
+    }
+  }
+  return t;
+}
+
+std::optional<std::filesystem::path> find_file_ci(const std::filesystem::path& dir,
+                                                  const std::string& name) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(dir / name, ec)) return dir / name;
+  if (!std::filesystem::is_directory(dir, ec)) return std::nullopt;
+  const std::string want = lower(name);
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (lower(entry.path().filename().string()) == want && entry.is_regular_file(ec))
+      return entry.path();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+class AircraftLoader {
+ public:
+  AircraftLoader(AircraftModel& m, const XmlDocument& doc, std::filesystem::path dir,
+                 LoadReport& report)
+      : m_(m), doc_(doc), dir_(std::move(dir)), report_(report) {}
+
+  void load();
+
+ private:
+  PropertyId written(std::string_view name, std::string_view source = "engine") {
+    const PropertyId id = m_.catalog_.intern(name);
+    m_.catalog_.note_written(id, source);
+    return id;
+  }
+  void intern_slots();
+  void metrics(pugi::xml_node el);
+  void mass_balance(pugi::xml_node el);
+  void propulsion(pugi::xml_node el);
+  void engine(pugi::xml_node el, std::size_t index);
+  bool thruster(pugi::xml_node el, Engine& e, std::size_t index);
+  void ground(pugi::xml_node el);
+  void aerodynamics(pugi::xml_node el);
+  std::optional<std::filesystem::path> engine_file(const std::string& name);
+
+  AircraftModel& m_;
+  const XmlDocument& doc_;
+  std::filesystem::path dir_;
+  LoadReport& report_;
+  // mass items gathered before the CG is known
+  struct MassItem {
+    double weight_lbf;
+    Vec3 loc_in;
+  };
+  std::vector<MassItem> items_;
+  double empty_weight_ = 0.0;
+  Vec3 empty_cg_;
+  Mat3 base_j_;
+};
+
+void AircraftLoader::intern_slots() {
+  ModelSlots& s = m_.slots_;
+  const char* in = "input";
+  s.aileron_cmd = written("fcs/aileron-cmd-norm", in);
+  s.elevator_cmd = written("fcs/elevator-cmd-norm", in);
+  s.rudder_cmd = written("fcs/rudder-cmd-norm", in);
+  s.pitch_trim_cmd = written("fcs/pitch-trim-cmd-norm", in);
+  s.roll_trim_cmd = written("fcs/roll-trim-cmd-norm", in);
+  s.yaw_trim_cmd = written("fcs/yaw-trim-cmd-norm", in);
+  s.steer_cmd = written("fcs/steer-cmd-norm", in);
+  s.left_brake = written("fcs/left-brake-cmd-norm", in);
+  s.right_brake = written("fcs/right-brake-cmd-norm", in);
+  s.center_brake = written("fcs/center-brake-cmd-norm", in);
+  s.gear_cmd = written("gear/gear-cmd-norm", in);
+  s.gear_pos = written("gear/gear-pos-norm", in);
+  m_.catalog_.set_initial(s.gear_cmd, 1.0);
+  m_.catalog_.set_initial(s.gear_pos, 1.0);
+  for (const char* name : {"fcs/flap-cmd-norm", "fcs/speedbrake-cmd-norm", "fcs/spoiler-cmd-norm",
+                           "fcs/mixture-cmd-norm", "fcs/flap-pos-deg", "fcs/flap-pos-norm"}) {
+    written(name, in);
+  }
+  s.sim_time = written("simulation/sim-time-sec");
+  s.sim_dt = written("simulation/dt");
+  s.rho = written("atmosphere/rho-slugs_ft3");
+  s.temperature = written("atmosphere/T-R");
+  s.pressure = written("atmosphere/P-psf");
+  s.sound_speed = written("atmosphere/a-fps");
+  s.rho_sl = written("atmosphere/rho-sl-slugs_ft3");
+  s.sigma = written("atmosphere/sigma");
+  s.wind_north = written("atmosphere/wind-north-fps", in);
+  s.wind_east = written("atmosphere/wind-east-fps", in);
+  s.wind_down = written("atmosphere/wind-down-fps", in);
+  s.qbar = written("aero/qbar-psf");
+  s.qbar_uw = written("aero/qbarUW-psf");
+  s.qbar_uv = written("aero/qbarUV-psf");
+  s.alpha = written("aero/alpha-rad");
+  s.beta = written("aero/beta-rad");
+  s.alpha_deg = written("aero/alpha-deg");
+  s.beta_deg = written("aero/beta-deg");
+  s.mag_beta = written("aero/mag-beta-rad");
+  s.alphadot = written("aero/alphadot-rad_sec");
+  s.betadot = written("aero/betadot-rad_sec");
+  s.alphadot_deg = written("aero/alphadot-deg_sec");
+  s.betadot_deg = written("aero/betadot-deg_sec");
+  s.vt_fps = written("velocities/vt-fps");
+  s.vtrue_kts = written("velocities/vtrue-kts");
+  s.mach = written("velocities/mach");
+  s.mach_u = written("velocities/machU");
+  s.ve_kts = written("velocities/ve-kts");
+  s.vg_fps = written("velocities/vg-fps");
+  s.p_aero = written("velocities/p-aero-rad_sec");
+  s.q_aero = written("velocities/q-aero-rad_sec");
+  s.r_aero = written("velocities/r-aero-rad_sec");
+  s.u_aero = written("velocities/u-aero-fps");
+  s.v_aero = written("velocities/v-aero-fps");
+  s.w_aero = written("velocities/w-aero-fps");
+  s.u = written("velocities/u-fps");
+  s.v = written("velocities/v-fps");
+  s.w = written("velocities/w-fps");
+  s.p = written("velocities/p-rad_sec");
+  s.q = written("velocities/q-rad_sec");
+  s.r = written("velocities/r-rad_sec");
+  s.v_north = written("velocities/v-north-fps");
+  s.v_east = written("velocities/v-east-fps");
+  s.v_down = written("velocities/v-down-fps");
+  s.h_dot = written("velocities/h-dot-fps");
+  s.gamma = written("flight-path/gamma-rad");
+  s.phi = written("attitude/phi-rad");
+  s.theta = written("attitude/theta-rad");
+  s.psi = written("attitude/psi-rad");
+  s.phi_deg = written("attitude/phi-deg");
+  s.theta_deg = written("attitude/theta-deg");
+  s.psi_deg = written("attitude/psi-deg");
+  s.h_sl = written("position/h-sl-ft");
+  s.h_agl = written("position/h-agl-ft");
+  s.lat_gc = written("position/lat-gc-rad");
+  s.lon = written("position/long-gc-rad");
+  s.h_b_cg = written("aero/h_b-cg-ft");
+  s.h_b_mac = written("aero/h_b-mac-ft");
+  s.cl_squared = written("aero/cl-squared");
+  s.bi2vel = written("aero/bi2vel");
+  s.ci2vel = written("aero/ci2vel");
+  s.alpha_wing = written("aero/alpha-wing-rad");
+  s.qbar_area = written("aero/qbar-area");
+  s.fbx_aero = written("forces/fbx-aero-lbs");
+  s.fby_aero = written("forces/fby-aero-lbs");
+  s.fbz_aero = written("forces/fbz-aero-lbs");
+  s.l_aero = written("moments/l-aero-lbsft");
+  s.m_aero = written("moments/m-aero-lbsft");
+  s.n_aero = written("moments/n-aero-lbsft");
+  s.lift = written("forces/fwz-aero-lbs");
+  s.drag = written("forces/fwx-aero-lbs");
+  s.side = written("forces/fwy-aero-lbs");
+  s.lod = written("forces/lod-norm");
+  s.fbx_prop = written("forces/fbx-prop-lbs");
+  s.fby_prop = written("forces/fby-prop-lbs");
+  s.fbz_prop = written("forces/fbz-prop-lbs");
+  s.l_prop = written("moments/l-prop-lbsft");
+  s.m_prop = written("moments/m-prop-lbsft");
+  s.n_prop = written("moments/n-prop-lbsft");
+  s.fbx_gear = written("forces/fbx-gear-lbs");
+  s.fby_gear = written("forces/fby-gear-lbs");
+  s.fbz_gear = written("forces/fbz-gear-lbs");
+  s.wow = written("gear/wow");
+  s.fbx_total = written("forces/fbx-total-lbs");
+  s.fby_total = written("forces/fby-total-lbs");
+  s.fbz_total = written("forces/fbz-total-lbs");
+  s.l_total = written("moments/l-total-lbsft");
+  s.m_total = written("moments/m-total-lbsft");
+  s.n_total = written("moments/n-total-lbsft");
+  s.udot = written("accelerations/udot-ft_sec2");
+  s.vdot = written("accelerations/vdot-ft_sec2");
+  s.wdot = written("accelerations/wdot-ft_sec2");
+  s.pdot = written("accelerations/pdot-rad_sec2");
+  s.qdot = written("accelerations/qdot-rad_sec2");
+  s.rdot = written("accelerations/rdot-rad_sec2");
+  s.nz = written("accelerations/Nz");
+}
+
+void AircraftLoader::metrics(pugi::xml_node el) {
+  m_.wing_area_ = child_number_as(el, "wingarea", "FT2", 0.0, doc_, report_);
+  m_.wing_span_ = child_number_as(el, "wingspan", "FT", 0.0, doc_, report_);
+  m_.chord_ = child_number_as(el, "chord", "FT", 0.0, doc_, report_);
+  m_.wing_incidence_ = child_number_as(el, "wing_incidence", "RAD", 0.0, doc_, report_);
+  const double htail_area = child_number_as(el, "htailarea", "FT2", 0.0, doc_, report_);
+  const double htail_arm = child_number_as(el, "htailarm", "FT", 0.0, doc_, report_);
+  const double vtail_area = child_number_as(el, "vtailarea", "FT2", 0.0, doc_, report_);
+  const double vtail_arm = child_number_as(el, "vtailarm", "FT", 0.0, doc_, report_);
+  bool have_rp = false;
+  for (pugi::xml_node loc : el.children("location")) {
+    const std::string name = loc.attribute("name").as_string();
+    const Vec3 v = triplet_as(loc, "IN", doc_, report_);
+    if (name == "AERORP") {
+      m_.aero_rp_in_ = v;
+      have_rp = true;
+    } else if (name == "EYEPOINT") {
+      m_.eyepoint_in_ = v;
+    } else if (name == "VRP") {
+      m_.vrp_in_ = v;
+    } else {
+      report_.warning(doc_.where(loc), "unknown location name '" + name + "' ignored");
+    }
+  }
+  if (!have_rp) report_.warning(doc_.where(el), "no AERORP location: the origin is used");
+  if (m_.wing_area_ <= 0.0) report_.error(doc_.where(el), "wingarea must be positive");
+  auto constant = [&](const char* name, double value) {
+    const PropertyId id = written(name);
+    m_.catalog_.set_initial(id, value);
+  };
+  constant("metrics/Sw-sqft", m_.wing_area_);
+  constant("metrics/bw-ft", m_.wing_span_);
+  constant("metrics/cbarw-ft", m_.chord_);
+  constant("metrics/iw-rad", m_.wing_incidence_);
+  constant("metrics/iw-deg", m_.wing_incidence_ * 180.0 / 3.14159265358979323846);
+  constant("metrics/Sh-sqft", htail_area);
+  constant("metrics/lh-ft", htail_arm);
+  constant("metrics/Sv-sqft", vtail_area);
+  constant("metrics/lv-ft", vtail_arm);
+  const double cbar = m_.chord_, sw = m_.wing_area_;
+  constant("metrics/lh-norm", cbar != 0.0 ? htail_arm / cbar : 0.0);
+  constant("metrics/lv-norm", m_.wing_span_ != 0.0 ? vtail_arm / m_.wing_span_ : 0.0);
+  constant("metrics/vbarh-norm", (cbar * sw) != 0.0 ? htail_arm * htail_area / (cbar * sw) : 0.0);
+  constant("metrics/vbarv-norm",
+           (m_.wing_span_ * sw) != 0.0 ? vtail_arm * vtail_area / (m_.wing_span_ * sw) : 0.0);
+  constant("metrics/aero-rp-x-in", m_.aero_rp_in_.x);
+  constant("metrics/aero-rp-y-in", m_.aero_rp_in_.y);
+  constant("metrics/aero-rp-z-in", m_.aero_rp_in_.z);
+}
+
+void AircraftLoader::mass_balance(pugi::xml_node el) {
+  const double ixx = child_number_as(el, "ixx", "SLUG*FT2", 0.0, doc_, report_);
+  const double iyy = child_number_as(el, "iyy", "SLUG*FT2", 0.0, doc_, report_);
+  const double izz = child_number_as(el, "izz", "SLUG*FT2", 0.0, doc_, report_);
+  double ixy = child_number_as(el, "ixy", "SLUG*FT2", 0.0, doc_, report_);
+  double ixz = child_number_as(el, "ixz", "SLUG*FT2", 0.0, doc_, report_);
+  double iyz = child_number_as(el, "iyz", "SLUG*FT2", 0.0, doc_, report_);
+  if (std::string_view(el.attribute("negated_crossproduct_inertia").as_string()) == "false") {
+    ixy = -ixy;
+    ixz = -ixz;
+    iyz = -iyz;
+  }
+  // FGMassBalance: the body frame is the structural frame turned 180 deg about y.
+  base_j_.m[0][0] = ixx;
+  base_j_.m[1][1] = iyy;
+  base_j_.m[2][2] = izz;
+  base_j_.m[0][1] = base_j_.m[1][0] = -ixy;
+  base_j_.m[0][2] = base_j_.m[2][0] = ixz;
+  base_j_.m[1][2] = base_j_.m[2][1] = -iyz;
+  pugi::xml_node w = el.child("emptywt");
+  if (!w) report_.error(doc_.where(el), "mass_balance needs <emptywt>");
+  empty_weight_ = child_number_as(el, "emptywt", "LBS", 0.0, doc_, report_);
+  pugi::xml_node cg = el.child("location");
+  if (!cg) report_.error(doc_.where(el), "mass_balance needs <location name=\"CG\">");
+  empty_cg_ = cg ? triplet_as(cg, "IN", doc_, report_) : Vec3{};
+  for (pugi::xml_node pm : el.children("pointmass")) {
+    const double wt = child_number_as(pm, "weight", "LBS", 0.0, doc_, report_);
+    pugi::xml_node loc = pm.child("location");
+    if (!loc) {
+      report_.error(doc_.where(pm), "pointmass without <location>");
+      continue;
+    }
+    if (pm.child("form")) report_.warning(doc_.where(pm), "pointmass <form> inertia is ignored");
+    items_.push_back({wt, triplet_as(loc, "IN", doc_, report_)});
+  }
+  for (pugi::xml_node c : el.children()) {
+    const std::string_view n = c.name();
+    if (c.type() != pugi::node_element) continue;
+    if (n != "ixx" && n != "iyy" && n != "izz" && n != "ixy" && n != "ixz" && n != "iyz" &&
+        n != "emptywt" && n != "location" && n != "pointmass" && n != "documentation")
+      report_.warning(doc_.where(c), "unknown element in <mass_balance> ignored");
+  }
+}
+
+std::optional<std::filesystem::path> AircraftLoader::engine_file(const std::string& name) {
+  const std::string file = name + ".xml";
+  if (auto p = find_file_ci(dir_ / "Engines", file)) return p;
+  if (auto p = find_file_ci(dir_ / ".." / ".." / "engine", file)) return p;
+  if (auto p = find_file_ci(dir_ / "engine", file)) return p;
+  return std::nullopt;
+}
+
+bool AircraftLoader::thruster(pugi::xml_node el, Engine& e, std::size_t index) {
+  pugi::xml_node loc = el.child("location");
+  if (loc) {
+    e.thruster_location_in = triplet_as(loc, "IN", doc_, report_);
+  } else {
+    report_.warning(doc_.where(el), "thruster without <location>: the origin is used");
+  }
+  pugi::xml_node orient = el.child("orient");
+  if (orient) {
+    const Vec3 o = triplet_as(orient, "RAD", doc_, report_);
+    e.thruster_transform = force_transform(o.x, o.y, o.z);
+  }
+  const std::string file = el.attribute("file").as_string();
+  if (file.empty()) {
+    report_.error(doc_.where(el), "thruster needs a file= attribute");
+    return false;
+  }
+  auto path = engine_file(file);
+  if (!path) {
+    report_.error(doc_.where(el),
+                  "thruster file '" + file + ".xml' not found in Engines/ or ../../engine/");
+    return false;
+  }
+  const XmlDocument tdoc = XmlDocument::load_file(*path, report_);
+  if (!tdoc.ok()) return false;
+  pugi::xml_node root = tdoc.root();
+  const std::string kind = root.name();
+  if (kind == "direct") {
+    e.thruster = ThrusterKind::kDirect;
+    return true;
+  }
+  if (kind != "propeller") {
+    report_.error(tdoc.where(root),
+                  "thruster type <" + kind + "> is not supported (propeller, direct)");
+    return false;
+  }
+  e.thruster = ThrusterKind::kPropeller;
+  Propeller& p = e.prop;
+  p.ixx_slug_ft2 = child_number_as(root, "ixx", "SLUG*FT2", 0.0, tdoc, report_);
+  p.diameter_ft = child_number_as(root, "diameter", "FT", 0.0, tdoc, report_);
+  p.blades = static_cast<int>(child_number_as(root, "numblades", "", 2.0, tdoc, report_));
+  p.gear_ratio = child_number_as(root, "gearratio", "", 1.0, tdoc, report_);
+  p.min_pitch_deg = child_number_as(root, "minpitch", "", 0.0, tdoc, report_);
+  p.max_pitch_deg = child_number_as(root, "maxpitch", "", 0.0, tdoc, report_);
+  p.min_rpm = child_number_as(root, "minrpm", "", 0.0, tdoc, report_);
+  if (root.child("maxrpm")) {
+    p.max_rpm = child_number_as(root, "maxrpm", "", 0.0, tdoc, report_);
+    p.constant_speed = true;
+  }
+  if (root.child("constspeed"))
+    p.constant_speed = child_number_as(root, "constspeed", "", 0.0, tdoc, report_) != 0.0;
+  p.ct_factor = child_number_as(root, "ct_factor", "", 1.0, tdoc, report_);
+  p.cp_factor = child_number_as(root, "cp_factor", "", 1.0, tdoc, report_);
+  if (pugi::xml_node s = el.child("sense")) p.sense = number(s, doc_, report_) >= 0.0 ? 1.0 : -1.0;
+  if (pugi::xml_node pf = el.child("p_factor")) p.p_factor = number(pf, doc_, report_);
+  if (p.p_factor < 0.0) report_.warning(doc_.where(el), "p_factor must not be negative");
+  for (pugi::xml_node t : root.children("table")) {
+    const std::string name = t.attribute("name").as_string();
+    LookupTable table = read_lookup_table(t, tdoc, report_);
+    if (name == "C_THRUST")
+      p.c_thrust = std::move(table);
+    else if (name == "C_POWER")
+      p.c_power = std::move(table);
+    else if (name == "CT_MACH")
+      p.ct_mach = std::move(table);
+    else if (name == "CP_MACH")
+      p.cp_mach = std::move(table);
+    else
+      report_.warning(tdoc.where(t), "unknown propeller table '" + name + "' ignored");
+  }
+  if (p.c_thrust.empty() || p.c_power.empty()) {
+    report_.error(tdoc.where(root), "propeller needs C_THRUST and C_POWER tables");
+    return false;
+  }
+  if (p.variable_pitch() && (p.c_thrust.col_bp.empty() || p.c_power.col_bp.empty()))
+    report_.warning(tdoc.where(root), "variable-pitch propeller with 1-D tables: pitch is ignored");
+  if (p.diameter_ft <= 0.0 || p.ixx_slug_ft2 <= 0.0) {
+    report_.error(tdoc.where(root), "propeller needs a positive <diameter> and <ixx>");
+    return false;
+  }
+  const PropertyId pitch = e.pitch;
+  m_.catalog_.set_initial(pitch, p.min_pitch_deg);
+  (void)index;
+  return true;
+}
+
+void AircraftLoader::engine(pugi::xml_node el, std::size_t i) {
+  Engine e;
+  e.throttle_pos = written(indexed("fcs/throttle-pos-norm", i, ""));
+  e.advance_pos = written(indexed("fcs/advance-pos-norm", i, ""));
+  e.throttle_cmd = written(indexed("fcs/throttle-cmd-norm", i, ""), "input");
+  const PropertyId advance_cmd = written(indexed("fcs/advance-cmd-norm", i, ""), "input");
+  m_.catalog_.set_initial(advance_cmd, 1.0);
+  const std::string base = indexed("propulsion/engine", i, "");
+  e.rpm = written(base + "/propeller-rpm");
+  e.engine_rpm = written(base + "/engine-rpm");
+  e.pitch = written(base + "/blade-angle", "input");
+  e.thrust = written(base + "/thrust-lbs");
+  e.power_hp = written(base + "/power-hp");
+  e.advance_ratio = written(base + "/advance-ratio");
+  e.torque = written(base + "/propeller-torque-ftlb");
+  e.power_required = written(base + "/propeller-power-ftlbps");
+  e.induced_velocity = written(base + "/prop-induced-velocity_fps");
+  e.acting_y = m_.catalog_.add_hidden(base + "/acting-y");
+  e.acting_z = m_.catalog_.add_hidden(base + "/acting-z");
+
+  const std::string file = el.attribute("file").as_string();
+  auto path = file.empty() ? std::nullopt : engine_file(file);
+  if (!path) {
+    report_.error(doc_.where(el),
+                  file.empty()
+                      ? std::string("engine needs a file= attribute")
+                      : "engine file '" + file + ".xml' not found in Engines/ or ../../engine/");
+    return;
+  }
+  const XmlDocument edoc = XmlDocument::load_file(*path, report_);
+  if (!edoc.ok()) return;
+  pugi::xml_node root = edoc.root();
+  const std::string kind = root.name();
+  if (kind == "electric_engine") {
+    e.kind = EngineKind::kElectric;
+    e.power_watts = child_number_as(root, "power", "WATTS", 745.7, edoc, report_);
+  } else {
+    report_.error(edoc.where(root), "engine type <" + kind +
+                                        "> is not supported yet (only electric_engine; piston, "
+                                        "turbine, turboprop and rocket engines are not)");
+    return;
+  }
+  pugi::xml_node t = el.child("thruster");
+  if (!t) {
+    report_.error(doc_.where(el), "engine without <thruster>");
+    return;
+  }
+  if (!thruster(t, e, i)) return;
+  // The thruster's acting point starts at its location (P-factor shifts it).
+  m_.catalog_.set_initial(e.acting_y, e.thruster_location_in.y);
+  m_.catalog_.set_initial(e.acting_z, e.thruster_location_in.z);
+  m_.engines_.push_back(std::move(e));
+}
+
+void AircraftLoader::propulsion(pugi::xml_node el) {
+  std::size_t index = 0;
+  for (pugi::xml_node c : el.children()) {
+    if (c.type() != pugi::node_element) continue;
+    const std::string_view n = c.name();
+    if (n == "engine") {
+      engine(c, index++);
+    } else if (n == "tank") {
+      pugi::xml_node loc = c.child("location");
+      const double contents = child_number_as(c, "contents", "LBS", 0.0, doc_, report_);
+      if (!loc) {
+        report_.error(doc_.where(c), "tank without <location>");
+        continue;
+      }
+      items_.push_back({contents, triplet_as(loc, "IN", doc_, report_)});
+    } else if (n != "documentation" && n != "dump-rate") {
+      report_.warning(doc_.where(c), "unknown element in <propulsion> ignored");
+    }
+  }
+}
+
+void AircraftLoader::ground(pugi::xml_node el) {
+  std::size_t i = 0;
+  for (pugi::xml_node c : el.children("contact")) {
+    GearContact g;
+    g.name = c.attribute("name").as_string();
+    const std::string type = c.attribute("type").as_string();
+    if (type == "BOGEY") {
+      g.type = GearContact::Type::kBogey;
+    } else if (type == "STRUCTURE") {
+      g.type = GearContact::Type::kStructure;
+    } else {
+      report_.error(doc_.where(c), "contact type must be BOGEY or STRUCTURE, not '" + type + "'");
+      continue;
+    }
+    pugi::xml_node loc = c.child("location");
+    if (!loc) {
+      report_.error(doc_.where(c), "contact without <location>");
+      continue;
+    }
+    g.location_in = triplet_as(loc, "IN", doc_, report_);
+    g.static_friction = child_number_as(c, "static_friction", "", 0.0, doc_, report_);
+    g.dynamic_friction = child_number_as(c, "dynamic_friction", "", 0.0, doc_, report_);
+    g.rolling_friction = child_number_as(c, "rolling_friction", "", 0.0, doc_, report_);
+    g.spring_lbf_ft = child_number_as(c, "spring_coeff", "LBS/FT", 0.0, doc_, report_);
+    g.damping_lbf_s_ft = child_number_as(c, "damping_coeff", "LBS/FT/SEC", 0.0, doc_, report_);
+    g.rebound_damping_lbf_s_ft = child_number_as(c, "damping_coeff_rebound", "LBS/FT/SEC",
+                                                 g.damping_lbf_s_ft, doc_, report_);
+    g.max_steer_rad = child_number_as(c, "max_steer", "RAD", 0.0, doc_, report_);
+    g.retractable = child_number_as(c, "retractable", "", 0.0, doc_, report_) != 0.0;
+    const std::string brake = c.child("brake_group").text().get();
+    const std::string b = std::string(trimmed_text(c.child("brake_group")));
+    const ModelSlots& s = m_.slots_;
+    g.has_brake = true;
+    if (b == "LEFT")
+      g.brake = s.left_brake;
+    else if (b == "RIGHT")
+      g.brake = s.right_brake;
+    else if (b == "CENTER")
+      g.brake = s.center_brake;
+    else
+      g.has_brake = false;
+    (void)brake;
+    g.steer = s.steer_cmd;
+    g.gear_pos = s.gear_pos;
+    const std::string base = indexed("gear/unit", i, "");
+    g.wow = written(base + "/WOW");
+    g.compression = written(base + "/compression-ft");
+    m_.gear_.push_back(std::move(g));
+    ++i;
+  }
+}
+
+void AircraftLoader::aerodynamics(pugi::xml_node el) {
+  using FA = AircraftModel::ForceAxes;
+  using MA = AircraftModel::MomentAxes;
+  bool have_force_axes = false;
+  for (pugi::xml_node c : el.children()) {
+    if (c.type() != pugi::node_element) continue;
+    const std::string_view n = c.name();
+    if (n == "function") {
+      m_.aero_pre_.push_back(Function::compile(c, doc_, m_.catalog_, report_));
+      continue;
+    }
+    if (n == "alphalimits" || n == "hysteresis_limits" || n == "documentation") continue;
+    if (n != "axis") {
+      report_.warning(doc_.where(c), "unknown element in <aerodynamics> ignored");
+      continue;
+    }
+    const std::string axis = c.attribute("name").as_string();
+    const std::string frame = lower(c.attribute("frame").as_string());
+    int idx = -1;
+    bool force = true;
+    FA fa = FA::kWind;
+    if (axis == "DRAG" || axis == "LIFT") {
+      idx = axis == "DRAG" ? 0 : 2;
+      fa = FA::kWind;
+    } else if (axis == "SIDE") {
+      idx = 1;
+      fa = have_force_axes ? m_.force_axes_ : FA::kWind;
+    } else if (axis == "AXIAL" || axis == "NORMAL") {
+      idx = axis == "AXIAL" ? 0 : 2;
+      fa = FA::kBodyAxialNormal;
+    } else if (axis == "X" || axis == "Y" || axis == "Z") {
+      idx = axis[0] - 'X';
+      fa = frame == "wind" ? FA::kWind : frame == "stability" ? FA::kStability : FA::kBody;
+    } else if (axis == "ROLL" || axis == "PITCH" || axis == "YAW") {
+      force = false;
+      idx = axis == "ROLL" ? 3 : axis == "PITCH" ? 4 : 5;
+      m_.moment_axes_ = frame == "wind"        ? MA::kWind
+                        : frame == "stability" ? MA::kStability
+                                               : MA::kBody;
+    } else {
+      report_.error(doc_.where(c), "unknown aerodynamic axis '" + axis + "'");
+      continue;
+    }
+    if (force && axis != "SIDE") {
+      if (have_force_axes && m_.force_axes_ != fa)
+        report_.warning(doc_.where(c), "mixed aerodynamic axis systems");
+      m_.force_axes_ = fa;
+      have_force_axes = true;
+    }
+    for (pugi::xml_node f : c.children()) {
+      if (f.type() != pugi::node_element) continue;
+      if (std::string_view(f.name()) != "function") {
+        if (std::string_view(f.name()) != "documentation")
+          report_.warning(doc_.where(f), "only <function> elements belong in an <axis>");
+        continue;
+      }
+      Function fn = Function::compile(f, doc_, m_.catalog_, report_);
+      if (force && std::string_view(f.attribute("apply_at_cg").as_string()) == "true")
+        m_.aero_at_cg_[idx].push_back(std::move(fn));
+      else
+        m_.aero_[idx].push_back(std::move(fn));
+    }
+  }
+}
+
+void AircraftLoader::load() {
+  pugi::xml_node root = doc_.root();
+  if (std::string_view(root.name()) != "fdm_config") {
+    report_.error(doc_.where(root), "not a JSBSim aircraft: the root element must be <fdm_config>");
+    return;
+  }
+  m_.name_ = root.attribute("name").as_string();
+  intern_slots();
+  if (pugi::xml_node el = root.child("metrics"))
+    metrics(el);
+  else
+    report_.error(doc_.where(root), "missing <metrics>");
+  if (pugi::xml_node el = root.child("mass_balance"))
+    mass_balance(el);
+  else
+    report_.error(doc_.where(root), "missing <mass_balance>");
+  if (pugi::xml_node el = root.child("ground_reactions")) ground(el);
+  if (pugi::xml_node el = root.child("propulsion")) propulsion(el);
+
+  // Mass properties: constant, since the supported engines burn no fuel.
+  double weight = empty_weight_;
+  Vec3 moment = empty_weight_ * empty_cg_;
+  for (const MassItem& it : items_) {
+    weight += it.weight_lbf;
+    moment += it.weight_lbf * it.loc_in;
+  }
+  if (weight <= 0.0) {
+    report_.error(doc_.where(root), "the aircraft weight must be positive");
+    weight = 1.0;
+  }
+  m_.weight_lbf_ = weight;
+  m_.mass_slug_ = weight * kLbToSlug;
+  m_.cg_in_ = moment / weight;
+  Mat3 j = base_j_ + point_mass_inertia(kLbToSlug * empty_weight_, empty_cg_, m_.cg_in_);
+  for (const MassItem& it : items_)
+    j = j + point_mass_inertia(kLbToSlug * it.weight_lbf, it.loc_in, m_.cg_in_);
+  m_.j_ = j;
+  if (std::fabs(determinant(j)) < 1e-12) {
+    report_.error(doc_.where(root), "the inertia matrix is singular");
+    m_.jinv_ = Mat3::identity();
+  } else {
+    m_.jinv_ = inverse(j);
+  }
+  auto constant = [&](const char* name, double v) { m_.catalog_.set_initial(written(name), v); };
+  constant("inertia/weight-lbs", weight);
+  constant("inertia/mass-slugs", m_.mass_slug_);
+  constant("inertia/cg-x-in", m_.cg_in_.x);
+  constant("inertia/cg-y-in", m_.cg_in_.y);
+  constant("inertia/cg-z-in", m_.cg_in_.z);
+  constant("inertia/ixx-slugs_ft2", j.m[0][0]);
+  constant("inertia/iyy-slugs_ft2", j.m[1][1]);
+  constant("inertia/izz-slugs_ft2", j.m[2][2]);
+
+  // Flight control: systems, then autopilot, then flight_control (FGFDMExec::LoadModel order).
+  std::vector<pugi::xml_node> fcs_elements;
+  for (pugi::xml_node s : root.children("system")) fcs_elements.push_back(s);
+  if (pugi::xml_node a = root.child("autopilot")) fcs_elements.push_back(a);
+  if (pugi::xml_node f = root.child("flight_control")) fcs_elements.push_back(f);
+  {
+    FlightControlSystem loaded =
+        FlightControlSystem::load(fcs_elements, doc_, dir_, m_.catalog_, report_);
+    // Keep the pass-throughs registered before loading.
+    for (std::size_t i = 0; i < m_.engines_.size(); ++i) {
+      const PropertyId cmd = m_.catalog_.intern(indexed("fcs/throttle-cmd-norm", i, ""));
+      const PropertyId adv = m_.catalog_.intern(indexed("fcs/advance-cmd-norm", i, ""));
+      loaded.add_passthrough(cmd, m_.engines_[i].throttle_pos);
+      loaded.add_passthrough(adv, m_.engines_[i].advance_pos);
+    }
+    m_.fcs_ = std::move(loaded);
+  }
+  if (pugi::xml_node el = root.child("aerodynamics"))
+    aerodynamics(el);
+  else
+    report_.error(doc_.where(root), "missing <aerodynamics>");
+
+  for (pugi::xml_node c : root.children()) {
+    if (c.type() != pugi::node_element) continue;
+    const std::string_view n = c.name();
+    static constexpr std::string_view known[] = {
+        "fileheader",   "metrics", "mass_balance", "ground_reactions",
+        "propulsion",   "system",  "autopilot",    "flight_control",
+        "aerodynamics", "input",   "output",       "documentation"};
+    if (std::find(std::begin(known), std::end(known), n) == std::end(known))
+      report_.warning(doc_.where(c),
+                      std::string("<") + std::string(n) + "> is not supported and is ignored");
+  }
+  m_.catalog_.report_unwritten(report_);
+}
+
+AircraftModel::~AircraftModel() = default;
+
+std::shared_ptr<const AircraftModel> AircraftModel::load(const std::filesystem::path& path,
+                                                         LoadReport& report) {
+  std::error_code ec;
+  std::filesystem::path file = path;
+  if (std::filesystem::is_directory(path, ec)) {
+    std::filesystem::path dir = path;
+    if (dir.filename().empty()) dir = dir.parent_path();
+    auto found = find_file_ci(dir, dir.filename().string() + ".xml");
+    if (!found) {
+      report.error(path.string(), "no " + dir.filename().string() + ".xml in the aircraft folder");
+      return nullptr;
+    }
+    file = *found;
+  }
+  const XmlDocument doc = XmlDocument::load_file(file, report);
+  if (!doc.ok()) return nullptr;
+  std::shared_ptr<AircraftModel> m(new AircraftModel());
+  AircraftLoader loader(*m, doc, file.parent_path(), report);
+  loader.load();
+  if (report.has_errors()) return nullptr;
+  return m;
+}
+
+std::shared_ptr<const AircraftModel> AircraftModel::load_string(
+    std::string_view xml, const std::filesystem::path& aircraft_dir, LoadReport& report) {
+  const XmlDocument doc = XmlDocument::load_string(xml, "<string>", report);
+  if (!doc.ok()) return nullptr;
+  std::shared_ptr<AircraftModel> m(new AircraftModel());
+  AircraftLoader loader(*m, doc, aircraft_dir, report);
+  loader.load();
+  if (report.has_errors()) return nullptr;
+  return m;
+}
+
+}  // namespace aerie::fdm

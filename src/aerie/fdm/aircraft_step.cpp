@@ -1,0 +1,361 @@
+// One step of an aircraft, in FGFDMExec::Run's order: Propagate, then gravity, atmosphere, FCS,
+// mass balance (constant), auxiliary, propulsion, aerodynamics, ground reactions, the sum of
+// forces and the accelerations that the next Propagate integrates.
+#include <cmath>
+#include <numbers>
+
+#include "aerie/fdm/aircraft.hpp"
+#include "aerie/fdm/earth.hpp"
+
+namespace aerie::fdm {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kFpsToKts = 3600.0 * 0.3048 / 1852.0;  // JSBSim's fpstokts
+constexpr double kStandardGravity = 32.174049;
+
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+double sum_functions(const std::vector<Function>& fs, double* p) {
+  double total = 0.0;
+  for (const Function& f : fs) total += f.eval_and_store(p);
+  return total;
+}
+
+}  // namespace
+
+AircraftState AircraftModel::make_state() const {
+  AircraftState s;
+  s.props = catalog_.initial_values();
+  return s;
+}
+
+void AircraftModel::set_controls(AircraftState& s, const Controls& c) const {
+  double* p = s.props.data();
+  p[slots_.aileron_cmd] = c.aileron;
+  p[slots_.elevator_cmd] = c.elevator;
+  p[slots_.rudder_cmd] = c.rudder;
+  // fcs/throttle-cmd-norm[i] is passed through to throttle-pos-norm by the FCS.
+  for (const Engine& e : engines_) p[e.throttle_cmd] = c.throttle;
+}
+
+void AircraftModel::set_prop_rpm(AircraftState& s, double rpm) const {
+  for (const Engine& e : engines_) {
+    s.props[e.rpm] = rpm;
+    s.props[e.engine_rpm] = rpm * e.prop.gear_ratio;
+  }
+}
+
+double AircraftModel::excess_power(const AircraftState& s, std::size_t i) const {
+  const Engine& e = engines_[i];
+  if (e.thruster != ThrusterKind::kPropeller) return 0.0;
+  return s.props[e.power_hp] * 550.0 - s.props[e.power_required];
+}
+
+void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt) const {
+  double* p = s.props.data();
+  const ModelSlots& sl = slots_;
+  EomState& eom = s.eom;
+
+  // Inertial: J2 gravitation at the new position.
+  const Vec3 gravity = earth::gravity_j2(k.ecef_ft);
+  const double radius = norm(k.ecef_ft);
+  const double sin_lat_gc = k.ecef_ft.z / radius;
+  const double sea_level_radius =
+      earth::kSemiMajor_ft / std::sqrt(1.0 + earth::kE2 * sin_lat_gc * sin_lat_gc / earth::kEc2);
+  const double h_sl = radius - sea_level_radius;
+  p[sl.h_sl] = h_sl;
+  p[sl.sim_time] = eom.time_s;
+  p[sl.sim_dt] = dt;
+  p[sl.u] = k.uvw_fps.x;
+  p[sl.v] = k.uvw_fps.y;
+  p[sl.w] = k.uvw_fps.z;
+  p[sl.p] = k.pqr_rad_s.x;
+  p[sl.q] = k.pqr_rad_s.y;
+  p[sl.r] = k.pqr_rad_s.z;
+  p[sl.v_north] = k.vned_fps.x;
+  p[sl.v_east] = k.vned_fps.y;
+  p[sl.v_down] = k.vned_fps.z;
+  p[sl.h_dot] = -k.vned_fps.z;
+  const Vec3 euler = euler_angles(k.tl2b);
+  p[sl.phi] = euler.x;
+  p[sl.theta] = euler.y;
+  p[sl.psi] = euler.z;
+  p[sl.phi_deg] = euler.x * kRadToDeg;
+  p[sl.theta_deg] = euler.y * kRadToDeg;
+  p[sl.psi_deg] = euler.z * kRadToDeg;
+
+  // Atmosphere at h-sl.
+  const AtmosphereSample atm = atmosphere_.at(h_sl);
+  p[sl.rho] = atm.density_slug_ft3;
+  p[sl.temperature] = atm.temperature_R;
+  p[sl.pressure] = atm.pressure_psf;
+  p[sl.sound_speed] = atm.sound_speed_fps;
+  p[sl.rho_sl] = atmosphere_.sea_level_density();
+  p[sl.sigma] = atm.density_slug_ft3 / atmosphere_.sea_level_density();
+
+  // Flight control system.
+  fcs_.run(p, dt);
+
+  // Auxiliary: air-relative velocity, alpha, beta and their rates (with the previous step's
+  // udot/wdot, as JSBSim), qbar, Mach.
+  const Vec3 wind_ned{p[sl.wind_north], p[sl.wind_east], p[sl.wind_down]};
+  const Vec3 aero_uvw = k.uvw_fps - k.tl2b * wind_ned;
+  const Vec3 aero_pqr = k.pqr_rad_s;
+  const Vec3& uvwdot = eom.uvw_dot;
+  const double u2 = aero_uvw.x * aero_uvw.x, v2 = aero_uvw.y * aero_uvw.y,
+               w2 = aero_uvw.z * aero_uvw.z;
+  const double muw = u2 + w2;
+  const double vt2 = muw + v2;
+  const double vt = std::sqrt(vt2);
+  double alpha = 0.0, beta = 0.0, adot = 0.0, bdot = 0.0;
+  if (vt > 0.001) {
+    beta = std::atan2(aero_uvw.y, std::sqrt(muw));
+    if (muw >= 1e-6) {
+      alpha = std::atan2(aero_uvw.z, aero_uvw.x);
+      const double vtdot =
+          (aero_uvw.x * uvwdot.x + aero_uvw.y * uvwdot.y + aero_uvw.z * uvwdot.z) / vt;
+      adot = (aero_uvw.x * uvwdot.z - aero_uvw.z * uvwdot.x) / muw;
+      bdot = (uvwdot.y * vt - aero_uvw.y * vtdot) / (vt * std::sqrt(muw));
+    }
+  }
+  const double ca = std::cos(alpha), sa = std::sin(alpha);
+  const double cb = std::cos(beta), sb = std::sin(beta);
+  Mat3 tw2b;
+  tw2b.m[0][0] = ca * cb;
+  tw2b.m[0][1] = -ca * sb;
+  tw2b.m[0][2] = -sa;
+  tw2b.m[1][0] = sb;
+  tw2b.m[1][1] = cb;
+  tw2b.m[1][2] = 0.0;
+  tw2b.m[2][0] = sa * cb;
+  tw2b.m[2][1] = -sa * sb;
+  tw2b.m[2][2] = ca;
+  const double qbar = 0.5 * atm.density_slug_ft3 * vt2;
+  const double mach = vt / atm.sound_speed_fps;
+  p[sl.alpha] = alpha;
+  p[sl.beta] = beta;
+  p[sl.alpha_deg] = alpha * kRadToDeg;
+  p[sl.beta_deg] = beta * kRadToDeg;
+  p[sl.mag_beta] = std::fabs(beta);
+  p[sl.alphadot] = adot;
+  p[sl.betadot] = bdot;
+  p[sl.alphadot_deg] = adot * kRadToDeg;
+  p[sl.betadot_deg] = bdot * kRadToDeg;
+  p[sl.vt_fps] = vt;
+  p[sl.vtrue_kts] = vt * kFpsToKts;
+  p[sl.qbar] = qbar;
+  p[sl.qbar_uw] = 0.5 * atm.density_slug_ft3 * muw;
+  p[sl.qbar_uv] = 0.5 * atm.density_slug_ft3 * (u2 + v2);
+  p[sl.mach] = mach;
+  p[sl.mach_u] = aero_uvw.x / atm.sound_speed_fps;
+  p[sl.ve_kts] = std::sqrt(2.0 * qbar / atmosphere_.sea_level_density()) * kFpsToKts;
+  p[sl.vg_fps] = std::hypot(k.vned_fps.x, k.vned_fps.y);
+  p[sl.gamma] = std::atan2(-k.vned_fps.z, p[sl.vg_fps]);
+  p[sl.p_aero] = aero_pqr.x;
+  p[sl.q_aero] = aero_pqr.y;
+  p[sl.r_aero] = aero_pqr.z;
+  p[sl.u_aero] = aero_uvw.x;
+  p[sl.v_aero] = aero_uvw.y;
+  p[sl.w_aero] = aero_uvw.z;
+
+  // Propulsion.
+  Vec3 prop_force, prop_moment;
+  if (!engines_.empty()) {
+    PropulsionInputs in;
+    in.aero_uvw_fps = aero_uvw;
+    in.aero_pqr_rad_s = aero_pqr;
+    in.pqr_eci_rad_s = eom.pqr_eci_rad_s;
+    in.density = atm.density_slug_ft3;
+    in.sound_speed = atm.sound_speed_fps;
+    in.dt = dt;
+    in.cg_in = cg_in_;
+    for (const Engine& e : engines_) run_engine(e, in, p, prop_force, prop_moment);
+  }
+  p[sl.fbx_prop] = prop_force.x;
+  p[sl.fby_prop] = prop_force.y;
+  p[sl.fbz_prop] = prop_force.z;
+  p[sl.l_prop] = prop_moment.x;
+  p[sl.m_prop] = prop_moment.y;
+  p[sl.n_prop] = prop_moment.z;
+
+  // Aerodynamics. cl-squared uses the lift of the previous step with the current qbar.
+  if (qbar > 1.0) {
+    const double cl = s.lift_lbf / (wing_area_ * qbar);
+    p[sl.cl_squared] = cl * cl;
+  }
+  for (const Function& f : aero_pre_) f.eval_and_store(p);
+  if (vt != 0.0) {
+    p[sl.bi2vel] = wing_span_ / (2.0 * vt);
+    p[sl.ci2vel] = chord_ / (2.0 * vt);
+  }
+  p[sl.alpha_wing] = alpha + wing_incidence_;
+  p[sl.qbar_area] = wing_area_ * qbar;
+  Vec3 native{sum_functions(aero_[0], p), sum_functions(aero_[1], p), sum_functions(aero_[2], p)};
+  Vec3 native_cg{sum_functions(aero_at_cg_[0], p), sum_functions(aero_at_cg_[1], p),
+                 sum_functions(aero_at_cg_[2], p)};
+  Mat3 ts2b;
+  ts2b.m[0][0] = ca;
+  ts2b.m[0][2] = -sa;
+  ts2b.m[1][1] = 1.0;
+  ts2b.m[2][0] = sa;
+  ts2b.m[2][2] = ca;
+  Vec3 aero_force, aero_force_cg;
+  switch (force_axes_) {
+    case ForceAxes::kBody:
+      aero_force = native;
+      aero_force_cg = native_cg;
+      break;
+    case ForceAxes::kWind:
+      aero_force = tw2b * Vec3{-native.x, native.y, -native.z};
+      aero_force_cg = tw2b * Vec3{-native_cg.x, native_cg.y, -native_cg.z};
+      break;
+    case ForceAxes::kBodyAxialNormal:
+      aero_force = {-native.x, native.y, -native.z};
+      aero_force_cg = {-native_cg.x, native_cg.y, -native_cg.z};
+      break;
+    case ForceAxes::kStability:
+      aero_force = ts2b * Vec3{-native.x, native.y, -native.z};
+      aero_force_cg = ts2b * Vec3{-native_cg.x, native_cg.y, -native_cg.z};
+      break;
+  }
+  const Vec3 m_mrc{sum_functions(aero_[3], p), sum_functions(aero_[4], p),
+                   sum_functions(aero_[5], p)};
+  Vec3 m_body = m_mrc;
+  if (moment_axes_ == MomentAxes::kStability) m_body = ts2b * m_mrc;
+  if (moment_axes_ == MomentAxes::kWind) m_body = tw2b * m_mrc;
+  const Vec3 rp = structural_to_body(aero_rp_in_, cg_in_);
+  const Vec3 aero_moment = m_body + cross(rp, aero_force);
+  aero_force += aero_force_cg;
+  const Vec3 fw = tw2b.transposed() * aero_force;
+  s.lift_lbf = -fw.z;
+  p[sl.lift] = -fw.z;
+  p[sl.drag] = -fw.x;
+  p[sl.side] = fw.y;
+  p[sl.lod] = fw.x != 0.0 ? std::fabs(fw.z / fw.x) : 0.0;
+  p[sl.fbx_aero] = aero_force.x;
+  p[sl.fby_aero] = aero_force.y;
+  p[sl.fbz_aero] = aero_force.z;
+  p[sl.l_aero] = aero_moment.x;
+  p[sl.m_aero] = aero_moment.y;
+  p[sl.n_aero] = aero_moment.z;
+
+  // Ground reactions (terrain at 0 ft geodetic). Skipped high above any terrain.
+  Vec3 gear_force, gear_moment;
+  bool wow = false;
+  if (!gear_.empty()) {
+    if (h_sl < 1000.0) {
+      GroundInputs gi;
+      gi.uvw_fps = k.uvw_fps;
+      gi.pqr_rad_s = k.pqr_rad_s;
+      gi.tl2b = k.tl2b;
+      gi.tb2l = k.tb2l;
+      gi.alt_geod_ft = earth::to_geodetic(k.ecef_ft).alt_ft;
+      gi.dt = dt;
+      gi.cg_in = cg_in_;
+      wow = run_ground(gear_, gi, p, gear_force, gear_moment);
+    } else {
+      for (const GearContact& g : gear_) p[g.wow] = 0.0;
+    }
+  }
+  p[sl.wow] = wow ? 1.0 : 0.0;
+  p[sl.fbx_gear] = gear_force.x;
+  p[sl.fby_gear] = gear_force.y;
+  p[sl.fbz_gear] = gear_force.z;
+  p[sl.h_agl] = h_sl;
+
+  // Aircraft: total forces and moments; accelerations.
+  const Vec3 force = aero_force + prop_force + gear_force;
+  const Vec3 moment = aero_moment + prop_moment + gear_moment;
+  p[sl.fbx_total] = force.x;
+  p[sl.fby_total] = force.y;
+  p[sl.fbz_total] = force.z;
+  p[sl.l_total] = moment.x;
+  p[sl.m_total] = moment.y;
+  p[sl.n_total] = moment.z;
+  accelerations(eom, k, force, moment, mass_slug_, j_, jinv_, gravity);
+  p[sl.udot] = eom.uvw_dot.x;
+  p[sl.vdot] = eom.uvw_dot.y;
+  p[sl.wdot] = eom.uvw_dot.z;
+  p[sl.pdot] = eom.pqr_dot.x;
+  p[sl.qdot] = eom.pqr_dot.y;
+  p[sl.rdot] = eom.pqr_dot.z;
+  p[sl.nz] = -(force.z / mass_slug_) / kStandardGravity;
+}
+
+void AircraftModel::evaluate(AircraftState& s) const {
+  const Kinematics k = compute_kinematics(s.eom);
+  run_forces(s, k, 0.0);
+}
+
+void AircraftModel::initialize(AircraftState& s, const InitialState& ic) const {
+  s.props = catalog_.initial_values();
+  s.failed = false;
+  s.lift_lbf = 0.0;
+  const Vec3 ecef = earth::from_geodetic_msl(ic.lat_deg * std::numbers::pi / 180.0,
+                                             ic.lon_deg * std::numbers::pi / 180.0, ic.alt_msl_ft);
+  set_initial_state(s.eom, ecef, ic.phi_rad, ic.theta_rad, ic.psi_rad, ic.uvw_fps, ic.pqr_rad_s);
+  set_controls(s, ic.controls);
+  set_prop_rpm(s, ic.prop_rpm);
+  fcs_.initialize(s.props.data());
+  // RunIC and trim run the models with integration suspended; the one-step lags (lift for
+  // cl-squared, udot/wdot for alphadot) settle to the steady values within a few passes.
+  for (int i = 0; i < 8; ++i) evaluate(s);
+  initialize_history(s.eom);
+}
+
+void AircraftModel::step(AircraftState& s, double dt) const {
+  if (s.failed) return;
+  propagate(s.eom, dt);
+  const Kinematics k = compute_kinematics(s.eom);
+  run_forces(s, k, dt);
+  const EomState& e = s.eom;
+  if (!finite(e.pos_eci_ft) || !finite(e.vel_eci_fps) || !finite(e.pqr_eci_rad_s) ||
+      !finite(e.uvwi_dot) || !finite(e.pqri_dot) || !std::isfinite(e.q_eci_to_body.w)) {
+    s.failed = true;
+  }
+}
+
+void AircraftModel::step_all(std::span<AircraftState> aircraft, double dt) const {
+  for (AircraftState& s : aircraft) step(s, dt);
+}
+
+FlightData AircraftModel::data(const AircraftState& s) const {
+  const Kinematics k = compute_kinematics(s.eom);
+  FlightData d;
+  d.time_s = s.eom.time_s;
+  const earth::GeodeticPoint g = earth::to_geodetic(k.ecef_ft);
+  d.lat_deg = g.lat_rad * kRadToDeg;
+  d.lon_deg = g.lon_rad * kRadToDeg;
+  d.alt_geod_ft = g.alt_ft;
+  d.alt_msl_ft = earth::altitude_msl(k.ecef_ft);
+  d.lat_gc_deg = earth::geocentric_latitude(k.ecef_ft) * kRadToDeg;
+  const Vec3 e = euler_angles(k.tl2b);
+  d.phi_deg = e.x * kRadToDeg;
+  d.theta_deg = e.y * kRadToDeg;
+  d.psi_deg = e.z * kRadToDeg;
+  d.uvw_fps = k.uvw_fps;
+  d.pqr_rad_s = k.pqr_rad_s;
+  d.vned_fps = k.vned_fps;
+  d.ecef_ft = k.ecef_ft;
+  const double* p = s.props.data();
+  d.vtrue_kts = p[slots_.vtrue_kts];
+  d.alpha_deg = p[slots_.alpha_deg];
+  d.beta_deg = p[slots_.beta_deg];
+  d.qbar_psf = p[slots_.qbar];
+  if (!engines_.empty()) {
+    d.prop_rpm = p[engines_[0].rpm];
+    d.thrust_lbs = p[engines_[0].thrust];
+    d.engine_power_hp = p[engines_[0].power_hp];
+  }
+  return d;
+}
+
+std::size_t AircraftModel::state_bytes() const {
+  return sizeof(AircraftState) + catalog_.size() * sizeof(double);
+}
+
+}  // namespace aerie::fdm

@@ -1,0 +1,76 @@
+#pragma once
+// Equations of motion as JSBSim's FGPropagate and FGAccelerations do them by default.
+//
+// The state is integrated in the inertial frame (ECI): position and velocity of the CG, the
+// ECI-to-body attitude quaternion and the body rates relative to ECI. The Earth turns under it
+// (earth position angle). Integrators (JSBSim's defaults): rectangular Euler for the quaternion
+// and the rates, Adams-Bashforth 2 for the velocity and Adams-Bashforth 3 for the position, each
+// using the derivatives computed at the end of the previous step. Units: ft, s, rad, slug, lbf.
+
+#include "aerie/base/vec3.hpp"
+
+namespace aerie::fdm {
+
+// The integrated state of one aircraft plus the derivative history the integrators need.
+struct EomState {
+  Vec3 pos_eci_ft;
+  Vec3 vel_eci_fps;
+  Quat q_eci_to_body;
+  Vec3 pqr_eci_rad_s;    // body rates relative to ECI, in body axes
+  double epa_rad = 0.0;  // earth position angle
+  double time_s = 0.0;
+
+  // Derivatives at the current state (computed by accelerations() at the end of a step).
+  Quat qdot;
+  Vec3 pqri_dot;  // d/dt of pqr_eci in body axes
+  Vec3 uvwi_dot;  // inertial acceleration in ECI
+  Vec3 uvw_dot;   // body acceleration relative to ECEF, body axes (accelerations/udot...)
+  Vec3 pqr_dot;
+
+  // Adams-Bashforth history: inertial velocity at steps n-1, n-2; acceleration at n-1.
+  Vec3 vel_hist[2];
+  Vec3 acc_hist;
+};
+
+// Transformation matrices and Earth-relative quantities derived from an EomState.
+struct Kinematics {
+  Vec3 ecef_ft;
+  Mat3 ti2ec, tec2i;  // ECI <-> ECEF
+  Mat3 tl2ec, tec2l;  // local NED <-> ECEF
+  Mat3 ti2b, tb2i;
+  Mat3 tl2b, tb2l;
+  Mat3 tec2b, tb2ec;
+  Vec3 uvw_fps;     // velocity relative to ECEF, body axes
+  Vec3 pqr_rad_s;   // body rates relative to ECEF
+  Vec3 vned_fps;    // velocity relative to ECEF in the local frame
+  Vec3 omega_body;  // Earth rate in body axes
+};
+
+inline constexpr Vec3 kEarthOmega{0.0, 0.0, 0.00007292115};
+
+Kinematics compute_kinematics(const EomState& s);
+
+// Sets position, attitude and velocities from Earth-relative values (as FGPropagate::
+// SetInitialState), epa = 0. Derivatives and history are left zero.
+void set_initial_state(EomState& s, const Vec3& ecef_ft, double phi, double theta, double psi,
+                       const Vec3& uvw_fps, const Vec3& pqr_rad_s);
+
+// One integration step (FGPropagate::Run): integrates with the stored derivatives and
+// updates the quaternion derivative for the new state.
+void propagate(EomState& s, double dt);
+
+// FGAccelerations::CalculatePQRdot / CalculateUVWdot for total body forces and moments.
+struct MassProperties;
+void accelerations(EomState& s, const Kinematics& k, const Vec3& force_lbf,
+                   const Vec3& moment_lbf_ft, double mass_slug, const Mat3& j, const Mat3& jinv,
+                   const Vec3& gravity_ecef);
+
+// FGPropagate::InitializeDerivatives: fills the integrator history with the current values.
+void initialize_history(EomState& s);
+
+// Quaternion of a rotation matrix (FGMatrix33::GetQuaternion).
+Quat quaternion_from_matrix(const Mat3& t);
+// Euler angles (phi, theta, psi) of Tl2b, psi in [0, 2 pi) as JSBSim reports it.
+Vec3 euler_angles(const Mat3& tl2b);
+
+}  // namespace aerie::fdm
