@@ -68,6 +68,7 @@ TEST(SwarmSummary, GroupsMatchBruteForce) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> h(-15000, 15000), z(-300, 300);
     std::vector<Vec3> pos;
+    pos.reserve(400);
     for (int i = 0; i < 400; ++i) pos.push_back({h(rng), h(rng), z(rng)});
     for (double link : {500.0, 2000.0}) {
       SummarySettings set;
