@@ -17,4 +17,4 @@ aerie_add_test(aerie_fdm_fcs_tests
 # fdm-core: physics, aircraft, trim, flight files
 target_sources(aerie_fdm PRIVATE
   atmosphere.cpp earth.cpp eom.cpp propulsion.cpp ground.cpp
-  aircraft_load.cpp aircraft_step.cpp)
+  aircraft_load.cpp aircraft_step.cpp trim.cpp flight.cpp)

@@ -1,2 +1,684 @@
-// FIRST COMMIT STUB: declarations only; the compiler follows.
 #include "aerie/fdm/function.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <unordered_map>
+
+namespace aerie::fdm {
+
+enum class Function::Op : std::uint8_t {
+  kConst,  // push value
+  kProp,   // push value * props[arg]
+  kTable,  // push tables_[arg].eval(props)
+  kStore,  // props[arg] = top (when storing), keep top
+  kAdd,    // binary, left to right
+  kSub,
+  kMul,
+  kMin,  // JSBSim min/max: only a strictly smaller/larger value replaces the running one
+  kMax,
+  kDivConst,  // top /= value (avg)
+  kQuotient,  // y != 0 ? x / y : HUGE_VAL
+  kPow,
+  kAtan2,
+  kFmod,  // y != 0 ? fmod(x, y) : HUGE_VAL
+  kMod,   // int(x) % int(y)
+  kLt,
+  kLe,
+  kGt,
+  kGe,
+  kEq,
+  kNq,
+  kAbs,
+  kSin,
+  kCos,
+  kTan,
+  kAsin,
+  kAcos,
+  kAtan,
+  kExp,
+  kLn,
+  kLog10,
+  kLog2,
+  kSqrt,
+  kSign,
+  kFloor,
+  kCeil,
+  kFraction,
+  kInteger,
+  kToRad,
+  kToDeg,
+  kNot,
+  kJump,         // pc = arg
+  kJumpIfFalse,  // pop; if !binary(v) pc = arg
+  kJumpIfTrue,   // pop; if binary(v) pc = arg
+  kSwitch,       // pop index; pc += 1 + clamp(round(index), 0, arg - 1) (onto a kJump table)
+  kInterp1d,     // pop arg values (x, x1, y1, ..., xn, yn); push JSBSim's interpolate1d
+};
+
+namespace {
+
+using Op = Function::Op;
+
+// JSBSim's GetBinary(): |v| < 1e-9 is false, anything else true (JSBSim aborts on values above
+// 1; a shared flight model must not, so those count as true).
+bool binary(double v) {
+  return std::fabs(v) >= 1e-9;
+}
+
+double int_mod(double x, double y) {
+  // JSBSim casts both to int; out-of-range or zero divisors would be undefined behaviour in C++.
+  constexpr double kLo = std::numeric_limits<int>::min();
+  constexpr double kHi = std::numeric_limits<int>::max();
+  if (!(x >= kLo && x <= kHi && y >= kLo && y <= kHi)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const int a = static_cast<int>(x);
+  const int b = static_cast<int>(y);
+  if (b == 0 || (b == -1 && a == std::numeric_limits<int>::min())) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return static_cast<double>(a % b);
+}
+
+double interpolate1d(const double* p, std::size_t n) {
+  // FGFunction's interpolate1d: bisection over (x_i, y_i) pairs after the index p[0].
+  const double x = p[0];
+  double xmin = p[1];
+  double ymin = p[2];
+  if (x <= xmin) return ymin;
+  double xmax = p[n - 2];
+  double ymax = p[n - 1];
+  if (x >= xmax) return ymax;
+  std::size_t nmin = 0;
+  std::size_t nmax = (n - 3) / 2;
+  while (nmax - nmin > 1) {
+    const std::size_t m = (nmax - nmin) / 2 + nmin;
+    const double xm = p[2 * m + 1];
+    const double ym = p[2 * m + 2];
+    if (x < xm) {
+      xmax = xm;
+      ymax = ym;
+      nmax = m;
+    } else if (x > xm) {
+      xmin = xm;
+      ymin = ym;
+      nmin = m;
+    } else {
+      return ym;
+    }
+  }
+  return ymin + (x - xmin) * (ymax - ymin) / (xmax - xmin);
+}
+
+struct OpInfo {
+  Op op;
+  int min_args;
+  int max_args;  // -1: any number
+};
+
+// Fixed-arity operations (n-ary folds, logic and control flow are handled apart).
+const std::unordered_map<std::string_view, OpInfo>& fixed_ops() {
+  static const std::unordered_map<std::string_view, OpInfo> ops = {
+      {"quotient", {Op::kQuotient, 2, 2}},
+      {"pow", {Op::kPow, 2, 2}},
+      {"atan2", {Op::kAtan2, 2, 2}},
+      {"fmod", {Op::kFmod, 2, 2}},
+      {"mod", {Op::kMod, 2, 2}},
+      {"lt", {Op::kLt, 2, 2}},
+      {"le", {Op::kLe, 2, 2}},
+      {"gt", {Op::kGt, 2, 2}},
+      {"ge", {Op::kGe, 2, 2}},
+      {"eq", {Op::kEq, 2, 2}},
+      {"nq", {Op::kNq, 2, 2}},
+      {"abs", {Op::kAbs, 1, 1}},
+      {"sin", {Op::kSin, 1, 1}},
+      {"cos", {Op::kCos, 1, 1}},
+      {"tan", {Op::kTan, 1, 1}},
+      {"asin", {Op::kAsin, 1, 1}},
+      {"acos", {Op::kAcos, 1, 1}},
+      {"atan", {Op::kAtan, 1, 1}},
+      {"exp", {Op::kExp, 1, 1}},
+      {"ln", {Op::kLn, 1, 1}},
+      {"log10", {Op::kLog10, 1, 1}},
+      {"log2", {Op::kLog2, 1, 1}},
+      {"sqrt", {Op::kSqrt, 1, 1}},
+      {"sign", {Op::kSign, 1, 1}},
+      {"floor", {Op::kFloor, 1, 1}},
+      {"ceil", {Op::kCeil, 1, 1}},
+      {"fraction", {Op::kFraction, 1, 1}},
+      {"integer", {Op::kInteger, 1, 1}},
+      {"toradians", {Op::kToRad, 1, 1}},
+      {"todegrees", {Op::kToDeg, 1, 1}},
+      {"not", {Op::kNot, 1, 1}},
+  };
+  return ops;
+}
+
+bool reads_state(Op op) {
+  return op == Op::kProp || op == Op::kTable || op == Op::kStore;
+}
+
+}  // namespace
+
+// Compiles one XML expression tree into a Function's tape.
+class FunctionCompiler {
+ public:
+  static constexpr int kMaxNesting = 200;
+
+  FunctionCompiler(Function& f, const XmlDocument& doc, PropertyCatalog& catalog,
+                   LoadReport& report, std::string_view prefix)
+      : f_(f), doc_(doc), catalog_(catalog), report_(report), prefix_(prefix) {}
+
+  // Compiles `el` so that it leaves one value on the stack. False if it reported an error.
+  bool expression(pugi::xml_node el, int nesting) {
+    if (nesting > kMaxNesting) {
+      report_.error(doc_.where(el),
+                    "function nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+      return false;
+    }
+    const std::string_view name = el.name();
+    const std::size_t start = f_.code_.size();
+    const int depth_at_start = depth_;
+    bool ok = true;
+    if (name == "value" || name == "v") {
+      emit(Op::kConst, 0, number(el, doc_, report_), +1);
+      return true;
+    }
+    if (name == "pi") {
+      emit(Op::kConst, 0, std::numbers::pi, +1);
+      return true;
+    }
+    if (name == "property" || name == "p") {
+      if (el.attribute("apply")) {
+        report_.error(doc_.where(el), "<property apply=...> (template functions) not supported");
+        emit(Op::kConst, 0, 0.0, +1);
+        return false;
+      }
+      const PropertyRef ref =
+          parse_property_ref(trimmed_text(el), prefix_, catalog_, doc_.where(el), report_);
+      emit(Op::kProp, ref.id, ref.sign, +1);
+      return true;
+    }
+    if (name == "table" || name == "t") {
+      std::optional<Table> t = Table::compile(el, doc_, catalog_, report_, prefix_);
+      if (!t) {
+        emit(Op::kConst, 0, 0.0, +1);
+        return false;
+      }
+      if (t->internal()) {
+        report_.error(doc_.where(el), "an internal table cannot be used inside a function");
+        emit(Op::kConst, 0, 0.0, +1);
+        return false;
+      }
+      const std::optional<PropertyId> out = t->output();
+      f_.tables_.push_back(std::move(*t));
+      emit(Op::kTable, static_cast<std::uint32_t>(f_.tables_.size() - 1), 0.0, +1);
+      if (out) emit(Op::kStore, *out, 0.0, 0);
+      return true;
+    }
+
+    const std::vector<pugi::xml_node> args = arguments(el);
+    const int n = static_cast<int>(args.size());
+
+    if (name == "sum" || name == "product" || name == "difference" || name == "min" ||
+        name == "max" || name == "avg") {
+      if (n == 0) return arity_error(el, "at least 1");
+      if (n == 1) {
+        report_.warning(doc_.where(el),
+                        str_cat({"<", name, "> has only one argument, which makes it a no-op"}));
+        return expression(args[0], nesting + 1);
+      }
+      Op op = Op::kAdd;
+      if (name == "product") op = Op::kMul;
+      if (name == "difference") op = Op::kSub;
+      if (name == "min") op = Op::kMin;
+      if (name == "max") op = Op::kMax;
+      ok = expression(args[0], nesting + 1);
+      for (int i = 1; i < n; ++i) {
+        ok = expression(args[static_cast<std::size_t>(i)], nesting + 1) && ok;
+        emit(op, 0, 0.0, -1);
+      }
+      if (name == "avg") emit(Op::kDivConst, 0, static_cast<double>(n), 0);
+    } else if (name == "and" || name == "or") {
+      if (n < 2) return arity_error(el, "at least 2");
+      const bool is_and = name == "and";
+      std::vector<std::size_t> exits;
+      for (const pugi::xml_node a : args) {
+        ok = expression(a, nesting + 1) && ok;
+        exits.push_back(emit(is_and ? Op::kJumpIfFalse : Op::kJumpIfTrue, 0, 0.0, -1));
+      }
+      emit(Op::kConst, 0, is_and ? 1.0 : 0.0, +1);
+      const std::size_t skip = emit(Op::kJump, 0, 0.0, 0);
+      depth_ -= 1;  // the other path pushes its own constant
+      for (std::size_t e : exits) patch(e);
+      emit(Op::kConst, 0, is_and ? 0.0 : 1.0, +1);
+      patch(skip);
+    } else if (name == "ifthen") {
+      if (n != 3) return arity_error(el, "exactly 3");
+      ok = expression(args[0], nesting + 1);
+      const std::size_t to_else = emit(Op::kJumpIfFalse, 0, 0.0, -1);
+      ok = expression(args[1], nesting + 1) && ok;
+      const std::size_t to_end = emit(Op::kJump, 0, 0.0, 0);
+      depth_ -= 1;
+      patch(to_else);
+      ok = expression(args[2], nesting + 1) && ok;
+      patch(to_end);
+    } else if (name == "switch") {
+      if (n < 2) return arity_error(el, "at least 2");
+      ok = expression(args[0], nesting + 1);
+      emit(Op::kSwitch, static_cast<std::uint32_t>(n - 1), 0.0, -1);
+      std::vector<std::size_t> table;
+      for (int i = 1; i < n; ++i) table.push_back(emit(Op::kJump, 0, 0.0, 0));
+      std::vector<std::size_t> exits;
+      for (int i = 1; i < n; ++i) {
+        patch(table[static_cast<std::size_t>(i - 1)]);
+        ok = expression(args[static_cast<std::size_t>(i)], nesting + 1) && ok;
+        exits.push_back(emit(Op::kJump, 0, 0.0, 0));
+        if (i + 1 < n) depth_ -= 1;
+      }
+      for (std::size_t e : exits) patch(e);
+    } else if (name == "interpolate1d") {
+      if (n < 5 || n % 2 == 0) return arity_error(el, "an odd number, at least 5,");
+      for (const pugi::xml_node a : args) ok = expression(a, nesting + 1) && ok;
+      emit(Op::kInterp1d, static_cast<std::uint32_t>(n), 0.0, 1 - n);
+    } else if (name == "random" || name == "urandom") {
+      if (n != 0) return arity_error(el, "no");
+      const bool normal = name == "random";
+      const double a = el.attribute(normal ? "mean" : "lower").as_double(normal ? 0.0 : -1.0);
+      const double b = el.attribute(normal ? "stddev" : "upper").as_double(1.0);
+      const double mean = normal ? a : 0.5 * (a + b);
+      report_.warning(doc_.where(el),
+                      str_cat({"<", name, "> is not random in aerie: it is replaced by its mean ",
+                               std::to_string(mean)}));
+      emit(Op::kConst, 0, mean, +1);
+      return true;
+    } else if (const auto it = fixed_ops().find(name); it != fixed_ops().end()) {
+      const OpInfo info = it->second;
+      if (n < info.min_args || (info.max_args >= 0 && n > info.max_args)) {
+        return arity_error(el, info.min_args == 1 ? "exactly 1" : "exactly 2");
+      }
+      for (const pugi::xml_node a : args) ok = expression(a, nesting + 1) && ok;
+      emit(info.op, 0, 0.0, 1 - n);
+    } else {
+      report_.error(doc_.where(el), str_cat({"unknown function element <", name, ">"}));
+      emit(Op::kConst, 0, 0.0, +1);
+      return false;
+    }
+    if (!ok) {
+      // Keep a well-formed program even after an error: the whole sub-tree becomes 0.
+      f_.code_.resize(start);
+      depth_ = depth_at_start;
+      emit(Op::kConst, 0, 0.0, +1);
+      return false;
+    }
+    fold_constants(start, depth_at_start);
+    return true;
+  }
+
+  // The operand elements of an operation (<description> and comments skipped).
+  static std::vector<pugi::xml_node> arguments(pugi::xml_node el) {
+    std::vector<pugi::xml_node> out;
+    for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
+      if (c.type() == pugi::node_element && std::string_view(c.name()) != "description") {
+        out.push_back(c);
+      }
+    }
+    return out;
+  }
+
+  bool arity_error(pugi::xml_node el, const char* expected) {
+    report_.error(doc_.where(el),
+                  str_cat({"<", el.name(), "> takes ", expected, " argument(s), found ",
+                           std::to_string(arguments(el).size())}));
+    emit(Op::kConst, 0, 0.0, +1);
+    return false;
+  }
+
+  std::size_t emit(Op op, std::uint32_t arg, double value, int stack_effect) {
+    f_.code_.push_back({op, arg, value});
+    depth_ += stack_effect;
+    f_.max_depth_ = std::max(f_.max_depth_, depth_);
+    return f_.code_.size() - 1;
+  }
+
+  void patch(std::size_t jump) { f_.code_[jump].arg = static_cast<std::uint32_t>(f_.code_.size()); }
+
+  // A sub-tree that reads nothing is replaced by its value, as JSBSim does.
+  void fold_constants(std::size_t start, int depth_at_start) {
+    if (f_.code_.size() - start <= 1) return;
+    for (std::size_t i = start; i < f_.code_.size(); ++i) {
+      if (reads_state(f_.code_[i].op)) return;
+    }
+    const double v = f_.run_range(start, nullptr, nullptr);
+    f_.code_.resize(start);
+    depth_ = depth_at_start;
+    emit(Op::kConst, 0, v, +1);
+  }
+
+  int depth_ = 0;
+
+ private:
+  Function& f_;
+  const XmlDocument& doc_;
+  PropertyCatalog& catalog_;
+  LoadReport& report_;
+  std::string_view prefix_;
+};
+
+namespace {
+
+// Name of the property a <function name=...> defines (FGFunction::CreateOutputNode).
+std::string output_name(std::string_view name, std::string_view prefix) {
+  std::string n(name);
+  if (!prefix.empty()) {
+    if (is_index_prefix(prefix)) {
+      for (auto pos = n.find('#'); pos != std::string::npos; pos = n.find('#', pos)) {
+        n.replace(pos, 1, prefix);
+        pos += prefix.size();
+      }
+    } else {
+      n = std::string(prefix) + "/" + n;
+    }
+  }
+  return PropertyCatalog::make_property_name(n, false);
+}
+
+}  // namespace
+
+Function Function::compile(pugi::xml_node function_element, const XmlDocument& doc,
+                           PropertyCatalog& catalog, LoadReport& report, std::string_view prefix) {
+  Function f;
+  FunctionCompiler c(f, doc, catalog, report, prefix);
+  const std::vector<pugi::xml_node> args = FunctionCompiler::arguments(function_element);
+  if (args.size() != 1) {
+    report.error(
+        doc.where(function_element),
+        str_cat({"<", function_element.name(), "> must hold exactly one expression element, found ",
+                 std::to_string(args.size())}));
+    c.emit(Op::kConst, 0, 0.0, +1);
+  } else {
+    c.expression(args[0], 0);
+  }
+  if (f.max_depth_ > kMaxStack) {
+    report.error(doc.where(function_element),
+                 "function needs an evaluation stack deeper than " + std::to_string(kMaxStack));
+    f.code_.assign(1, {Op::kConst, 0, 0.0});
+    f.tables_.clear();
+    f.max_depth_ = 1;
+  }
+  if (const char* name = function_element.attribute("name").value(); *name != '\0') {
+    f.output_ = catalog.intern(output_name(name, prefix));
+    catalog.note_written(*f.output_, doc.where(function_element));
+  }
+  return f;
+}
+
+Function Function::compile_expression(pugi::xml_node expression_element, const XmlDocument& doc,
+                                      PropertyCatalog& catalog, LoadReport& report,
+                                      std::string_view prefix) {
+  Function f;
+  FunctionCompiler c(f, doc, catalog, report, prefix);
+  c.expression(expression_element, 0);
+  if (f.max_depth_ > kMaxStack) {
+    report.error(doc.where(expression_element),
+                 "expression needs an evaluation stack deeper than " + std::to_string(kMaxStack));
+    f.code_.assign(1, {Op::kConst, 0, 0.0});
+    f.tables_.clear();
+    f.max_depth_ = 1;
+  }
+  return f;
+}
+
+Function Function::compile_table(pugi::xml_node table_element, const XmlDocument& doc,
+                                 PropertyCatalog& catalog, LoadReport& report,
+                                 std::string_view prefix) {
+  Function f = compile_expression(table_element, doc, catalog, report, prefix);
+  // A named table defines its property: move the store into output() so eval_and_store writes it.
+  if (f.code_.size() == 2 && f.code_[1].op == Op::kStore) {
+    f.output_ = f.code_[1].arg;
+    f.code_.pop_back();
+  }
+  return f;
+}
+
+Function Function::constant(double value) {
+  Function f;
+  f.code_.push_back({Op::kConst, 0, value});
+  f.max_depth_ = 1;
+  return f;
+}
+
+Function Function::property(PropertyId id, bool negate) {
+  Function f;
+  f.code_.push_back({Op::kProp, id, negate ? -1.0 : 1.0});
+  f.max_depth_ = 1;
+  return f;
+}
+
+bool Function::is_constant() const {
+  return std::none_of(code_.begin(), code_.end(), [](const Instr& i) { return reads_state(i.op); });
+}
+
+std::vector<PropertyId> Function::inputs() const {
+  std::vector<PropertyId> out;
+  for (const Instr& i : code_) {
+    if (i.op == Op::kProp) out.push_back(i.arg);
+    if (i.op == Op::kTable) tables_[i.arg].append_inputs(out);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+double Function::eval(const double* props) const {
+  if (code_.empty()) return 0.0;
+  return run_range(0, props, nullptr);
+}
+
+double Function::eval_and_store(double* props) const {
+  if (code_.empty()) return 0.0;
+  const double v = run_range(0, props, props);
+  if (output_) props[*output_] = v;
+  return v;
+}
+
+double Function::run_range(std::size_t pc, const double* props, double* store) const {
+  double stack[kMaxStack];
+  int sp = 0;  // number of values on the stack
+  const std::size_t end = code_.size();
+  while (pc < end) {
+    const Instr& in = code_[pc];
+    ++pc;
+    switch (in.op) {
+      case Op::kConst:
+        stack[sp++] = in.value;
+        break;
+      case Op::kProp:
+        stack[sp++] = in.value * props[in.arg];
+        break;
+      case Op::kTable:
+        stack[sp++] = tables_[in.arg].eval(props);
+        break;
+      case Op::kStore:
+        if (store != nullptr) store[in.arg] = stack[sp - 1];
+        break;
+      case Op::kAdd:
+        --sp;
+        stack[sp - 1] += stack[sp];
+        break;
+      case Op::kSub:
+        --sp;
+        stack[sp - 1] -= stack[sp];
+        break;
+      case Op::kMul:
+        --sp;
+        stack[sp - 1] *= stack[sp];
+        break;
+      case Op::kMin:
+        --sp;
+        if (stack[sp] < stack[sp - 1] || std::isnan(stack[sp - 1])) stack[sp - 1] = stack[sp];
+        break;
+      case Op::kMax:
+        --sp;
+        if (stack[sp] > stack[sp - 1] || std::isnan(stack[sp - 1])) stack[sp - 1] = stack[sp];
+        break;
+      case Op::kDivConst:
+        stack[sp - 1] /= in.value;
+        break;
+      case Op::kQuotient: {
+        --sp;
+        const double y = stack[sp];
+        stack[sp - 1] = y != 0.0 ? stack[sp - 1] / y : HUGE_VAL;
+        break;
+      }
+      case Op::kPow:
+        --sp;
+        stack[sp - 1] = std::pow(stack[sp - 1], stack[sp]);
+        break;
+      case Op::kAtan2:
+        --sp;
+        stack[sp - 1] = std::atan2(stack[sp - 1], stack[sp]);
+        break;
+      case Op::kFmod: {
+        --sp;
+        const double y = stack[sp];
+        stack[sp - 1] = y != 0.0 ? std::fmod(stack[sp - 1], y) : HUGE_VAL;
+        break;
+      }
+      case Op::kMod:
+        --sp;
+        stack[sp - 1] = int_mod(stack[sp - 1], stack[sp]);
+        break;
+      case Op::kLt:
+        --sp;
+        stack[sp - 1] = stack[sp - 1] < stack[sp] ? 1.0 : 0.0;
+        break;
+      case Op::kLe:
+        --sp;
+        stack[sp - 1] = stack[sp - 1] <= stack[sp] ? 1.0 : 0.0;
+        break;
+      case Op::kGt:
+        --sp;
+        stack[sp - 1] = stack[sp - 1] > stack[sp] ? 1.0 : 0.0;
+        break;
+      case Op::kGe:
+        --sp;
+        stack[sp - 1] = stack[sp - 1] >= stack[sp] ? 1.0 : 0.0;
+        break;
+      case Op::kEq:
+        --sp;
+        stack[sp - 1] = stack[sp - 1] == stack[sp] ? 1.0 : 0.0;
+        break;
+      case Op::kNq:
+        --sp;
+        stack[sp - 1] = stack[sp - 1] != stack[sp] ? 1.0 : 0.0;
+        break;
+      case Op::kAbs:
+        stack[sp - 1] = std::fabs(stack[sp - 1]);
+        break;
+      case Op::kSin:
+        stack[sp - 1] = std::sin(stack[sp - 1]);
+        break;
+      case Op::kCos:
+        stack[sp - 1] = std::cos(stack[sp - 1]);
+        break;
+      case Op::kTan:
+        stack[sp - 1] = std::tan(stack[sp - 1]);
+        break;
+      case Op::kAsin:
+        stack[sp - 1] = std::asin(stack[sp - 1]);
+        break;
+      case Op::kAcos:
+        stack[sp - 1] = std::acos(stack[sp - 1]);
+        break;
+      case Op::kAtan:
+        stack[sp - 1] = std::atan(stack[sp - 1]);
+        break;
+      case Op::kExp:
+        stack[sp - 1] = std::exp(stack[sp - 1]);
+        break;
+      case Op::kLn: {
+        const double x = stack[sp - 1];
+        stack[sp - 1] = x > 0.0 ? std::log(x) : -HUGE_VAL;
+        break;
+      }
+      case Op::kLog10: {
+        const double x = stack[sp - 1];
+        stack[sp - 1] = x > 0.0 ? std::log10(x) : -HUGE_VAL;
+        break;
+      }
+      case Op::kLog2: {
+        // JSBSim: log10(x) * (1 / log10(2)).
+        const double x = stack[sp - 1];
+        stack[sp - 1] = x > 0.0 ? std::log10(x) * (1.0 / std::log10(2.0)) : -HUGE_VAL;
+        break;
+      }
+      case Op::kSqrt: {
+        const double x = stack[sp - 1];
+        stack[sp - 1] = x >= 0.0 ? std::sqrt(x) : -HUGE_VAL;
+        break;
+      }
+      case Op::kSign:
+        stack[sp - 1] = stack[sp - 1] < 0.0 ? -1.0 : 1.0;
+        break;
+      case Op::kFloor:
+        stack[sp - 1] = std::floor(stack[sp - 1]);
+        break;
+      case Op::kCeil:
+        stack[sp - 1] = std::ceil(stack[sp - 1]);
+        break;
+      case Op::kFraction: {
+        double whole = 0.0;
+        stack[sp - 1] = std::modf(stack[sp - 1], &whole);
+        break;
+      }
+      case Op::kInteger: {
+        double whole = 0.0;
+        std::modf(stack[sp - 1], &whole);
+        stack[sp - 1] = whole;
+        break;
+      }
+      case Op::kToRad:
+        stack[sp - 1] = stack[sp - 1] * std::numbers::pi / 180.;
+        break;
+      case Op::kToDeg:
+        stack[sp - 1] = stack[sp - 1] * 180. / std::numbers::pi;
+        break;
+      case Op::kNot:
+        stack[sp - 1] = binary(stack[sp - 1]) ? 0.0 : 1.0;
+        break;
+      case Op::kJump:
+        pc = in.arg;
+        break;
+      case Op::kJumpIfFalse:
+        --sp;
+        if (!binary(stack[sp])) pc = in.arg;
+        break;
+      case Op::kJumpIfTrue:
+        --sp;
+        if (binary(stack[sp])) pc = in.arg;
+        break;
+      case Op::kSwitch: {
+        // JSBSim stops on an index below 0 or past the last value; we clamp instead.
+        --sp;
+        const double index = stack[sp] + 0.5;
+        const double last = static_cast<double>(in.arg - 1);
+        const double i = index >= 0.0 ? (index <= last ? std::floor(index) : last) : 0.0;
+        pc += static_cast<std::size_t>(i);
+        break;
+      }
+      case Op::kInterp1d: {
+        sp -= static_cast<int>(in.arg);
+        stack[sp] = interpolate1d(&stack[sp], in.arg);
+        ++sp;
+        break;
+      }
+    }
+  }
+  return sp > 0 ? stack[sp - 1] : 0.0;
+}
+
+}  // namespace aerie::fdm

@@ -7,9 +7,11 @@
 // Supported elements (JSBSim FGFunction semantics): product, sum, difference, quotient, pow, exp,
 // log2, ln, log10, abs, sign, sin, cos, tan, asin, acos, atan, atan2, min, max, avg, fraction,
 // mod, floor, ceil, integer, lt, le, gt, ge, eq, nq, and, or, not, ifthen, switch,
-// interpolate1d, table (1, 2 or 3 independent variables), property (a leading '-' negates), p,
-// value, v, pi, and <description> (ignored). random/urandom are deterministic per model (see
-// docs/fdm-format.md). Anything else is a LoadReport error naming file:line and the element.
+// interpolate1d, sqrt, toradians, todegrees, fmod, table/t (1, 2 or 3 independent variables),
+// property/p (a leading '-' negates), value/v, pi, and <description> (ignored). random and
+// urandom need per-aircraft random state, which a shared const program has not: they are
+// replaced by their mean with a warning (docs/fdm-format.md). Anything else is a LoadReport
+// error naming file:line and the element. Sub-trees of constants are folded at load time.
 
 #include <cstdint>
 #include <optional>
@@ -19,6 +21,7 @@
 #include <pugixml.hpp>
 
 #include "aerie/fdm/property.hpp"
+#include "aerie/fdm/table.hpp"
 #include "aerie/fdm/xml.hpp"
 
 namespace aerie::fdm {
@@ -26,7 +29,7 @@ namespace aerie::fdm {
 class Function final {
  public:
   // The deepest evaluation stack a compiled function may need; deeper trees are a load error.
-  static constexpr int kMaxStack = 64;
+  static constexpr int kMaxStack = 128;
 
   // An empty function: evaluates to 0 and has no output.
   Function() = default;
@@ -34,16 +37,21 @@ class Function final {
   // Compiles a <function> element (its single child is the expression; <description> ignored).
   // With a name= attribute the function also defines that property: output() is its slot. On
   // error the report says why and the result evaluates to 0.
+  // `prefix` is JSBSim's: a number replaces '#' in names (engine index); other text is put in
+  // front of the function's name ("prefix/name").
   static Function compile(pugi::xml_node function_element, const XmlDocument& doc,
-                          PropertyCatalog& catalog, LoadReport& report);
+                          PropertyCatalog& catalog, LoadReport& report,
+                          std::string_view prefix = {});
   // Compiles a bare <table> element (e.g. a propeller's C_THRUST table, or an FCS scheduled_gain
   // table). A name= attribute defines an output property as for functions.
   static Function compile_table(pugi::xml_node table_element, const XmlDocument& doc,
-                                PropertyCatalog& catalog, LoadReport& report);
+                                PropertyCatalog& catalog, LoadReport& report,
+                                std::string_view prefix = {});
   // Compiles any single expression element (<product>, <table>, <property>, <value>, ...), with
   // no output property: the building block the FCS uses for component inputs.
   static Function compile_expression(pugi::xml_node expression_element, const XmlDocument& doc,
-                                     PropertyCatalog& catalog, LoadReport& report);
+                                     PropertyCatalog& catalog, LoadReport& report,
+                                     std::string_view prefix = {});
 
   // Small programs built directly, without XML.
   static Function constant(double value);
@@ -62,6 +70,10 @@ class Function final {
   [[nodiscard]] std::size_t program_size() const { return code_.size(); }
   [[nodiscard]] int stack_depth() const { return max_depth_; }
 
+  // The property slots the program reads (load-time; lets the loader order functions so that
+  // each one is evaluated after the functions whose outputs it reads).
+  [[nodiscard]] std::vector<PropertyId> inputs() const;
+
   // Opcodes of the tape; public only so the compiler in function.cpp can name them.
   enum class Op : std::uint8_t;
   struct Instr {
@@ -69,23 +81,14 @@ class Function final {
     std::uint32_t arg;  // slot, jump target, table index or argument count
     double value;       // constant operand (value, sign of a property, ...)
   };
-  // A compiled FGTable: breakpoints and data flattened; lookups are property slots.
-  struct Table {
-    int dims = 1;                      // 1, 2 or 3
-    std::uint32_t rows = 0, cols = 0;  // of each 2-D page (cols = 1 for 1-D)
-    std::uint32_t pages = 0;           // 3-D: number of 2-D sub-tables
-    PropertyId row_var = 0, col_var = 0, page_var = 0;
-    std::uint32_t row_bp = 0, col_bp = 0, page_bp = 0;  // offsets of breakpoints in data_
-    std::uint32_t values = 0;                           // offset of the values in data_
-  };
 
  private:
   friend class FunctionCompiler;
-  double run(const double* props) const;
+  // Runs the tape from instruction `pc`; named tables inside store to `store` when not null.
+  double run_range(std::size_t pc, const double* props, double* store) const;
 
   std::vector<Instr> code_;
   std::vector<Table> tables_;
-  std::vector<double> data_;  // table breakpoints and values
   std::optional<PropertyId> output_;
   int max_depth_ = 0;
 };

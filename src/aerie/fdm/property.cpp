@@ -1,5 +1,7 @@
 #include "aerie/fdm/property.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <string>
 
 #include "aerie/fdm/xml.hpp"
@@ -22,6 +24,19 @@ std::string PropertyCatalog::normalize(std::string_view name) {
       continue;
     }
     out.push_back(name[i]);
+  }
+  return out;
+}
+
+std::string PropertyCatalog::make_property_name(std::string_view name, bool lowercase) {
+  std::string out(name);
+  for (char& c : out) {
+    const auto u = static_cast<unsigned char>(c);
+    if (lowercase && std::isupper(u) != 0) {
+      c = static_cast<char>(std::tolower(u));
+    } else if (std::isspace(u) != 0) {
+      c = '-';
+    }
   }
   return out;
 }
@@ -99,6 +114,44 @@ void PropertyCatalog::report_unwritten(LoadReport& report) const {
     report.warning(s.first_read, "property " + names_[i] + " is read at " + s.first_read +
                                      " but never written (it stays 0)");
   }
+}
+
+bool is_index_prefix(std::string_view text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) != 0;
+  });
+}
+
+PropertyRef parse_property_ref(std::string_view text, std::string_view prefix,
+                               PropertyCatalog& catalog, const std::string& where,
+                               LoadReport& report) {
+  auto blank = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  while (!text.empty() && blank(text.front())) text.remove_prefix(1);
+  while (!text.empty() && blank(text.back())) text.remove_suffix(1);
+  PropertyRef ref;
+  if (!text.empty() && text.front() == '-') {
+    ref.sign = -1.0;
+    text.remove_prefix(1);
+  }
+  std::string name(text);
+  if (const auto hash = name.find('#'); hash != std::string::npos) {
+    if (is_index_prefix(prefix)) {
+      for (auto pos = name.find('#'); pos != std::string::npos; pos = name.find('#', pos)) {
+        name.replace(pos, 1, prefix);
+        pos += prefix.size();
+      }
+    } else {
+      report.error(where, "illegal use of '#' in property name \"" + name +
+                              "\" (no engine index to substitute)");
+    }
+  }
+  if (PropertyCatalog::normalize(name).empty()) {
+    report.error(where, "empty property name");
+    name = "aerie/invalid-property";
+  }
+  ref.id = catalog.intern(name);
+  catalog.note_read(ref.id, where);
+  return ref;
 }
 
 }  // namespace aerie::fdm

@@ -27,6 +27,10 @@ class PropertyCatalog final {
   // sensitive); component names are lower-cased by fcs, as JSBSim does, before they get here.
   [[nodiscard]] static std::string normalize(std::string_view name);
 
+  // JSBSim's FGPropertyManager::mkPropertyName: white space becomes '-', and with `lowercase`
+  // upper-case letters become lower case ("Pitch Trim Sum" -> "pitch-trim-sum").
+  [[nodiscard]] static std::string make_property_name(std::string_view name, bool lowercase);
+
   // Finds or creates the slot for a property. A new slot starts at 0.
   PropertyId intern(std::string_view name);
   [[nodiscard]] std::optional<PropertyId> find(std::string_view name) const;
@@ -68,5 +72,19 @@ class PropertyCatalog final {
   std::vector<Slot> slots_;
   std::unordered_map<std::string, PropertyId> index_;
 };
+
+// A property reference as JSBSim writes it in <property>, <input>, <independentVar>...: a
+// leading '-' negates, and '#' stands for `prefix` when prefix is a number (the engine index in
+// engine files). The reference is interned and noted as read at `where`. An empty name, or a
+// '#' without a numeric prefix, is an error (the result then reads a slot that stays 0).
+struct PropertyRef {
+  PropertyId id = 0;
+  double sign = 1.0;
+};
+PropertyRef parse_property_ref(std::string_view text, std::string_view prefix,
+                               PropertyCatalog& catalog, const std::string& where,
+                               LoadReport& report);
+// True if `text` is a non-empty string of decimal digits (JSBSim's test for a numeric prefix).
+[[nodiscard]] bool is_index_prefix(std::string_view text);
 
 }  // namespace aerie::fdm

@@ -129,6 +129,15 @@ std::string XmlDocument::where(pugi::xml_node node) const {
 
 // ---- Numbers -----------------------------------------------------------------------------------
 
+std::string str_cat(std::initializer_list<std::string_view> parts) {
+  std::size_t n = 0;
+  for (const std::string_view p : parts) n += p.size();
+  std::string out;
+  out.reserve(n);
+  for (const std::string_view p : parts) out.append(p);
+  return out;
+}
+
 std::string_view trimmed_text(pugi::xml_node element) {
   std::string_view s = element.child_value();
   auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -117,6 +118,9 @@ class XmlDocument final {
 [[nodiscard]] double child_number_as(pugi::xml_node parent, const char* name,
                                      std::string_view target_unit, double fallback,
                                      const XmlDocument& doc, LoadReport& report);
+
+// Concatenation for messages (avoids a GCC 12 -Wrestrict false positive on "x" + std::string).
+[[nodiscard]] std::string str_cat(std::initializer_list<std::string_view> parts);
 
 // Trimmed text of an element (JSBSim trims surrounding white space from data lines).
 [[nodiscard]] std::string_view trimmed_text(pugi::xml_node element);
