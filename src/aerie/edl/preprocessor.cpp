@@ -793,13 +793,20 @@ void Preprocessor::expand_all(Source& src, std::size_t depth, std::vector<Token>
 
 void Preprocessor::expand(Macro& macro, const Token& name, Source& src, std::size_t depth,
                           std::vector<Token>& out, LexMode mode) {
-  if (std::find(active_.begin(), active_.end(), &macro) != active_.end()) {
-    std::string chain;
-    for (auto it = std::find(active_.begin(), active_.end(), &macro); it != active_.end(); ++it) {
-      chain += (*it)->name + " -> ";
+  const auto active = std::find(active_.begin(), active_.end(), &macro);
+  if (active != active_.end()) {
+    // As in C, a macro's name inside its own expansion is left alone: `#define Autopilot
+    // ( Autopilot ... )` is fine. Reaching it again through other macros (A -> B -> A) is
+    // almost surely a mistake, so that is an error instead of a silently kept word.
+    const bool call = !macro.function_like || src.next_is_lparen();
+    if (active + 1 != active_.end() && call) {
+      std::string chain;
+      for (auto it = active; it != active_.end(); ++it) chain += (*it)->name + " -> ";
+      chain += macro.name;
+      diags_.error(name.location, "recursive macro: " + chain + " (a macro cannot use itself)");
+    } else {
+      emit(out, name);
     }
-    chain += macro.name;
-    diags_.error(name.location, "recursive macro: " + chain + " (a macro cannot use itself)");
     return;
   }
   if (depth > options_.max_macro_expansion_depth) {

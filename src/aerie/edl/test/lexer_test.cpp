@@ -1,0 +1,205 @@
+#include "aerie/edl/lexer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace aerie::edl {
+namespace {
+
+std::vector<Token> lex(std::string_view text, Diagnostics& diags, LexMode mode = LexMode::Edl) {
+  Lexer lexer(text, 0, diags);
+  std::vector<Token> out;
+  for (;;) {
+    Token t = lexer.next(mode);
+    if (t.kind == TokenKind::End) break;
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+std::vector<Token> lex_ok(std::string_view text) {
+  Diagnostics diags;
+  std::vector<Token> out = lex(text, diags);
+  EXPECT_FALSE(diags.has_errors()) << text;
+  return out;
+}
+
+TEST(Lexer, Punctuation) {
+  const auto t = lex_ok("( ) { } [ ] , :");
+  ASSERT_EQ(t.size(), 8u);
+  EXPECT_EQ(t[0].kind, TokenKind::LParen);
+  EXPECT_EQ(t[1].kind, TokenKind::RParen);
+  EXPECT_EQ(t[2].kind, TokenKind::LBrace);
+  EXPECT_EQ(t[3].kind, TokenKind::RBrace);
+  EXPECT_EQ(t[4].kind, TokenKind::LBracket);
+  EXPECT_EQ(t[5].kind, TokenKind::RBracket);
+  EXPECT_EQ(t[6].kind, TokenKind::Comma);
+  EXPECT_EQ(t[7].kind, TokenKind::Colon);
+}
+
+struct NumberCase {
+  const char* text;
+  double value;
+  bool is_integer;
+};
+
+TEST(Lexer, Numbers) {
+  const NumberCase cases[] = {
+      {"14000", 14000, true}, {"-3.5", -3.5, false},
+      {"+2", 2, true},        {"1e-3", 1e-3, false},
+      {"2.5E+2", 250, false}, {".5", 0.5, false},
+      {"-.25", -0.25, false}, {"7.", 7, false},
+      {"0x1F", 31, true},     {"0x1001", 4097, true},
+      {"010", 8, true},       {"0", 0, true},
+      {"12L", 12, true},      {"1.5f", 1.5, false},
+      {"-0.5", -0.5, false},  {"18446744073709551616", 18446744073709551616.0, true},
+  };
+  for (const NumberCase& c : cases) {
+    const auto t = lex_ok(c.text);
+    ASSERT_EQ(t.size(), 1u) << c.text;
+    EXPECT_EQ(t[0].kind, TokenKind::Number) << c.text;
+    EXPECT_DOUBLE_EQ(t[0].number, c.value) << c.text;
+    EXPECT_EQ(t[0].is_integer, c.is_integer) << c.text;
+    EXPECT_EQ(t[0].text, c.text);
+  }
+}
+
+TEST(Lexer, IdentifiersUseTheMixrAlphabet) {
+  // A longer identifier wins over a number prefix, as in MIXR's flex scanner.
+  const auto t = lex_ok("blue F-16A 3D f16 a/b <x> -- true");
+  ASSERT_EQ(t.size(), 8u);
+  const char* expected[] = {"blue", "F-16A", "3D", "f16", "a/b", "<x>", "--", "true"};
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_EQ(t[i].kind, TokenKind::Identifier) << i;
+    EXPECT_EQ(t[i].text, expected[i]);
+  }
+}
+
+TEST(Lexer, Labels) {
+  const auto t = lex_ok("player1: 1: initAlt:( a : b");
+  ASSERT_EQ(t.size(), 7u);
+  EXPECT_EQ(t[0].kind, TokenKind::Label);
+  EXPECT_EQ(t[0].text, "player1");
+  EXPECT_EQ(t[1].kind, TokenKind::Label);
+  EXPECT_EQ(t[1].text, "1");
+  EXPECT_EQ(t[2].kind, TokenKind::Label);
+  EXPECT_EQ(t[2].text, "initAlt");
+  EXPECT_EQ(t[3].kind, TokenKind::LParen);
+  EXPECT_EQ(t[4].kind, TokenKind::Identifier);  // `a :` is an identifier and a loose colon
+  EXPECT_EQ(t[5].kind, TokenKind::Colon);
+}
+
+TEST(Lexer, StringsResolveEscapes) {
+  const auto t = lex_ok(R"("F-16A" "a\"b" "tab\there" "line\n" "C:\data" "")");
+  ASSERT_EQ(t.size(), 6u);
+  EXPECT_EQ(t[0].text, "F-16A");
+  EXPECT_EQ(t[1].text, "a\"b");
+  EXPECT_EQ(t[2].text, "tab\there");
+  EXPECT_EQ(t[3].text, "line\n");
+  EXPECT_EQ(t[4].text, "C:\\data");
+  EXPECT_EQ(t[5].text, "");
+  for (const Token& s : t) EXPECT_EQ(s.kind, TokenKind::String);
+}
+
+TEST(Lexer, CommentsAndContinuations) {
+  const auto t = lex_ok("a // line comment ( \n b /* block\n comment ) */ c\\\n d");
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[0].text, "a");
+  EXPECT_EQ(t[1].text, "b");
+  EXPECT_EQ(t[2].text, "c");
+  EXPECT_EQ(t[3].text, "d");
+  EXPECT_EQ(t[3].location.line, 4u);
+  EXPECT_FALSE(t[3].at_line_start);  // a continued line is the same logical line
+  EXPECT_TRUE(t[1].at_line_start);
+  EXPECT_FALSE(t[2].at_line_start);  // the newline is inside a comment
+}
+
+TEST(Lexer, CommentDirectlyAfterWord) {
+  const auto t = lex_ok("abc//comment\ndef/*x*/ghi");
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].text, "abc");
+  EXPECT_EQ(t[1].text, "def");
+  EXPECT_EQ(t[2].text, "ghi");
+}
+
+TEST(Lexer, LocationsAreOneBasedLineAndByteColumn) {
+  const auto t = lex_ok("( Aircraft\n   id: 101 )");
+  ASSERT_EQ(t.size(), 5u);
+  EXPECT_EQ(t[0].location.line, 1u);
+  EXPECT_EQ(t[0].location.column, 1u);
+  EXPECT_EQ(t[1].location.column, 3u);
+  EXPECT_EQ(t[2].location.line, 2u);
+  EXPECT_EQ(t[2].location.column, 4u);
+  EXPECT_EQ(t[3].location.column, 8u);
+  EXPECT_EQ(t[4].location.column, 12u);
+}
+
+TEST(Lexer, HashStartsADirectiveOnlyFirstOnALine) {
+  const auto t = lex_ok("  #include\nx#y");
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].kind, TokenKind::Hash);
+  EXPECT_EQ(t[1].text, "include");
+  EXPECT_EQ(t[2].kind, TokenKind::Identifier);
+  EXPECT_EQ(t[2].text, "x#y");
+}
+
+TEST(Lexer, CModeSplitsOperators) {
+  Diagnostics diags;
+  const auto t = lex("A&&B+1>=0x2 || !defined(C)", diags, LexMode::C);
+  std::vector<std::string> texts;
+  for (const Token& x : t) texts.push_back(x.text);
+  const std::vector<std::string> expected = {"A",  "&&", "B",       "+", "1", ">=", "0x2",
+                                             "||", "!",  "defined", "",  "C", ""};
+  ASSERT_EQ(texts.size(), expected.size());
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    if (!expected[i].empty()) {
+      EXPECT_EQ(texts[i], expected[i]) << i;
+    }
+  }
+  EXPECT_EQ(t[10].kind, TokenKind::LParen);
+  EXPECT_EQ(t[12].kind, TokenKind::RParen);
+}
+
+TEST(Lexer, UnterminatedStringIsReportedAtItsStart) {
+  Diagnostics diags;
+  const auto t = lex("a \"open\nb", diags);
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(diags.all()[0].location.line, 1u);
+  EXPECT_EQ(diags.all()[0].location.column, 3u);
+  EXPECT_NE(diags.all()[0].message.find("unterminated string"), std::string::npos);
+  ASSERT_EQ(t.size(), 3u);  // lexing goes on with the next line
+  EXPECT_EQ(t[2].text, "b");
+}
+
+TEST(Lexer, UnterminatedCommentIsReportedAtItsStart) {
+  Diagnostics diags;
+  lex("a\n  /* never closed\n", diags);
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(diags.all()[0].location.line, 2u);
+  EXPECT_EQ(diags.all()[0].location.column, 3u);
+  EXPECT_EQ(diags.all()[0].message, "unterminated /* comment");
+}
+
+TEST(Lexer, UnexpectedCharacterIsReportedAndSkipped) {
+  Diagnostics diags;
+  const auto t = lex("a ; b \x01 c", diags);
+  ASSERT_EQ(diags.all().size(), 2u);
+  EXPECT_EQ(diags.all()[0].message, "unexpected character ';'");
+  EXPECT_EQ(diags.all()[0].location.column, 3u);
+  EXPECT_EQ(diags.all()[1].message, "unexpected character byte 0x01");
+  EXPECT_EQ(t.size(), 3u);
+}
+
+TEST(Lexer, QuietModeSuppressesStringErrors) {
+  Diagnostics diags;
+  Lexer lexer("don't \"x", 0, diags);
+  lexer.set_quiet(true);
+  while (lexer.next().kind != TokenKind::End) {
+  }
+  EXPECT_FALSE(diags.has_errors());
+}
+
+}  // namespace
+}  // namespace aerie::edl
