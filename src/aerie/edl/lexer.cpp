@@ -89,6 +89,8 @@ std::string describe(const Token& token) {
       return "'#'";
     case TokenKind::Punct:
       return "'" + token.text + "'";
+    case TokenKind::Invalid:
+      return "invalid input";
   }
   return "token";
 }
@@ -246,6 +248,8 @@ Token Lexer::next(LexMode mode) {
     if (word.kind != TokenKind::End) return word;
     error(word.location, "unexpected character " + show_char(c));
     ++pos_;
+    word.kind = TokenKind::Invalid;
+    return word;
   }
 }
 

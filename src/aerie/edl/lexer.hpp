@@ -37,6 +37,8 @@ enum class TokenKind : std::uint8_t {
   String,      // text: contents with escapes resolved
   Hash,        // '#' first on its line: a directive follows
   Punct,       // C mode operators: text
+  Invalid,     // stands where something bad was already reported (a stray character, a
+               // failed macro call), so the parser does not report its consequences again
 };
 
 struct Token {

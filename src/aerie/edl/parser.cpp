@@ -139,6 +139,9 @@ class Parser final {
         return leaf(NodeKind::String);
       case TokenKind::Identifier:
         return leaf(NodeKind::Identifier);
+      case TokenKind::Invalid:
+        advance();  // already reported where it was made
+        return nullptr;
       case TokenKind::LParen:
         return nested([this] { return form(); });
       case TokenKind::LBrace:
@@ -278,6 +281,10 @@ class Parser final {
       if (t.kind == TokenKind::End || is_closer(t.kind)) break;
       if (t.kind == TokenKind::Number) {
         n->args.push_back(leaf(NodeKind::Number));
+        continue;
+      }
+      if (t.kind == TokenKind::Invalid) {
+        advance();
         continue;
       }
       if (t.kind == TokenKind::Identifier && lenient_vectors_) {

@@ -242,6 +242,10 @@ class ExpressionEvaluator final {
       ++pos_;
       return number(t);
     }
+    if (t.kind == TokenKind::Invalid) {
+      failed_ = true;  // already reported
+      return 0;
+    }
     fail(t.location, "bad #if expression: unexpected " + describe(t));
     return 0;
   }
@@ -361,6 +365,14 @@ bool Preprocessor::read_text(const fs::path& path, const Location& from, std::st
   in.read(text.data(), static_cast<std::streamsize>(size));
   text.resize(static_cast<std::size_t>(in.gcount()));
   return true;
+}
+
+void Preprocessor::emit_invalid(std::vector<Token>& out, const Token& at) {
+  Token bad;
+  bad.kind = TokenKind::Invalid;
+  bad.location = at.location;
+  bad.text = at.text;
+  emit(out, std::move(bad));
 }
 
 void Preprocessor::emit(std::vector<Token>& out, Token tok) {
@@ -522,7 +534,7 @@ void Preprocessor::directive(FileContext& ctx, const Token& hash) {
   } else if (d == "include") {
     do_include(ctx, hash);
   } else if (d == "define") {
-    do_define(ctx);
+    do_define(ctx, name);
   } else if (d == "undef") {
     if (auto t = macro_name("undef")) {
       macros_.erase(t->text);
@@ -641,13 +653,14 @@ void Preprocessor::do_include(FileContext& ctx, const Token& hash) {
   include_stack_.pop_back();
 }
 
-void Preprocessor::do_define(FileContext& ctx) {
+void Preprocessor::do_define(FileContext& ctx, const Token& directive_name) {
   Lexer& lx = *ctx.lexer;
   const Lexer::Mark m = lx.mark();
   const Token name = lx.next(LexMode::C);
   if (name.kind != TokenKind::Identifier || name.at_line_start) {
-    if (name.at_line_start || name.kind == TokenKind::End) lx.reset(m);
-    diags_.error(name.location, "#define needs a macro name");
+    const bool nothing = name.at_line_start || name.kind == TokenKind::End;
+    if (nothing) lx.reset(m);
+    diags_.error(nothing ? directive_name.location : name.location, "#define needs a macro name");
     lx.skip_rest_of_line();
     return;
   }
@@ -767,10 +780,9 @@ void Preprocessor::expand_all(Source& src, std::size_t depth, std::vector<Token>
         diags_.error(t->location, "bad #if expression: 'defined' needs a macro name");
         out.clear();
         Token bad;
-        bad.kind = TokenKind::Punct;
-        bad.text = "defined";
+        bad.kind = TokenKind::Invalid;
         bad.location = t->location;
-        out.push_back(bad);  // makes the whole expression fail once, quietly
+        out.push_back(bad);  // makes the whole expression fail, without a second message
         return;
       }
       Token v;
@@ -804,6 +816,7 @@ void Preprocessor::expand(Macro& macro, const Token& name, Source& src, std::siz
       for (auto it = active; it != active_.end(); ++it) chain += (*it)->name + " -> ";
       chain += macro.name;
       diags_.error(name.location, "recursive macro: " + chain + " (a macro cannot use itself)");
+      emit_invalid(out, name);
     } else {
       emit(out, name);
     }
@@ -814,6 +827,7 @@ void Preprocessor::expand(Macro& macro, const Token& name, Source& src, std::siz
     diags_.error(name.location, "macro expansion nested deeper than " +
                                     std::to_string(options_.max_macro_expansion_depth) +
                                     " levels (runaway macro recursion?)");
+    emit_invalid(out, name);
     return;
   }
   std::vector<std::vector<Token>> args;
@@ -830,6 +844,7 @@ void Preprocessor::expand(Macro& macro, const Token& name, Source& src, std::siz
       if (!t) {
         diags_.error(name.location, "unterminated call of macro '" + macro.name +
                                         "': no ')' before the end of the file or directive");
+        emit_invalid(out, name);
         return;
       }
       if (t->kind == TokenKind::LParen) ++level;
@@ -849,6 +864,7 @@ void Preprocessor::expand(Macro& macro, const Token& name, Source& src, std::siz
                                       std::to_string(macro.params.size()) + " argument(s), " +
                                       std::to_string(args.size()) + " given");
       diags_.note(macro.location, "macro '" + macro.name + "' is defined here");
+      emit_invalid(out, name);
       return;
     }
     // Arguments are expanded fully before they are substituted, as in C.

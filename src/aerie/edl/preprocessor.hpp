@@ -35,6 +35,8 @@ class Preprocessor final {
   // True when a missing include was skipped (ReadOptions::missing_includes_are_warnings):
   // words in the text may then be macros the missing file would have defined.
   bool skipped_includes() const { return skipped_includes_; }
+  // True when the token limit cut the output short: parsing it would only report the cut.
+  bool truncated() const { return token_limit_hit_; }
 
   // A token source for macro arguments and rescanning (defined in the .cpp).
   class Source;
@@ -76,7 +78,7 @@ class Preprocessor final {
   void directive(FileContext& ctx, const Token& hash);
   std::vector<Token> line_tokens(Lexer& lexer, LexMode mode);
   void do_include(FileContext& ctx, const Token& hash);
-  void do_define(FileContext& ctx);
+  void do_define(FileContext& ctx, const Token& directive_name);
   bool eval_condition(FileContext& ctx, const Token& directive_name);
   bool read_text(const std::filesystem::path& path, const Location& from, std::string& text);
   std::uint32_t add_file(std::string name, std::string text, const Location& included_from);
@@ -86,6 +88,7 @@ class Preprocessor final {
               std::vector<Token>& out, LexMode mode);
   const std::vector<Token>& body_of(Macro& macro, LexMode mode);
   void emit(std::vector<Token>& out, Token tok);
+  void emit_invalid(std::vector<Token>& out, const Token& at);
   bool over_error_limit() const;
 
   const ReadOptions& options_;

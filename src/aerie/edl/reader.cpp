@@ -16,6 +16,7 @@ std::optional<Document> finish(const std::vector<Token>& tokens, const Preproces
   parse.max_depth = options.max_nesting_depth;
   parse.max_errors = options.max_errors;
   parse.identifiers_in_vectors_are_warnings = pp.skipped_includes();
+  if (pp.truncated()) return std::nullopt;
   std::optional<Document> doc = parse_tokens(tokens, diags, parse);
   if (preprocess_failed || diags.error_count() != errors_before) return std::nullopt;
   return doc;

@@ -182,14 +182,19 @@ TEST(Lexer, UnterminatedCommentIsReportedAtItsStart) {
   EXPECT_EQ(diags.all()[0].message, "unterminated /* comment");
 }
 
-TEST(Lexer, UnexpectedCharacterIsReportedAndSkipped) {
+TEST(Lexer, UnexpectedCharacterIsReportedAndMarked) {
   Diagnostics diags;
   const auto t = lex("a ; b \x01 c", diags);
   ASSERT_EQ(diags.all().size(), 2u);
   EXPECT_EQ(diags.all()[0].message, "unexpected character ';'");
   EXPECT_EQ(diags.all()[0].location.column, 3u);
   EXPECT_EQ(diags.all()[1].message, "unexpected character byte 0x01");
-  EXPECT_EQ(t.size(), 3u);
+  // Each bad character leaves an Invalid token, so the parser does not also complain about
+  // what it would otherwise see as a missing value.
+  ASSERT_EQ(t.size(), 5u);
+  EXPECT_EQ(t[1].kind, TokenKind::Invalid);
+  EXPECT_EQ(t[3].kind, TokenKind::Invalid);
+  EXPECT_EQ(t[4].text, "c");
 }
 
 TEST(Lexer, QuietModeSuppressesStringErrors) {
