@@ -1,0 +1,503 @@
+#include "aerie/core/factory.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <set>
+
+#include "aerie/base/units.hpp"
+
+namespace aerie::core {
+
+// ---------------------------------------------------------------------------------------------
+// Slot kinds and units
+
+namespace {
+
+struct UnitDef {
+  std::string_view name;
+  SlotKind kind;
+  double to_si;
+};
+
+// The unit forms a scenario may write, by kind. Facts from base/units.hpp.
+constexpr std::array kUnits{
+    UnitDef{"Meters", SlotKind::Distance, 1.0},
+    UnitDef{"Feet", SlotKind::Distance, units::kFootToMeter},
+    UnitDef{"NauticalMiles", SlotKind::Distance, units::kNauticalMileToMeter},
+    UnitDef{"Kilometers", SlotKind::Distance, units::kKilometerToMeter},
+    UnitDef{"Degrees", SlotKind::Angle, units::kDegToRad},
+    UnitDef{"Radians", SlotKind::Angle, 1.0},
+    UnitDef{"Seconds", SlotKind::Time, 1.0},
+    UnitDef{"MilliSeconds", SlotKind::Time, 1e-3},
+    UnitDef{"Minutes", SlotKind::Time, units::kMinuteToSecond},
+    UnitDef{"Hours", SlotKind::Time, units::kHourToSecond},
+    UnitDef{"MetersPerSecond", SlotKind::Speed, 1.0},
+    UnitDef{"Knots", SlotKind::Speed, units::kKnotToMps},
+    UnitDef{"FeetPerSecond", SlotKind::Speed, units::kFpsToMps},
+    UnitDef{"Hertz", SlotKind::Frequency, 1.0},
+};
+
+const UnitDef* find_unit(std::string_view name) {
+  for (const auto& u : kUnits) {
+    if (u.name == name) return &u;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<std::string> unit_forms(SlotKind kind) {
+  std::vector<std::string> out;
+  for (const auto& u : kUnits) {
+    if (u.kind == kind) out.emplace_back(u.name);
+  }
+  return out;
+}
+
+namespace {
+
+std::vector<std::string> unit_names(SlotKind kind) {
+  return unit_forms(kind);
+}
+
+std::string join(const std::vector<std::string>& names, std::string_view sep = ", ") {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += sep;
+    out += names[i];
+  }
+  return out;
+}
+
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& known) {
+  const auto close = edl::closest_names(name, known);
+  if (close.empty()) return {};
+  std::string out = "; did you mean ";
+  for (std::size_t i = 0; i < close.size(); ++i) {
+    if (i > 0) out += i + 1 == close.size() ? " or " : ", ";
+    out += "'" + close[i] + "'";
+  }
+  return out + "?";
+}
+
+std::string describe_node(const edl::Node& n) {
+  switch (n.kind) {
+    case edl::NodeKind::Number:
+      return n.is_integer ? "the integer " + n.text : "the number " + n.text;
+    case edl::NodeKind::String:
+      return "the string \"" + n.text + "\"";
+    case edl::NodeKind::Identifier:
+      return "the name '" + n.text + "'";
+    case edl::NodeKind::Form: {
+      if (const UnitDef* u = find_unit(n.text)) {
+        return "a " + std::string(kind_name(u->kind)) + " ( " + n.text + " ... )";
+      }
+      return "a ( " + n.text + " ... ) form";
+    }
+    case edl::NodeKind::List:
+      return "a { ... } list";
+    case edl::NodeKind::Vector:
+      return "a [ ... ] vector";
+  }
+  return "a value";
+}
+
+}  // namespace
+
+std::string_view kind_name(SlotKind kind) {
+  switch (kind) {
+    case SlotKind::Distance:
+      return "distance";
+    case SlotKind::Angle:
+      return "angle";
+    case SlotKind::Time:
+      return "time";
+    case SlotKind::Speed:
+      return "speed";
+    case SlotKind::Frequency:
+      return "frequency";
+    case SlotKind::Number:
+      return "number";
+    case SlotKind::Integer:
+      return "integer";
+    case SlotKind::Bool:
+      return "bool";
+    case SlotKind::String:
+      return "string";
+    case SlotKind::Identifier:
+      return "identifier";
+    case SlotKind::Vector:
+      return "vector";
+    case SlotKind::Component:
+      return "component";
+    case SlotKind::List:
+      return "list";
+  }
+  return "?";
+}
+
+std::string_view si_unit(SlotKind kind) {
+  switch (kind) {
+    case SlotKind::Distance:
+      return "m";
+    case SlotKind::Angle:
+      return "rad";
+    case SlotKind::Time:
+      return "s";
+    case SlotKind::Speed:
+      return "m/s";
+    case SlotKind::Frequency:
+      return "Hz";
+    default:
+      return "";
+  }
+}
+
+std::string format_si(double value, std::string_view unit) {
+  std::array<char, 64> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), value);
+  std::string out(buf.data(), res.ptr);
+  if (!unit.empty()) {
+    out += ' ';
+    out += unit;
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Registry
+
+Factory& Factory::instance() {
+  static Factory factory;
+  return factory;
+}
+
+bool Factory::add(TypeInfo info) {
+  if (by_name_.count(info.name) != 0) return false;
+  by_type_.emplace(info.type, info.name);
+  std::string name = info.name;
+  by_name_.emplace(std::move(name), std::move(info));
+  return true;
+}
+
+const TypeInfo* Factory::find(std::string_view name) const {
+  const auto it = by_name_.find(name);
+  return it == by_name_.end() ? nullptr : &it->second;
+}
+
+const TypeInfo* Factory::find(std::type_index type) const {
+  const auto it = by_type_.find(type);
+  return it == by_type_.end() ? nullptr : find(it->second);
+}
+
+const TypeInfo* Factory::base_of(const TypeInfo& t) const {
+  return t.base ? find(*t.base) : nullptr;
+}
+
+bool Factory::is_a(const TypeInfo& t, const TypeInfo* base) const {
+  if (base == nullptr) return true;
+  for (const TypeInfo* p = &t; p != nullptr; p = base_of(*p)) {
+    if (p == base) return true;
+  }
+  return false;
+}
+
+const SlotSpec* Factory::find_slot(const TypeInfo& t, std::string_view slot) const {
+  for (const TypeInfo* p = &t; p != nullptr; p = base_of(*p)) {
+    for (const auto& s : p->slots) {
+      if (s.name == slot) return &s;
+    }
+  }
+  return nullptr;
+}
+
+std::vector<const SlotSpec*> Factory::all_slots(const TypeInfo& t) const {
+  std::vector<const TypeInfo*> chain;
+  for (const TypeInfo* p = &t; p != nullptr; p = base_of(*p)) chain.push_back(p);
+  std::vector<const SlotSpec*> out;
+  std::set<std::string_view> seen;  // a derived type may redeclare (override) a base's slot
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    for (const auto& s : (*it)->slots) {
+      const SlotSpec* nearest = find_slot(t, s.name);
+      if (seen.insert(s.name).second) out.push_back(nearest);
+    }
+  }
+  return out;
+}
+
+std::vector<const TypeInfo*> Factory::types() const {
+  std::vector<const TypeInfo*> out;
+  out.reserve(by_name_.size());
+  for (const auto& [name, info] : by_name_) out.push_back(&info);
+  return out;
+}
+
+std::vector<std::string> Factory::type_names() const {
+  std::vector<std::string> out;
+  out.reserve(by_name_.size());
+  for (const auto& [name, info] : by_name_) out.push_back(name);
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Builder
+
+std::string Builder::describe(const edl::Location& loc) const {
+  if (loc.line == 0 || loc.file_id >= sources_.files().size()) return "(built in code)";
+  std::string out = sources_.format_location(loc);
+  const edl::Location* from = &sources_.file(loc.file_id).included_from;
+  while (from->line != 0 && from->file_id < sources_.files().size()) {
+    out += " (included from " + sources_.file(from->file_id).name + ":" +
+           std::to_string(from->line) + ")";
+    from = &sources_.file(from->file_id).included_from;
+  }
+  return out;
+}
+
+std::string Builder::base_name(const SlotSpec& spec) const {
+  if (!spec.base) return "component";
+  const TypeInfo* b = factory_.find(*spec.base);
+  return b != nullptr ? b->name : "component";
+}
+
+std::unique_ptr<Component> Builder::build_document(const edl::Document& doc, const TypeInfo* base) {
+  if (doc.items.empty()) {
+    diags_.error({}, "the scenario is empty: expected one ( " +
+                         (base != nullptr ? base->name : std::string("Type")) + " ... ) form");
+    return nullptr;
+  }
+  const auto& first = doc.items.front();
+  if (doc.items.size() > 1) {
+    diags_.error(doc.items[1].value->location,
+                 "a scenario holds one top-level form; this is a second one");
+  }
+  if (!first.value || first.value->kind != edl::NodeKind::Form) {
+    diags_.error(first.value ? first.value->location : first.label_location,
+                 "expected a ( " + (base != nullptr ? base->name : std::string("Type")) +
+                     " ... ) form at the top of the scenario");
+    return nullptr;
+  }
+  return build(*first.value, base);
+}
+
+std::unique_ptr<Component> Builder::build(const edl::Node& node, const TypeInfo* base) {
+  const std::string wanted = base != nullptr ? base->name : "component";
+  if (node.kind != edl::NodeKind::Form) {
+    diags_.error(node.location, "expected a " + wanted + " form, got " + describe_node(node));
+    return nullptr;
+  }
+  const TypeInfo* type = factory_.find(node.text);
+  if (type == nullptr) {
+    std::string msg = "unknown type '" + node.text + "'";
+    if (find_unit(node.text) != nullptr) {
+      msg += " (a unit, not a " + wanted + ")";
+    } else {
+      msg += did_you_mean(node.text, factory_.type_names());
+    }
+    diags_.error(node.location, msg);
+    return nullptr;
+  }
+  if (!factory_.is_a(*type, base)) {
+    diags_.error(node.location, "type '" + type->name + "' is not a " + wanted);
+    return nullptr;
+  }
+  if (!type->create) {
+    diags_.error(node.location, "type '" + type->name + "' is abstract; use one derived from it");
+    return nullptr;
+  }
+  std::unique_ptr<Component> c = type->create();
+  c->set_origin(type, node.location, describe(node.location));
+
+  if (!node.args.empty()) {
+    diags_.error(node.args.front()->location,
+                 "unexpected value in ( " + type->name + " ... ): slots are written 'name: value'");
+  }
+  std::vector<std::string> known;
+  for (const SlotSpec* s : factory_.all_slots(*type)) known.push_back(s->name);
+  std::vector<const edl::Slot*> given;
+  for (const auto& slot : node.slots) {
+    const SlotSpec* spec = factory_.find_slot(*type, slot.name);
+    if (spec == nullptr) {
+      diags_.error(slot.name_location, "unknown slot '" + slot.name + "' in " + type->name +
+                                           did_you_mean(slot.name, known));
+      continue;
+    }
+    const auto dup = std::find_if(given.begin(), given.end(),
+                                  [&](const edl::Slot* g) { return g->name == slot.name; });
+    if (dup != given.end()) {
+      diags_.error(slot.name_location, "slot '" + slot.name + "' given twice in " + type->name);
+      diags_.note((*dup)->name_location, "first given here");
+      continue;
+    }
+    given.push_back(&slot);
+    if (!slot.value) continue;  // the reader reported it
+    SlotValue value;
+    if (!convert(*spec, *slot.value, type->name, value)) continue;
+    spec->set(*c, std::move(value));
+    c->note_slot_given(slot.name);
+  }
+  for (const SlotSpec* s : factory_.all_slots(*type)) {
+    if (s->is_required && !c->slot_given(s->name)) {
+      diags_.error(node.location, "missing required slot '" + s->name + "' in " + type->name +
+                                      " (" + s->doc + ")");
+    }
+  }
+  c->validate(diags_);
+  return c;
+}
+
+bool Builder::check_range(const SlotSpec& spec, const edl::Node& value, double si) {
+  if (std::isfinite(si) && si >= spec.min && si <= spec.max) return true;
+  const std::string_view unit = si_unit(spec.kind);
+  std::string range;
+  if (std::isfinite(spec.min) && std::isfinite(spec.max)) {
+    range = "[" + format_si(spec.min, "") + ", " + format_si(spec.max, "") + "]";
+  } else if (std::isfinite(spec.min)) {
+    range = ">= " + format_si(spec.min, "");
+  } else if (std::isfinite(spec.max)) {
+    range = "<= " + format_si(spec.max, "");
+  } else {
+    range = "finite";
+  }
+  if (!unit.empty()) range += " " + std::string(unit);
+  diags_.error(value.location, "value out of range for slot '" + spec.name +
+                                   "': " + format_si(si, unit) + " is not " + range);
+  return false;
+}
+
+bool Builder::convert_real(const SlotSpec& spec, const edl::Node& value, double& out) {
+  const SlotKind kind = spec.kind;
+  if (value.kind == edl::NodeKind::Number) {
+    out = value.number * spec.bare_scale;
+    return check_range(spec, value, out);
+  }
+  const auto units = unit_names(kind);
+  const std::string expected =
+      std::string(kind_name(kind)) + (units.empty() ? "" : " (a number or " + join(units) + ")");
+  if (value.kind == edl::NodeKind::Form && kind != SlotKind::Number) {
+    const UnitDef* unit = find_unit(value.text);
+    if (unit != nullptr && unit->kind == kind) {
+      if (value.args.size() != 1 || value.args[0]->kind != edl::NodeKind::Number ||
+          !value.slots.empty()) {
+        diags_.error(value.location, "( " + value.text + " ... ) takes exactly one number");
+        return false;
+      }
+      out = value.args[0]->number * unit->to_si;
+      return check_range(spec, value, out);
+    }
+    if (unit == nullptr && factory_.find(value.text) == nullptr) {
+      diags_.error(value.location, "wrong value type for slot '" + spec.name + "': expected a " +
+                                       expected + ", got unknown unit '" + value.text + "'" +
+                                       did_you_mean(value.text, units));
+      return false;
+    }
+  }
+  diags_.error(value.location, "wrong value type for slot '" + spec.name + "': expected a " +
+                                   expected + ", got " + describe_node(value));
+  return false;
+}
+
+bool Builder::convert(const SlotSpec& spec, const edl::Node& value, std::string_view owner,
+                      SlotValue& out) {
+  auto wrong = [&](std::string_view expected) {
+    diags_.error(value.location, "wrong value type for slot '" + spec.name + "' of " +
+                                     std::string(owner) + ": expected " + std::string(expected) +
+                                     ", got " + describe_node(value));
+    return false;
+  };
+  switch (spec.kind) {
+    case SlotKind::Distance:
+    case SlotKind::Angle:
+    case SlotKind::Time:
+    case SlotKind::Speed:
+    case SlotKind::Frequency:
+    case SlotKind::Number: {
+      double v = 0.0;
+      if (!convert_real(spec, value, v)) return false;
+      out = v;
+      return true;
+    }
+    case SlotKind::Integer: {
+      if (value.kind != edl::NodeKind::Number || !value.is_integer) return wrong("an integer");
+      if (!check_range(spec, value, value.number)) return false;
+      out = static_cast<std::int64_t>(value.number);
+      return true;
+    }
+    case SlotKind::Bool: {
+      if (value.kind == edl::NodeKind::Identifier &&
+          (value.text == "true" || value.text == "false")) {
+        out = value.text == "true";
+        return true;
+      }
+      return wrong("true or false");
+    }
+    case SlotKind::String: {
+      if (value.kind != edl::NodeKind::String) return wrong("a string");
+      out = value.text;
+      return true;
+    }
+    case SlotKind::Identifier: {
+      if (value.kind != edl::NodeKind::Identifier) return wrong("one of " + join(spec.choices));
+      if (!spec.choices.empty() &&
+          std::find(spec.choices.begin(), spec.choices.end(), value.text) == spec.choices.end()) {
+        diags_.error(value.location, "'" + value.text + "' is not a valid value for slot '" +
+                                         spec.name + "' (one of " + join(spec.choices) + ")" +
+                                         did_you_mean(value.text, spec.choices));
+        return false;
+      }
+      out = value.text;
+      return true;
+    }
+    case SlotKind::Vector: {
+      if (value.kind != edl::NodeKind::Vector) return wrong("a [ ... ] vector of numbers");
+      std::vector<double> v;
+      for (const auto& a : value.args) {
+        if (a->kind != edl::NodeKind::Number) {
+          diags_.error(a->location, "vector elements must be numbers, got " + describe_node(*a));
+          return false;
+        }
+        v.push_back(a->number);
+      }
+      if (spec.vector_size != 0 && v.size() != spec.vector_size) {
+        diags_.error(value.location, "slot '" + spec.name + "' needs " +
+                                         std::to_string(spec.vector_size) + " numbers, got " +
+                                         std::to_string(v.size()));
+        return false;
+      }
+      out = std::move(v);
+      return true;
+    }
+    case SlotKind::Component: {
+      if (value.kind != edl::NodeKind::Form) return wrong("a " + base_name(spec) + " form");
+      auto c = build(value, spec.base ? factory_.find(*spec.base) : nullptr);
+      if (!c) return false;
+      out = std::move(c);
+      return true;
+    }
+    case SlotKind::List: {
+      const TypeInfo* base = spec.base ? factory_.find(*spec.base) : nullptr;
+      // Items that fail are reported and left out; the rest still get checked (e.g. for
+      // duplicate ids), so one run shows every problem.
+      ComponentList list;
+      auto add = [&](const std::string& label, const edl::Node& item) {
+        if (auto c = build(item, base)) list.push_back({label, std::move(c)});
+      };
+      if (value.kind == edl::NodeKind::Form) {
+        add({}, value);  // a single item may be written without braces
+      } else if (value.kind == edl::NodeKind::List) {
+        for (const auto& item : value.items) {
+          if (item.value) add(item.label, *item.value);
+        }
+      } else {
+        return wrong("a { ... } list of " + base_name(spec) + " forms");
+      }
+      out = std::move(list);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace aerie::core

@@ -1,0 +1,99 @@
+#pragma once
+// Player: a simulated entity (aircraft, target, marker) in the simulation's `players` list.
+//
+// Slots (OpenEaagles names): id, type, side, initXPos / initYPos (north / east offsets from
+// the simulation's reference point) or initLatitude / initLongitude, initAlt, initHeading,
+// initVelocity, and `systems`, the list of systems it owns.
+//
+// Every frame the scheduler calls step_tc(ctx), which applies nothing itself and calls the
+// virtual update_tc(ctx). The base update_tc runs the player's systems in order and then moves
+// the player at constant velocity along its heading in the reference point's tangent plane.
+// Derived players (e.g. a UAV whose flight model system writes the state) override update_tc.
+// A player writes only its own state(); other players are seen through ctx.previous.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "aerie/core/component.hpp"
+#include "aerie/core/slot.hpp"
+#include "aerie/core/snapshot.hpp"
+#include "aerie/core/system.hpp"
+
+namespace aerie::core {
+
+class Station;
+
+class Player : public Component {
+ public:
+  static void declare_slots(SlotTable<Player>& t);
+
+  std::uint32_t id() const { return id_; }
+  const std::string& player_type() const { return type_; }
+  Side side() const { return side_; }
+  virtual bool is_uav() const { return false; }
+
+  // Initial conditions, SI.
+  double init_north_m() const { return init_north_m_; }
+  double init_east_m() const { return init_east_m_; }
+  bool has_init_lat_lon() const;
+  double init_lat_rad() const { return init_lat_rad_; }
+  double init_lon_rad() const { return init_lon_rad_; }
+  double init_alt_m() const { return init_alt_m_; }
+  double init_heading_rad() const { return init_heading_rad_; }
+  double init_velocity_mps() const { return init_velocity_mps_; }
+
+  // The player's live state: written only by this player during its update.
+  const PlayerState& state() const { return state_; }
+  PlayerState& state() { return state_; }
+
+  // Position in the snapshot (the order of the scenario's players list).
+  std::size_t index() const { return index_; }
+  Simulation* simulation() const { return simulation_; }
+  Station* station() const;
+  // Every system of this player, nested ones included, in tree order. The base update_tc runs
+  // the direct ones (from any slot, in source order); a system runs the systems nested in it.
+  const std::vector<System*>& systems() const { return all_systems_; }
+
+  // Called once by Simulation::initialize: links the player and its systems to the tree and
+  // sets the state from the initial conditions. Overrides call the base first.
+  virtual void reset(Simulation& sim, std::size_t index, std::uint16_t type_index);
+
+  // The scheduler's entry point for frame k.
+  void step_tc(const FrameContext& ctx) {
+    update_tc(ctx);
+    state_.time_s = ctx.time_s;
+  }
+
+  void validate(edl::Diagnostics& diags) const override;
+
+ protected:
+  // One frame of time-critical work; see the file comment.
+  virtual void update_tc(const FrameContext& ctx);
+  void update_systems_tc(const FrameContext& ctx) {
+    for (System* s : tc_systems_) s->update_tc(ctx);
+  }
+  // Straight-line motion at the current NED velocity; updates lat/lon/alt.
+  void integrate_constant_velocity(double dt_s);
+
+ private:
+  std::uint32_t id_ = 0;
+  std::string type_;
+  Side side_ = Side::Blue;
+  double init_north_m_ = 0.0;
+  double init_east_m_ = 0.0;
+  double init_lat_rad_ = 0.0;
+  double init_lon_rad_ = 0.0;
+  double init_alt_m_ = 0.0;
+  double init_heading_rad_ = 0.0;
+  double init_velocity_mps_ = 0.0;
+  std::vector<System*> systems_slot_;  // the `systems` slot: direct children
+
+  PlayerState state_{};
+  Simulation* simulation_ = nullptr;
+  std::size_t index_ = 0;
+  std::vector<System*> all_systems_;
+  std::vector<System*> tc_systems_;
+};
+
+}  // namespace aerie::core

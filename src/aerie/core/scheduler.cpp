@@ -1,0 +1,165 @@
+#include "aerie/core/scheduler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "aerie/core/player.hpp"
+#include "aerie/core/simulation.hpp"
+#include "aerie/core/system.hpp"
+
+namespace aerie::core {
+
+namespace {
+// [begin, end) of chunk w of n items split into `workers` contiguous chunks.
+inline std::size_t chunk_begin(std::size_t n, unsigned w, unsigned workers) {
+  return n * w / workers;
+}
+}  // namespace
+
+FrameScheduler::FrameScheduler(Simulation& sim, std::vector<Player*> players, unsigned tc_threads,
+                               unsigned bg_threads)
+    : sim_(sim),
+      players_(std::move(players)),
+      tc_threads_(std::max(1U, tc_threads)),
+      bg_threads_(bg_threads),
+      worker_of_player_(players_.size(), 0) {
+  std::uint32_t max_id = 0;
+  for (const Player* p : players_) max_id = std::max(max_id, p->id());
+  id_index_.assign(static_cast<std::size_t>(max_id) + 1, -1);
+  for (std::size_t i = 0; i < players_.size(); ++i) {
+    id_index_[players_[i]->id()] = static_cast<std::int32_t>(i);
+  }
+  for (auto& b : buffers_) b.reset(players_.size(), &id_index_);
+
+  const double rate = sim.frame_rate_hz();
+  for (std::size_t i = 0; i < players_.size(); ++i) {
+    for (System* s : players_[i]->systems()) {
+      const double r = s->background_rate_hz();
+      if (!(r > 0.0)) continue;
+      const auto period =
+          static_cast<std::uint64_t>(std::max(1.0, std::round(rate / std::min(r, rate))));
+      auto g = std::find_if(bg_groups_.begin(), bg_groups_.end(),
+                            [&](const BgGroup& x) { return x.period == period; });
+      if (g == bg_groups_.end()) {
+        bg_groups_.push_back({period, std::vector<std::vector<BgItem>>(period)});
+        g = bg_groups_.end() - 1;
+      }
+      g->by_phase[i % period].push_back({s});
+      ++bg_count_;
+    }
+  }
+  std::sort(bg_groups_.begin(), bg_groups_.end(),
+            [](const BgGroup& a, const BgGroup& b) { return a.period < b.period; });
+
+  tc_pool_ = std::make_unique<WorkerPool>(tc_threads_ - 1, 1);
+  if (bg_threads_ > 0) bg_pool_ = std::make_unique<WorkerPool>(bg_threads_, 0);
+}
+
+FrameScheduler::~FrameScheduler() {
+  finish_background();
+}
+
+void FrameScheduler::publish_initial() {
+  Snapshot& s = buffers_[published_];
+  for (std::size_t i = 0; i < players_.size(); ++i) s.data()[i] = players_[i]->state();
+  s.stamp(0, 0.0);
+}
+
+bool FrameScheduler::any_background_due(std::uint64_t k) const {
+  for (const auto& g : bg_groups_) {
+    if (!g.by_phase[k % g.period].empty()) return true;
+  }
+  return false;
+}
+
+void FrameScheduler::finish_background() {
+  if (bg_pool_) bg_pool_->wait();
+}
+
+FrameScheduler::Timing FrameScheduler::run_frame(Clock& clock) {
+  finish_background();
+  Timing t;
+  t.start = clock.now();
+
+  const Snapshot& previous = buffers_[published_];
+  frame_ = previous.frame() + 1;
+  dt_s_ = sim_.frame_period_s();
+  time_s_ = static_cast<double>(frame_) * dt_s_;
+
+  // 1. Outputs staged by the background work of frame k-1 take effect now.
+  if (bg_pending_) {
+    const FrameContext ctx{frame_, time_s_, dt_s_, previous, sim_, 0};
+    for (const auto& g : bg_groups_) {
+      for (const BgItem& item : g.by_phase[bg_frame_ % g.period]) item.system->apply_staged(ctx);
+    }
+    bg_pending_ = false;
+  }
+  const bool bg_due = any_background_due(frame_);
+  // 2. Background work of frame k on its own threads, alongside the time-critical pass.
+  if (bg_due && bg_pool_) {
+    bg_frame_ = frame_;
+    bg_previous_ = &previous;
+    bg_pending_ = true;
+    bg_pool_->launch(&FrameScheduler::bg_job, this);
+  }
+  // 3. Time-critical pass and publication.
+  buffers_[1 - published_].stamp(frame_, time_s_);
+  tc_pool_->launch(&FrameScheduler::tc_job, this);
+  run_tc(0);
+  tc_pool_->wait();
+  published_ = 1 - published_;
+  t.end = clock.now();
+
+  // 4. Without background threads, the background work runs on the TC workers now; it
+  // still reads snapshot k-1, which stays intact until frame k+1 writes it.
+  if (bg_due && !bg_pool_) {
+    bg_frame_ = frame_;
+    bg_previous_ = &previous;
+    bg_pending_ = true;
+    tc_pool_->launch(&FrameScheduler::bg_job, this);
+    run_bg(0, tc_threads_);
+    tc_pool_->wait();
+  }
+  return t;
+}
+
+void FrameScheduler::tc_job(void* self, unsigned worker) {
+  static_cast<FrameScheduler*>(self)->run_tc(worker);
+}
+
+void FrameScheduler::bg_job(void* self, unsigned worker) {
+  auto* s = static_cast<FrameScheduler*>(self);
+  s->run_bg(worker, s->bg_pool_ ? s->bg_threads_ : s->tc_threads_);
+}
+
+void FrameScheduler::run_tc(unsigned worker) {
+  const Snapshot& previous = buffers_[published_];
+  PlayerState* out = buffers_[1 - published_].data();
+  const FrameContext ctx{frame_, time_s_, dt_s_, previous, sim_, worker};
+  const std::size_t n = players_.size();
+  const std::size_t end = chunk_begin(n, worker + 1, tc_threads_);
+  const auto w16 = static_cast<std::uint16_t>(worker);
+  for (std::size_t i = chunk_begin(n, worker, tc_threads_); i < end; ++i) {
+    Player* p = players_[i];
+    p->step_tc(ctx);
+    out[i] = p->state();
+    worker_of_player_[i] = w16;
+  }
+}
+
+void FrameScheduler::run_bg(unsigned worker, unsigned workers) {
+  // Snapshot k-1, fixed at launch: the TC pass may publish frame k meanwhile.
+  const FrameContext ctx{
+      bg_frame_, static_cast<double>(bg_frame_) * dt_s_, dt_s_, *bg_previous_, sim_, worker};
+  for (const auto& g : bg_groups_) {
+    const auto& due = g.by_phase[bg_frame_ % g.period];
+    const std::size_t end = chunk_begin(due.size(), worker + 1, workers);
+    for (std::size_t i = chunk_begin(due.size(), worker, workers); i < end; ++i) {
+      due[i].system->update_data(ctx);
+    }
+  }
+}
+
+}  // namespace aerie::core

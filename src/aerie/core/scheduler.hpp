@@ -1,0 +1,103 @@
+#pragma once
+// The frame scheduler: runs the two passes of each frame over a simulation's players on
+// persistent worker pools, and publishes the snapshot (double buffered).
+//
+// Frame k:
+//   1. wait until the background work of frame k-1 is done, then (main thread) apply the
+//      outputs it staged: apply_staged() of every system that was due at k-1;
+//   2. with background threads: start the background work of frame k (it reads snapshot k-1);
+//   3. time-critical pass on N workers (the main thread is worker 0): each worker takes a
+//      contiguous chunk of players, runs step_tc(ctx) on each and copies the player's state
+//      into the write buffer; when all are done, the write buffer becomes snapshot k;
+//   4. without background threads: the background work of frame k runs on the TC workers.
+// The update duration (statistics) is measured around 1-3. A player's chunk depends only on
+// its index and N, and nothing a player computes depends on another player's live state, so
+// the snapshots are bit-identical for any N and any number of background threads.
+//
+// Background systems of rate R run every P = max(1, round(frameRate / R)) frames at phase
+// (player index mod P): due at frame k when k mod P == phase.
+//
+// The per-frame path allocates nothing, looks nothing up by name, holds no lock while players
+// run, and does no I/O.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "aerie/core/clock.hpp"
+#include "aerie/core/snapshot.hpp"
+#include "aerie/core/worker_pool.hpp"
+
+namespace aerie::core {
+
+class Player;
+class System;
+
+class FrameScheduler final {
+ public:
+  // `players` in snapshot order; their reset() must have run. tc_threads >= 1.
+  FrameScheduler(Simulation& sim, std::vector<Player*> players, unsigned tc_threads,
+                 unsigned bg_threads);
+  FrameScheduler(const FrameScheduler&) = delete;
+  FrameScheduler& operator=(const FrameScheduler&) = delete;
+  ~FrameScheduler();
+
+  // Publishes snapshot 0 from the players' current (initial) state.
+  void publish_initial();
+
+  struct Timing {
+    Clock::Time start{0};  // when the time-critical work of the frame began
+    Clock::Time end{0};    // when its snapshot was published
+  };
+  // Runs frame k = published().frame() + 1; see the file comment.
+  Timing run_frame(Clock& clock);
+  // Waits for background work still running (call before reading systems' state).
+  void finish_background();
+
+  const Snapshot& published() const { return buffers_[published_]; }
+  unsigned tc_threads() const { return tc_threads_; }
+  unsigned bg_threads() const { return bg_threads_; }
+  // The TC worker that ran each player in the last frame (by player index).
+  const std::vector<std::uint16_t>& worker_of_player() const { return worker_of_player_; }
+  // Number of systems with background work.
+  std::size_t background_systems() const { return bg_count_; }
+
+ private:
+  struct BgItem {
+    System* system;
+  };
+  struct BgGroup {
+    std::uint64_t period = 1;
+    std::vector<std::vector<BgItem>> by_phase;  // size == period
+  };
+
+  static void tc_job(void* self, unsigned worker);
+  static void bg_job(void* self, unsigned worker);
+  void run_tc(unsigned worker);
+  void run_bg(unsigned worker, unsigned workers);
+  bool any_background_due(std::uint64_t k) const;
+
+  Simulation& sim_;
+  std::vector<Player*> players_;
+  unsigned tc_threads_;
+  unsigned bg_threads_;
+  std::vector<std::int32_t> id_index_;
+  Snapshot buffers_[2];
+  int published_ = 0;
+  std::vector<std::uint16_t> worker_of_player_;
+  std::vector<BgGroup> bg_groups_;
+  std::size_t bg_count_ = 0;
+
+  // The frame being run (read by the jobs).
+  std::uint64_t frame_ = 0;
+  double time_s_ = 0.0;
+  double dt_s_ = 0.0;
+  std::uint64_t bg_frame_ = 0;             // frame whose background work is running or last ran
+  bool bg_pending_ = false;                // background outputs of bg_frame_ wait to be applied
+  const Snapshot* bg_previous_ = nullptr;  // the snapshot the background work reads
+
+  std::unique_ptr<WorkerPool> tc_pool_;  // tc_threads - 1 threads (worker 0 is the caller)
+  std::unique_ptr<WorkerPool> bg_pool_;  // bg_threads threads (or none)
+};
+
+}  // namespace aerie::core

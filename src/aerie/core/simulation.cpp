@@ -1,0 +1,145 @@
+#include "aerie/core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "aerie/base/units.hpp"
+#include "aerie/core/factory.hpp"
+#include "aerie/core/player.hpp"
+#include "aerie/core/scheduler.hpp"
+#include "aerie/core/station.hpp"
+#include "aerie/edl/source.hpp"
+
+namespace aerie::core {
+
+namespace {
+const Registration<Simulation, Component> kSimulationType{
+    "Simulation",
+    "The simulated world: reference point, players, frame rate and the threads that step it."};
+}  // namespace
+
+FrameObserver::~FrameObserver() = default;
+
+void Simulation::declare_slots(SlotTable<Simulation>& t) {
+  t.angle("latitude", &Simulation::ref_lat_rad_,
+          "Latitude of the reference point (origin of the NED frame); a bare number is in degrees")
+      .range(-units::kPi / 2, units::kPi / 2)
+      .bare("Degrees", units::kDegToRad);
+  t.angle("longitude", &Simulation::ref_lon_rad_,
+          "Longitude of the reference point; a bare number is in degrees")
+      .range(-units::kPi, units::kPi)
+      .bare("Degrees", units::kDegToRad);
+  t.list("players", &Simulation::players_, "The players; ids must be unique");
+  t.frequency("frameRate", &Simulation::frame_rate_hz_,
+              "Frames per second of the time-critical pass")
+      .range(1, 10000);
+  t.integer("numTcThreads", &Simulation::num_tc_threads_,
+            "Time-critical worker threads (the main thread is one of them)")
+      .range(1, 256);
+  t.integer("numBgThreads", &Simulation::num_bg_threads_,
+            "Background worker threads; 0 runs background work on the time-critical workers")
+      .range(0, 256);
+}
+
+Simulation::Simulation() = default;
+Simulation::~Simulation() = default;
+
+Station* Simulation::station() const {
+  return dynamic_cast<Station*>(parent());
+}
+
+void Simulation::set_threads(unsigned tc, unsigned bg) {
+  if (initialized()) throw std::logic_error("Simulation::set_threads after initialize");
+  num_tc_threads_ = static_cast<int>(std::max(1U, tc));
+  num_bg_threads_ = static_cast<int>(bg);
+}
+
+void Simulation::validate(edl::Diagnostics& diags) const {
+  std::map<std::uint32_t, const Player*> seen;
+  for (const Player* p : players_) {
+    const auto [it, fresh] = seen.emplace(p->id(), p);
+    if (!fresh) {
+      diags.error(p->location(), "duplicate player id " + std::to_string(p->id()) +
+                                     (p->label().empty() ? "" : " ('" + p->label() + "')"));
+      diags.note(it->second->location(),
+                 "first used by " +
+                     (it->second->label().empty() ? "a player" : "'" + it->second->label() + "'"));
+    }
+  }
+}
+
+void Simulation::initialize(std::uint64_t seed) {
+  if (initialized()) throw std::logic_error("Simulation::initialize called twice");
+  seed_ = seed;
+  reference_ = geo::LocalFrame({ref_lat_rad_, ref_lon_rad_, 0.0});
+  player_types_.clear();
+  for (std::size_t i = 0; i < players_.size(); ++i) {
+    Player* p = players_[i];
+    auto it = std::find(player_types_.begin(), player_types_.end(), p->player_type());
+    if (it == player_types_.end()) it = player_types_.insert(player_types_.end(), p->player_type());
+    const auto type_index = static_cast<std::uint16_t>(it - player_types_.begin());
+    p->reset(*this, i, type_index);
+  }
+  scheduler_ = std::make_unique<FrameScheduler>(*this, players_, tc_threads(), bg_threads());
+  scheduler_->publish_initial();
+}
+
+const Snapshot& Simulation::snapshot() const {
+  if (!scheduler_) throw std::logic_error("Simulation not initialised");
+  return scheduler_->published();
+}
+
+FrameRecord Simulation::step(Clock& clock) {
+  const auto t = scheduler_->run_frame(clock);
+  FrameRecord r;
+  r.frame = frame();
+  r.sim_time_s = time_s();
+  r.update_ns = (t.end - t.start).count();
+  r.late = static_cast<double>(r.update_ns) > frame_period_s() * 1e9;
+  for (FrameObserver* o : observers_) o->on_frame(snapshot(), r);
+  return r;
+}
+
+void Simulation::finish_background() {
+  if (scheduler_) scheduler_->finish_background();
+}
+
+RunResult Simulation::run(const RunOptions& options, Clock& clock, FrameStats& stats) {
+  if (!initialized()) initialize(seed_);
+  RunResult result;
+  const std::uint64_t frames =
+      options.duration_s > 0.0
+          ? static_cast<std::uint64_t>(std::llround(options.duration_s * frame_rate_hz_))
+          : std::numeric_limits<std::uint64_t>::max();
+  stats.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(frames, 1U << 22U)));
+  for (FrameObserver* o : observers_) o->on_start(snapshot());
+
+  Pacer pacer(clock, frame_rate_hz_, options.realtime);
+  pacer.start();
+  for (std::uint64_t i = 1; i <= frames; ++i) {
+    if (options.stop != nullptr && options.stop->load(std::memory_order_relaxed)) {
+      result.interrupted = true;
+      break;
+    }
+    const Clock::Time lag = pacer.begin_frame(i);
+    const auto t = scheduler_->run_frame(clock);
+    FrameRecord r;
+    r.frame = frame();
+    r.sim_time_s = time_s();
+    r.update_ns = (t.end - t.start).count();
+    r.lag_ns = lag.count();
+    r.late = options.realtime ? t.end > pacer.scheduled_end(i)
+                              : static_cast<double>(r.update_ns) > frame_period_s() * 1e9;
+    stats.record(r);
+    for (FrameObserver* o : observers_) o->on_frame(snapshot(), r);
+    ++result.frames;
+  }
+  scheduler_->finish_background();
+  result.wall_s = std::chrono::duration<double>(clock.now() - pacer.t0()).count();
+  return result;
+}
+
+}  // namespace aerie::core

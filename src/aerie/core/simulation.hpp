@@ -1,0 +1,116 @@
+#pragma once
+// Simulation: the reference point, the players, the frame rate and threads, and the frame
+// loop that steps them (OpenEaagles's Simulation, with a deterministic scheduler).
+//
+// Slots: latitude, longitude (reference point; bare numbers in degrees, as in OpenEaagles),
+// players, frameRate (default 50 Hz), numTcThreads (default 1), numBgThreads (default 0:
+// background work runs on the time-critical workers after each frame's publication).
+//
+// Life cycle: build (Factory) -> initialize(seed) -> step() / run() -> destroy.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aerie/base/geodesy.hpp"
+#include "aerie/core/clock.hpp"
+#include "aerie/core/component.hpp"
+#include "aerie/core/frame_stats.hpp"
+#include "aerie/core/slot.hpp"
+#include "aerie/core/snapshot.hpp"
+
+namespace aerie::core {
+
+class Player;
+class Station;
+class FrameScheduler;
+
+// Called on the main thread after each frame's snapshot is published, outside the timed
+// update (the swarm summary, trajectory writer, DIS and the viewer hook in here).
+class FrameObserver {
+ public:
+  FrameObserver() = default;
+  FrameObserver(const FrameObserver&) = delete;
+  FrameObserver& operator=(const FrameObserver&) = delete;
+  virtual ~FrameObserver();
+  virtual void on_start(const Snapshot& /*initial*/) {}
+  virtual void on_frame(const Snapshot& published, const FrameRecord& timing) = 0;
+};
+
+struct RunOptions {
+  double duration_s = 0.0;                  // simulated time to run; <= 0: until *stop becomes true
+  bool realtime = true;                     // pace to the wall clock; false: as fast as possible
+  const std::atomic<bool>* stop = nullptr;  // checked at every frame boundary
+};
+
+struct RunResult {
+  std::uint64_t frames = 0;
+  bool interrupted = false;
+  double wall_s = 0.0;
+};
+
+class Simulation final : public Component {
+ public:
+  static void declare_slots(SlotTable<Simulation>& t);
+
+  Simulation();
+  ~Simulation() override;
+
+  double ref_latitude_rad() const { return ref_lat_rad_; }
+  double ref_longitude_rad() const { return ref_lon_rad_; }
+  double frame_rate_hz() const { return frame_rate_hz_; }
+  double frame_period_s() const { return 1.0 / frame_rate_hz_; }
+  unsigned tc_threads() const { return static_cast<unsigned>(num_tc_threads_); }
+  unsigned bg_threads() const { return static_cast<unsigned>(num_bg_threads_); }
+  // Overrides the thread slots (the command line's --threads / --bg-threads); before initialize.
+  void set_threads(unsigned tc, unsigned bg);
+  void set_frame_rate_hz(double hz) { frame_rate_hz_ = hz; }
+
+  const std::vector<Player*>& players() const { return players_; }
+  Station* station() const;
+  const geo::LocalFrame& reference() const { return reference_; }
+  std::uint64_t seed() const { return seed_; }
+  // Distinct values of the players' `type` slot; PlayerState::type_index points in here.
+  const std::vector<std::string>& player_types() const { return player_types_; }
+
+  // Sets up the reference frame, resets every player and system, starts the worker threads
+  // and publishes snapshot 0. Call once.
+  void initialize(std::uint64_t seed = 0);
+  bool initialized() const { return scheduler_ != nullptr; }
+
+  // One frame, unpaced. Returns its timing as measured with `clock` (lag 0, late if the
+  // update took longer than the period).
+  FrameRecord step(Clock& clock);
+  // Waits for background work still running after step() (run() does this itself); call it
+  // before looking at systems' background results from outside the frame loop.
+  void finish_background();
+  // Runs frames paced by `clock`, recording every frame in `stats`.
+  RunResult run(const RunOptions& options, Clock& clock, FrameStats& stats);
+
+  const Snapshot& snapshot() const;  // the last published
+  std::uint64_t frame() const { return snapshot().frame(); }
+  double time_s() const { return snapshot().time_s(); }
+  const FrameScheduler& scheduler() const { return *scheduler_; }
+
+  void add_observer(FrameObserver& observer) { observers_.push_back(&observer); }
+
+  void validate(edl::Diagnostics& diags) const override;
+
+ private:
+  double ref_lat_rad_ = 0.0;
+  double ref_lon_rad_ = 0.0;
+  std::vector<Player*> players_;
+  double frame_rate_hz_ = 50.0;
+  int num_tc_threads_ = 1;
+  int num_bg_threads_ = 0;
+
+  geo::LocalFrame reference_;
+  std::uint64_t seed_ = 0;
+  std::vector<std::string> player_types_;
+  std::unique_ptr<FrameScheduler> scheduler_;
+  std::vector<FrameObserver*> observers_;
+};
+
+}  // namespace aerie::core

@@ -1,0 +1,102 @@
+#pragma once
+// The published state of the world at the end of a frame, and what a frame hands its workers.
+//
+// Frame k reads ONLY the snapshot of frame k-1 (every player's own state is its own business),
+// so a run gives the same result with any number of threads. The snapshot is a flat array of
+// PlayerState in player order (the order of the scenario), plus an id -> index lookup; agents,
+// DIS, the viewer and statistics all read it.
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "aerie/base/vec3.hpp"
+
+namespace aerie::core {
+
+class Simulation;
+
+// Force sides as in OpenEaagles.
+enum class Side : std::uint8_t { Blue, Red, Yellow, Cyan, Gray, White };
+
+namespace player_flags {
+inline constexpr std::uint8_t kAlive = 1U << 0U;
+inline constexpr std::uint8_t kUav = 1U << 1U;
+}  // namespace player_flags
+
+// One player's state as published. Fixed width and free of padding (checked below), so
+// snapshots can be compared bit for bit and copied as they are.
+struct PlayerState {
+  std::uint32_t id = 0;
+  std::uint16_t type_index = 0;  // index into Simulation::player_types() (the `type` slot)
+  Side side = Side::Blue;
+  std::uint8_t flags = player_flags::kAlive;
+  double time_s = 0.0;  // simulation time of this state
+  double lat_rad = 0.0;
+  double lon_rad = 0.0;
+  double alt_m = 0.0;  // above the WGS84 ellipsoid
+  Vec3 pos_ned_m{};    // from the simulation's reference point, in its local NED frame
+  Vec3 vel_ned_mps{};
+  double phi_rad = 0.0;    // roll
+  double theta_rad = 0.0;  // pitch
+  double psi_rad = 0.0;    // heading (true)
+  double tas_mps = 0.0;    // true airspeed
+
+  bool alive() const { return (flags & player_flags::kAlive) != 0; }
+  bool is_uav() const { return (flags & player_flags::kUav) != 0; }
+};
+static_assert(sizeof(PlayerState) == 8 + 14 * sizeof(double), "PlayerState must have no padding");
+
+class Snapshot final {
+ public:
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+
+  // Frame number (0: the initial state) and simulation time.
+  std::uint64_t frame() const { return frame_; }
+  double time_s() const { return time_s_; }
+  std::span<const PlayerState> players() const { return states_; }
+  std::size_t size() const { return states_.size(); }
+  const PlayerState& operator[](std::size_t index) const { return states_[index]; }
+
+  // Index of the player with this id, or npos. Constant time.
+  std::size_t index_of(std::uint32_t id) const {
+    if (index_ == nullptr || id >= index_->size()) return npos;
+    const std::int32_t i = (*index_)[id];
+    return i < 0 ? npos : static_cast<std::size_t>(i);
+  }
+  const PlayerState* find(std::uint32_t id) const {
+    const std::size_t i = index_of(id);
+    return i == npos ? nullptr : &states_[i];
+  }
+
+  // For the scheduler: size the buffer, share the id lookup, stamp and fill it.
+  void reset(std::size_t players, const std::vector<std::int32_t>* id_index) {
+    states_.assign(players, PlayerState{});
+    index_ = id_index;
+  }
+  void stamp(std::uint64_t frame, double time_s) {
+    frame_ = frame;
+    time_s_ = time_s;
+  }
+  PlayerState* data() { return states_.data(); }
+
+ private:
+  std::vector<PlayerState> states_;
+  const std::vector<std::int32_t>* index_ = nullptr;  // id -> index, -1 for unused ids
+  std::uint64_t frame_ = 0;
+  double time_s_ = 0.0;
+};
+
+// What a player or system gets for one frame's work.
+struct FrameContext {
+  std::uint64_t frame = 0;   // k, from 1
+  double time_s = 0.0;       // simulation time at the end of this frame: k * dt_s
+  double dt_s = 0.0;         // the frame period
+  const Snapshot& previous;  // the snapshot of frame k-1: the only view of other players
+  Simulation& simulation;
+  unsigned worker = 0;  // index of the worker running this call (for diagnostics only)
+};
+
+}  // namespace aerie::core
