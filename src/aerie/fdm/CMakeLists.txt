@@ -12,6 +12,7 @@ aerie_add_library(fdm SOURCES ${AERIE_FDM_SOURCES} DEPS aerie_base pugixml::pugi
 # fdm-fcs tests
 aerie_add_test(aerie_fdm_fcs_tests
   SOURCES test/xml_test.cpp test/property_test.cpp test/table_test.cpp test/function_test.cpp
+    test/fcs_test.cpp
   DEPS aerie_fdm)
 
 # fdm-core: physics, aircraft, trim, flight files

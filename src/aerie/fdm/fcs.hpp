@@ -22,6 +22,7 @@
 
 #include <pugixml.hpp>
 
+#include "aerie/fdm/function.hpp"
 #include "aerie/fdm/property.hpp"
 #include "aerie/fdm/xml.hpp"
 
@@ -37,8 +38,10 @@ class FcsComponent {
   FcsComponent(FcsComponent&&) = delete;
   FcsComponent& operator=(FcsComponent&&) = delete;
 
-  // One pass with time step dt (s) as JSBSim's FGFCSComponent::Run.
-  virtual void run(double* props, double dt) const = 0;
+  // One pass with time step dt (s) as JSBSim's FGFCSComponent::Run. `trimming` is JSBSim's
+  // FGFCS::GetTrimStatus(): actuators then pass their input through and kinematics reach their
+  // target at once.
+  virtual void run(double* props, double dt, bool trimming) const = 0;
   // Forget the history (JSBSim's ResetPastStates): filters then start from their input again.
   virtual void reset(double* props) const = 0;
 
@@ -68,12 +71,18 @@ class FlightControlSystem final {
   // Load-time only.
   void add_passthrough(PropertyId from, PropertyId to);
 
-  // One FCS pass with step dt (s): pass-throughs, then every channel and component in order,
-  // as FGFCS::Run. No allocation.
-  void run(double* props, double dt) const;
+  // One FCS pass with step dt (s), as FGFCS::Run: "pre" functions of the systems, the
+  // pass-throughs, every channel and component in order, then "post" functions. A channel with
+  // execrate="n" runs every n-th pass with n * dt; a channel with execute="prop" runs only while
+  // prop is non-zero; nothing runs when dt is 0 (JSBSim's hold). `trimming`: see FcsComponent.
+  // No allocation, no exceptions.
+  void run(double* props, double dt, bool trimming = false) const;
 
-  // Clears every component's history so the next run() behaves as JSBSim's first pass after
-  // initialisation/trim (filters start from their input, actuators from their input, ...).
+  // Clears every component's history (JSBSim's FGFCS::InitModel -> ResetPastStates) so the next
+  // run() is a first pass: filters output their remembered input (0 after a reset, exactly as
+  // FGFilter does) and start their history there; actuators pass their input through once
+  // (lag, rate limit and hysteresis start from it); PID/integrator sums restart at 0; every
+  // channel runs on the next pass.
   void initialize(double* props) const;
 
   [[nodiscard]] std::size_t component_count() const { return components_.size(); }
@@ -85,11 +94,15 @@ class FlightControlSystem final {
     std::string name;
     std::size_t first = 0, count = 0;  // range in components_
     int exec_rate = 1;                 // run every exec_rate-th pass, with dt * exec_rate
-    PropertyId counter = 0;            // hidden slot counting passes (exec_rate > 1)
+    PropertyId counter = 0;            // hidden slot: passes since the channel last ran
+    bool has_switch = false;           // execute="property" given
+    PropertyId on_off = 0;
   };
   std::vector<std::unique_ptr<const FcsComponent>> components_;
   std::vector<Channel> channels_;
   std::vector<std::pair<PropertyId, PropertyId>> passthrough_;
+  std::vector<Function> pre_functions_;
+  std::vector<Function> post_functions_;
 };
 
 }  // namespace aerie::fdm

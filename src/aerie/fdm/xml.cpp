@@ -317,7 +317,8 @@ namespace {
 std::optional<double> unit_factor(pugi::xml_node element, std::string_view target_unit,
                                   const XmlDocument& doc, LoadReport& report) {
   const std::string_view supplied = element.attribute("unit").value();
-  if (supplied.empty()) return 1.0;
+  // An empty target is FindElementValueAsNumber: a plain number, the unit attribute not used.
+  if (supplied.empty() || target_unit.empty()) return 1.0;
   if (!units().known(supplied)) {
     report.error(doc.where(element),
                  "unknown unit \"" + std::string(supplied) + "\" (JSBSim has no such unit)");

@@ -103,7 +103,8 @@ class XmlDocument final {
 
 // The element's text converted from its unit= attribute (none: already in target_unit) to
 // target_unit, as FGXMLElement::FindElementValueAsNumberConvertTo does. An unknown unit or one
-// that does not convert is an error and the unconverted number is returned.
+// that does not convert is an error and the unconverted number is returned. An empty
+// target_unit reads the plain number and ignores unit= (FindElementValueAsNumber).
 [[nodiscard]] double number_as(pugi::xml_node element, std::string_view target_unit,
                                const XmlDocument& doc, LoadReport& report);
 

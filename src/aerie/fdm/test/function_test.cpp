@@ -24,7 +24,11 @@ struct Compiled {
     f = Function::compile(doc.root(), doc, catalog, report);
     props = catalog.initial_values();
   }
-  double& p(const char* name) { return props[catalog.intern(name)]; }
+  double& p(const char* name) {
+    const PropertyId id = catalog.intern(name);
+    if (id >= props.size()) props.resize(id + 1, 0.0);
+    return props[id];
+  }
   double eval() { return f.eval(props.data()); }
 };
 
