@@ -1,5 +1,6 @@
 #include "aerie/edl/parser.hpp"
 
+#include <optional>
 #include <string>
 
 namespace aerie::edl {
@@ -173,8 +174,8 @@ class Parser final {
   // the construct around it still closes where it should. Returns true when it was one.
   bool stray_closer(const Token& t) {
     if (!is_closer(t.kind)) return false;
-    for (TokenKind k : open_) {
-      if (k == t.kind) return false;
+    for (const Open& o : open_) {
+      if (o.closer == t.kind) return false;
     }
     error(t.location, "unexpected " + describe(t) + ": nothing open here that it would close");
     advance();
@@ -186,6 +187,9 @@ class Parser final {
   void close(const Token& open, TokenKind expected, const std::string& what) {
     const Token& t = cur();
     if (t.kind == expected) {
+      if (open_.size() >= 2) {
+        open_[open_.size() - 2].last_child = Closed{open.location, t.location, what, pos_};
+      }
       advance();
       return;
     }
@@ -193,6 +197,14 @@ class Parser final {
       error(open.location, describe(open) + " of " + what + " is never closed: the input ends at " +
                                at(t.location) + " while looking for " + closer_text(expected));
       diags_.note(t.location, "the parser gave up here");
+      // When the last closer of the input closed a child of this construct, that child took
+      // in everything after it: the missing closer is most likely inside the child.
+      const std::optional<Closed>& child = open_.back().last_child;
+      if (child && last_closer_index() == child->close_index) {
+        diags_.note(child->open, "perhaps a closer is missing inside " + child->what +
+                                     " opened here: the last one, at " + at(child->close) +
+                                     ", closes it");
+      }
       aborted_ = true;
       return;
     }
@@ -220,7 +232,7 @@ class Parser final {
       if (type.kind == TokenKind::Label) advance();
     }
     const std::string what = n->text.empty() ? std::string("a form") : "form '" + n->text + "'";
-    open_.push_back(TokenKind::RParen);
+    open_.push_back(Open{TokenKind::RParen, {}});
     while (!stop()) {
       const Token& t = cur();
       if (t.kind != TokenKind::RParen && stray_closer(t)) continue;
@@ -240,8 +252,8 @@ class Parser final {
       NodePtr arg = value();
       if (arg) n->args.push_back(std::move(arg));
     }
-    open_.pop_back();
     if (!aborted_) close(open, TokenKind::RParen, what);
+    open_.pop_back();
     return n;
   }
 
@@ -251,7 +263,7 @@ class Parser final {
     auto n = std::make_unique<Node>();
     n->kind = NodeKind::List;
     n->location = open.location;
-    open_.push_back(TokenKind::RBrace);
+    open_.push_back(Open{TokenKind::RBrace, {}});
     while (!stop()) {
       const Token& t = cur();
       if (t.kind != TokenKind::RBrace && stray_closer(t)) continue;
@@ -263,8 +275,8 @@ class Parser final {
       }
       item(n->items);
     }
-    open_.pop_back();
     if (!aborted_) close(open, TokenKind::RBrace, "a list");
+    open_.pop_back();
     return n;
   }
 
@@ -274,7 +286,7 @@ class Parser final {
     auto n = std::make_unique<Node>();
     n->kind = NodeKind::Vector;
     n->location = open.location;
-    open_.push_back(TokenKind::RBracket);
+    open_.push_back(Open{TokenKind::RBracket, {}});
     while (!stop()) {
       const Token& t = cur();
       if (t.kind != TokenKind::RBracket && stray_closer(t)) continue;
@@ -301,8 +313,8 @@ class Parser final {
         advance();
       }
     }
-    open_.pop_back();
     if (!aborted_) close(open, TokenKind::RBracket, "a vector");
+    open_.pop_back();
     return n;
   }
 
@@ -313,7 +325,24 @@ class Parser final {
   bool lenient_vectors_;
   std::size_t pos_ = 0;
   std::size_t depth_ = 0;
-  std::vector<TokenKind> open_;  // closers the open constructs wait for, innermost last
+  struct Closed {
+    Location open;
+    Location close;
+    std::string what;
+    std::size_t close_index;
+  };
+  struct Open {
+    TokenKind closer;                  // what this construct waits for
+    std::optional<Closed> last_child;  // the most recently closed construct inside it
+  };
+  std::size_t last_closer_index() const {
+    for (std::size_t i = tokens_.size(); i-- > 0;) {
+      if (is_closer(tokens_[i].kind)) return i;
+    }
+    return tokens_.size();
+  }
+
+  std::vector<Open> open_;  // the constructs being read, innermost last
   std::size_t reported_closer_ = static_cast<std::size_t>(-1);
   bool aborted_ = false;
 };

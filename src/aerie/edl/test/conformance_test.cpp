@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "aerie/edl/reader.hpp"
+#include "aerie/edl/test/test_util.hpp"
 
 namespace aerie::edl {
 namespace {
@@ -116,6 +117,142 @@ TEST(Conformance, EveryMixrFileParses) {
             << missing_includes << " missing MIXR-internal includes reported as warnings\n";
   EXPECT_EQ(failures, 0u) << report.str();
   EXPECT_EQ(broken, std::size(kKnownBroken));
+}
+
+// ---- Copies of corpus files broken on purpose -------------------------------------------
+
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string code_part(const std::string& line) {
+  return line.substr(0, line.find("//"));
+}
+
+struct Broken {
+  test::ReadResult result;
+  std::size_t line = 0;  // 1-based line that was damaged
+  std::size_t column = 0;
+};
+
+// Copies `rel` (a corpus file) to a temp folder with line `index` replaced by `damaged`, and
+// reads it with the original file's folder on the include path, so its includes still work.
+Broken read_damaged(const std::string& rel, std::vector<std::string> lines, std::size_t index,
+                    std::string damaged, std::size_t column, const test::TempDir& dir) {
+  const fs::path original = corpus_dir() / rel;
+  lines[index] = std::move(damaged);
+  std::string text;
+  for (const std::string& l : lines) text += l + "\n";
+  const fs::path copy = dir.write(original.filename().string(), text);
+  ReadOptions options = corpus_options(original);
+  options.include_dirs.insert(options.include_dirs.begin(), original.parent_path());
+  Broken b;
+  b.result = test::read_path(copy, options);
+  b.line = index + 1;
+  b.column = column;
+  return b;
+}
+
+// The first error of a result as (line, column), or (0, 0).
+std::pair<std::size_t, std::size_t> first_error(const test::ReadResult& r) {
+  for (const Diagnostic& d : r.diags.all()) {
+    if (d.severity == Severity::Error) return {d.location.line, d.location.column};
+  }
+  return {0, 0};
+}
+
+TEST(ConformanceBroken, CutStringFailsAtTheOpeningQuote) {
+  REQUIRE_CORPUS();
+  const std::string rel = "tutorial07/file0.edl";
+  const auto lines = lines_of(corpus_dir() / rel);
+  ASSERT_TRUE(test::read_path(corpus_dir() / rel, corpus_options(corpus_dir() / rel)).doc);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string code = code_part(lines[i]);
+    const std::size_t open = code.find('"');
+    const std::size_t close = open == std::string::npos ? open : code.find('"', open + 1);
+    if (close == std::string::npos || close - open < 3) continue;
+    test::TempDir dir;
+    const std::size_t cut = open + 1 + (close - open - 1) / 2;  // half of the string stays
+    const Broken b = read_damaged(rel, lines, i, lines[i].substr(0, cut), open + 1, dir);
+    EXPECT_FALSE(b.result.doc);
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on ":" + to_string(..).
+    std::string where = ":";
+    where += std::to_string(b.line);
+    where += ':';
+    where += std::to_string(b.column);
+    where += ": error: unterminated string";
+    EXPECT_NE(b.result.messages.find(where), std::string::npos) << "expected " << where << "\n"
+                                                                << b.result.messages;
+    return;
+  }
+  FAIL() << "no string found to cut in " << rel;
+}
+
+TEST(ConformanceBroken, DroppedParenthesisFails) {
+  REQUIRE_CORPUS();
+  const std::string rel = "mainUbf1/configs/players/player01.epp";
+  const auto lines = lines_of(corpus_dir() / rel);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string code = code_part(lines[i]);
+    if (code.find("( Feet") == std::string::npos) continue;
+    const std::size_t close = code.rfind(')');
+    ASSERT_NE(close, std::string::npos);
+    std::string damaged = lines[i];
+    damaged.erase(close, 1);
+    test::TempDir dir;
+    const Broken b = read_damaged(rel, lines, i, damaged, close + 1, dir);
+    EXPECT_FALSE(b.result.doc);
+    // ( Feet 5000 takes in the rest of the aircraft, so the aircraft is left open: the error
+    // names it, a note says where the parser gave up, and a note points at the form that
+    // swallowed the rest: the damaged line.
+    const auto [line, column] = first_error(b.result);
+    EXPECT_LT(line, b.line) << b.result.messages;
+    EXPECT_NE(b.result.messages.find("is never closed"), std::string::npos) << b.result.messages;
+    bool hint = false;
+    for (const Diagnostic& d : b.result.diags.all()) {
+      if (d.severity == Severity::Note && d.message.find("perhaps a closer is missing inside "
+                                                         "form 'Feet'") != std::string::npos) {
+        hint = true;
+        EXPECT_EQ(d.location.line, b.line) << b.result.messages;
+      }
+    }
+    EXPECT_TRUE(hint) << b.result.messages;
+    return;
+  }
+  FAIL() << "no ( Feet ... ) found in " << rel;
+}
+
+TEST(ConformanceBroken, DroppedBraceFailsBetweenOpenerAndEnd) {
+  REQUIRE_CORPUS();
+  const std::string rel = "mainUbf1/configs/test00.epp";
+  const auto lines = lines_of(corpus_dir() / rel);
+  ASSERT_TRUE(test::read_path(corpus_dir() / rel, corpus_options(corpus_dir() / rel)).doc);
+  std::size_t last_brace = lines.size();
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string code = code_part(lines[i]);
+    if (code.find_first_not_of(" \t\r") != std::string::npos &&
+        code.substr(code.find_first_not_of(" \t\r"), 1) == "}") {
+      last_brace = i;
+    }
+  }
+  ASSERT_LT(last_brace, lines.size());
+  test::TempDir dir;
+  const Broken b = read_damaged(rel, lines, last_brace, "", 1, dir);
+  EXPECT_FALSE(b.result.doc);
+  const auto [line, column] = first_error(b.result);
+  EXPECT_GE(line, b.line) << b.result.messages;
+  // The note names the '{' left open: it is before the damaged line.
+  bool opener_found = false;
+  for (const Diagnostic& d : b.result.diags.all()) {
+    if (d.severity == Severity::Note && d.message == "the unclosed '{' is here") {
+      opener_found = true;
+      EXPECT_LT(d.location.line, b.line);
+    }
+  }
+  EXPECT_TRUE(opener_found) << b.result.messages;
 }
 
 }  // namespace
