@@ -1,7 +1,22 @@
-# The swarm layer: neighbour index, Reynolds flocking, SimAP control laws (pure parts) and
-# the UAV player with its systems (on top of core and fdm).
-aerie_add_library(flight SOURCES neighbour_index.cpp reynolds.cpp simap_law.cpp swarm_summary.cpp
-  DEPS aerie_base nlohmann_json::nlohmann_json)
-aerie_add_test(aerie_flight_tests
-  SOURCES test/neighbour_index_test.cpp test/reynolds_test.cpp test/swarm_summary_test.cpp
-  DEPS aerie_flight)
+# The swarm layer. The pure parts (neighbour index, Reynolds vectors, SimAP control laws, run
+# summary) depend only on base; the UAV player and its systems sit on core and fdm.
+set(AERIE_FLIGHT_SOURCES neighbour_index.cpp reynolds.cpp simap_law.cpp swarm_summary.cpp)
+set(AERIE_FLIGHT_DEPS aerie_base nlohmann_json::nlohmann_json)
+if(TARGET aerie_core AND TARGET aerie_fdm)
+  list(APPEND AERIE_FLIGHT_SOURCES
+    swarm_world.cpp flight_model.cpp swarm_autopilot.cpp simap.cpp waypoint.cpp navigation.cpp
+    onboard_control_agent.cpp reynolds_agent.cpp uav.cpp)
+  list(APPEND AERIE_FLIGHT_DEPS aerie_core aerie_fdm)
+endif()
+aerie_add_library(flight SOURCES ${AERIE_FLIGHT_SOURCES} DEPS ${AERIE_FLIGHT_DEPS})
+# Where FlightModel looks for aircraft after the scenario's folder: the source tree, then
+# the install prefix's data folder.
+target_compile_definitions(aerie_flight PRIVATE AERIE_FLIGHT_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}"
+  AERIE_FLIGHT_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aerie")
+
+set(AERIE_FLIGHT_TESTS test/neighbour_index_test.cpp test/reynolds_test.cpp
+  test/swarm_summary_test.cpp)
+if(TARGET aerie_core AND TARGET aerie_fdm)
+  list(APPEND AERIE_FLIGHT_TESTS test/simap_flight_test.cpp)
+endif()
+aerie_add_test(aerie_flight_tests SOURCES ${AERIE_FLIGHT_TESTS} DEPS aerie_flight)

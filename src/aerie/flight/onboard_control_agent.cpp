@@ -1,0 +1,62 @@
+#include "aerie/flight/onboard_control_agent.hpp"
+
+#include <stdexcept>
+
+#include "aerie/core/factory.hpp"
+#include "aerie/flight/swarm_autopilot.hpp"
+#include "aerie/flight/swarm_world.hpp"
+#include "aerie/flight/uav.hpp"
+
+namespace aerie::flight {
+
+namespace {
+const core::Registration<OnboardControlAgent, core::System> kOcaType{
+    "OnboardControlAgent",
+    "Base of the onboard control agents, where swarm algorithms live: runs in the background "
+    "pass at `rate`, sees snapshot k-1 and a neighbour query, sets the dynamic waypoint."};
+}  // namespace
+
+const core::PlayerState& AgentView::player(std::uint32_t slot) const {
+  return snapshot[world.snapshot_index(slot)];
+}
+
+void OnboardControlAgent::declare_slots(core::SlotTable<OnboardControlAgent>& t) {
+  t.frequency("rate", &OnboardControlAgent::rate_hz_, "How often the agent decides")
+      .range(0.2, 50.0);
+}
+
+void OnboardControlAgent::reset(core::Simulation& /*sim*/) {
+  uav_ = dynamic_cast<UAV*>(owner());
+  if (uav_ == nullptr) throw std::runtime_error(origin() + ": an agent needs a UAV owner");
+  uav_->world().request_cell_size(preferred_cell_m());
+  staged_valid_ = false;
+  applied_ = false;
+  decisions_ = 0;
+}
+
+void OnboardControlAgent::update_data(const core::FrameContext& ctx) {
+  SwarmWorld& world = uav_->world();
+  const NeighbourIndex& index = world.neighbours(ctx.previous);
+  const std::uint32_t self = world.slot_of(owner()->index());
+  if (self == kNoNeighbour) return;  // not alive in the snapshot
+  const AgentView view{ctx.previous[owner()->index()], ctx.previous, index, self, world,
+                       ctx.previous.time_s()};
+  Vec3 wp;
+  if (decide(view, wp)) {
+    staged_ = wp;
+    staged_valid_ = true;
+    last_ = wp;
+    ++decisions_;
+  }
+}
+
+void OnboardControlAgent::apply_staged(const core::FrameContext& /*ctx*/) {
+  if (!staged_valid_) return;
+  staged_valid_ = false;
+  if (SwarmAutopilot* ap = uav_->pilot()) {
+    ap->set_waypoint_ned(staged_);
+    applied_ = true;
+  }
+}
+
+}  // namespace aerie::flight

@@ -1,0 +1,64 @@
+#pragma once
+// SwarmWorld: what the UAVs of one simulation share. One instance per simulation, created by
+// its first UAV and handed to the others (no global state):
+//  - the aircraft model cache: each aircraft type is loaded once and shared, immutable;
+//  - the trim cache: a trimmed state per (model, airspeed, altitude band), so a 10,000-UAV
+//    scenario does not run 10,000 trims;
+//  - the frame's neighbour index, built from a published snapshot by the first agent that
+//    asks for it in that frame (thread-safe; later callers of the frame reuse it).
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "aerie/core/snapshot.hpp"
+#include "aerie/fdm/aircraft.hpp"
+#include "aerie/fdm/trim.hpp"
+#include "aerie/flight/neighbour_index.hpp"
+
+namespace aerie::flight {
+
+class SwarmWorld final {
+ public:
+  // The model at `path` (already resolved), loaded on first use. Throws std::runtime_error
+  // with the loader's messages when it cannot be loaded.
+  std::shared_ptr<const fdm::AircraftModel> model(const std::filesystem::path& path);
+
+  // A level trim at the airspeed, with the altitude rounded to `altitude_band_ft`; the
+  // caller places the result at its own position and heading. Throws on non-convergence.
+  const fdm::TrimResult& trim(const fdm::AircraftModel& model, double vtrue_kts, double alt_msl_ft,
+                              double lat_deg, double lon_deg);
+
+  // The neighbour index of the snapshot (built once per snapshot frame). Index slots are the
+  // snapshot's alive players, in snapshot order; see slot_of() / snapshot_index().
+  const NeighbourIndex& neighbours(const core::Snapshot& snapshot);
+  std::uint32_t slot_of(std::size_t snapshot_index) const { return slot_of_[snapshot_index]; }
+  std::size_t snapshot_index(std::uint32_t slot) const { return snapshot_index_[slot]; }
+
+  // Agents announce the shortest range they query, which becomes the grid's cell size.
+  void request_cell_size(double cell_m);
+  double cell_size_m() const { return cell_m_; }
+
+  static constexpr double kAltitudeBand_ft = 10.0;
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const fdm::AircraftModel>> models_;
+  std::map<std::tuple<const fdm::AircraftModel*, long long, long long>, fdm::TrimResult> trims_;
+
+  std::atomic<std::uint64_t> built_frame_{std::numeric_limits<std::uint64_t>::max()};
+  double cell_m_ = 0.0;
+  NeighbourIndex index_;
+  std::vector<Vec3> pos_, vel_;
+  std::vector<std::uint8_t> uav_, side_;
+  std::vector<std::uint32_t> slot_of_;
+  std::vector<std::size_t> snapshot_index_;
+};
+
+}  // namespace aerie::flight
