@@ -19,3 +19,4 @@ aerie_add_test(aerie_fdm_fcs_tests
 target_sources(aerie_fdm PRIVATE
   atmosphere.cpp earth.cpp eom.cpp propulsion.cpp ground.cpp
   aircraft_load.cpp aircraft_step.cpp trim.cpp flight.cpp)
+aerie_add_test(aerie_fdm_physics_tests SOURCES test/physics_test.cpp DEPS aerie_fdm)

@@ -255,6 +255,8 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
       gi.tb2l = k.tb2l;
       gi.alt_geod_ft = earth::to_geodetic(k.ecef_ft).alt_ft;
       gi.dt = dt;
+      gi.mass_slug = mass_slug_;
+      gi.jinv = jinv_;
       gi.cg_in = cg_in_;
       wow = run_ground(gear_, gi, p, gear_force, gear_moment);
     } else {

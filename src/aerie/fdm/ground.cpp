@@ -11,6 +11,20 @@ bool run_ground(std::span<const GearContact> gear, const GroundInputs& in, doubl
                 Vec3& force, Vec3& moment) {
   bool any = false;
   const Vec3 up_body = in.tl2b * Vec3{0.0, 0.0, -1.0};
+  int touching = 0;
+  for (const GearContact& g : gear) {
+    const Vec3 r = structural_to_body(g.location_in, in.cg_in);
+    if (in.alt_geod_ft - (in.tb2l * r).z < 0.0) ++touching;
+  }
+  // The largest damping (lbf per ft/s) a contact may apply along direction d without ringing at
+  // the step rate: a fraction of its share of the effective mass seen at that point.
+  const double n = touching > 0 ? touching : 1.0;
+  auto max_damping = [&](const Vec3& arm, const Vec3& d) {
+    if (in.dt <= 0.0) return 1e30;
+    const Vec3 rd = cross(arm, d);
+    const double inv_mass = 1.0 / in.mass_slug + dot(rd, in.jinv * rd);
+    return 0.3 / (inv_mass * n * in.dt);
+  };
   for (const GearContact& g : gear) {
     const Vec3 r = structural_to_body(g.location_in, in.cg_in);
     const bool retracted = g.retractable && props[g.gear_pos] < 0.99;
@@ -49,7 +63,9 @@ bool run_ground(std::span<const GearContact> gear, const GroundInputs& in, doubl
     } else {
       compress_speed = 0.0;  // steady state sought (trim, initialisation)
     }
-    const double damping = compress_speed >= 0.0 ? g.damping_lbf_s_ft : g.rebound_damping_lbf_s_ft;
+    const double damping =
+        std::min(compress_speed >= 0.0 ? g.damping_lbf_s_ft : g.rebound_damping_lbf_s_ft,
+                 max_damping(contact, up_body));
     const double strut = std::min(-compress * g.spring_lbf_ft - compress_speed * damping, 0.0);
     const double normal_force = -strut;  // along the ground normal, upwards
     Vec3 f = normal_force * up_body;
@@ -61,11 +77,12 @@ bool run_ground(std::span<const GearContact> gear, const GroundInputs& in, doubl
     const Vec3 side_dir = cross(up_body, roll_dir);
     const double v_roll = dot(vt, roll_dir);
     const double v_side = dot(vt, side_dir);
-    constexpr double kSlipVelocity_fps = 0.1;
-    auto coulomb = [&](double vel, double mu_static, double mu_dynamic) {
+    auto coulomb = [&](double vel, double mu_static, double mu_dynamic, const Vec3& dir) {
+      // Below the slip speed friction grows linearly with speed, its slope capped by
+      // max_damping (never below 0.1 ft/s of slip).
+      const double slip = std::max(0.1, mu_static * normal_force / max_damping(contact, dir));
       const double speed = std::fabs(vel);
-      const double mu =
-          speed > kSlipVelocity_fps ? mu_dynamic : mu_static * speed / kSlipVelocity_fps;
+      const double mu = speed > slip ? mu_dynamic : mu_static * speed / slip;
       return -std::copysign(mu * normal_force, vel);
     };
     double mu_roll = g.rolling_friction;
@@ -74,12 +91,13 @@ bool run_ground(std::span<const GearContact> gear, const GroundInputs& in, doubl
         const double b = std::clamp(props[g.brake], 0.0, 1.0);
         mu_roll = mu_roll * (1.0 - b) + g.static_friction * b;
       }
-      f += coulomb(v_roll, mu_roll, mu_roll) * roll_dir;
-      f += coulomb(v_side, g.static_friction, g.dynamic_friction) * side_dir;
+      f += coulomb(v_roll, mu_roll, mu_roll, roll_dir) * roll_dir;
+      f += coulomb(v_side, g.static_friction, g.dynamic_friction, side_dir) * side_dir;
     } else {
       const double speed = std::hypot(v_roll, v_side);
       if (speed > 0.0) {
-        const double mag = std::fabs(coulomb(speed, g.static_friction, g.dynamic_friction));
+        const double mag =
+            std::fabs(coulomb(speed, g.static_friction, g.dynamic_friction, (1.0 / speed) * vt));
         f -= (mag / speed) * vt;
       }
     }

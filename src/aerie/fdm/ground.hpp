@@ -6,6 +6,10 @@
 // FGAccelerations; here each contact applies Coulomb friction regularised below 0.1 ft/s
 // (rolling friction along the wheel, static/dynamic friction across it, brakes adding to the
 // rolling coefficient), which holds an aircraft still on its gear and lets it roll and slide.
+// Stiff contacts would make the explicit integrators ring at the frame rate (a light model
+// with JSBSim's strut damping at 120 Hz does), so the damping and the friction slope are each
+// capped at what a contact's share of the effective mass (translation and rotation) can
+// absorb in one step.
 
 #include <cstdint>
 #include <span>
@@ -39,6 +43,8 @@ struct GroundInputs {
   Mat3 tl2b, tb2l;
   double alt_geod_ft = 0.0;  // CG height above the terrain (0 ft)
   double dt = 0.0;
+  double mass_slug = 0.0;
+  Mat3 jinv;  // inverse inertia (for the effective mass at each contact)
   Vec3 cg_in;
 };
 

@@ -1,0 +1,352 @@
+// The Rascal 110 as a whole: loading and its errors, mass properties, trim, and the physical
+// checks of issue 3 that need no reference (trim holds, energy without propulsion and drag,
+// stall speed from the lift table, sitting still on the gear, a failed aircraft).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include <pugixml.hpp>
+
+#include "aerie/fdm/aircraft.hpp"
+#include "aerie/fdm/atmosphere.hpp"
+#include "aerie/fdm/earth.hpp"
+#include "aerie/fdm/flight.hpp"
+#include "aerie/fdm/trim.hpp"
+#include "reference_flight.hpp"
+
+namespace aerie::fdm {
+namespace {
+
+constexpr double kD2R = std::numbers::pi / 180.0;
+constexpr double kDt = 1.0 / 120.0;
+constexpr double kKtsToFps = 1852.0 / (3600.0 * 0.3048);
+
+std::string rascal_xml() {
+  std::ifstream in(testing::rascal_dir() + "/rascal110.xml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::shared_ptr<const AircraftModel> rascal() {
+  static std::shared_ptr<const AircraftModel> m = [] {
+    LoadReport report;
+    auto model = AircraftModel::load(testing::rascal_dir(), report);
+    EXPECT_FALSE(report.has_errors()) << report.format();
+    return model;
+  }();
+  return m;
+}
+
+TrimRequest request(double kts, double alt_ft, double turn = 0.0) {
+  TrimRequest r;
+  r.vtrue_kts = kts;
+  r.alt_msl_ft = alt_ft;
+  r.lat_deg = 39.0084648;
+  r.lon_deg = -104.8887177;
+  r.psi_deg = 30.0;
+  r.turn_rate_deg_s = turn;
+  return r;
+}
+
+TEST(Aircraft, LoadsFromFolderOrFile) {
+  LoadReport a, b;
+  EXPECT_NE(AircraftModel::load(testing::rascal_dir(), a), nullptr) << a.format();
+  EXPECT_NE(AircraftModel::load(testing::rascal_dir() + "/rascal110.xml", b), nullptr)
+      << b.format();
+}
+
+TEST(Aircraft, MassPropertiesAsJsbsim) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  EXPECT_DOUBLE_EQ(m->weight_lbf(), 14.5);
+  EXPECT_NEAR(m->cg_in().x, 36.3958621, 1e-6);
+  EXPECT_NEAR(m->cg_in().z, 3.3903017, 1e-6);
+  EXPECT_NEAR(m->inertia().m[0][0], 1.96008, 1e-5);
+  EXPECT_NEAR(m->inertia().m[1][1], 1.56008, 1e-5);
+  EXPECT_NEAR(m->inertia().m[2][2], 1.91000, 1e-5);
+  EXPECT_NEAR(m->inertia().m[0][2], -6.84e-5, 1e-7);
+}
+
+TEST(Aircraft, MissingEngineFileIsAnErrorWithItsLine) {
+  std::string xml = rascal_xml();
+  const std::string from = "file=\"prop_18x8\"";
+  xml.replace(xml.find(from), from.size(), "file=\"no_such_prop\"");
+  LoadReport report;
+  EXPECT_EQ(AircraftModel::load_string(xml, testing::rascal_dir(), report), nullptr);
+  EXPECT_TRUE(report.mentions("no_such_prop.xml' not found")) << report.format();
+  EXPECT_NE(report.format().find("<string>:"), std::string::npos) << report.format();
+}
+
+TEST(Aircraft, UnknownElementsAndReadOnlyPropertiesAreReported) {
+  std::string xml = rascal_xml();
+  xml.replace(xml.find("</fdm_config>"), 13, "<external_reactions/></fdm_config>");
+  const std::string cd0 = "<property>aero/cl-squared</property>";
+  xml.replace(xml.find(cd0), cd0.size(), "<property>aero/never-written</property>");
+  LoadReport report;
+  EXPECT_NE(AircraftModel::load_string(xml, testing::rascal_dir(), report), nullptr);
+  EXPECT_TRUE(report.mentions("not supported")) << report.format();
+  EXPECT_TRUE(report.mentions("aero/never-written")) << report.format();
+}
+
+TEST(Aircraft, NotAnAircraft) {
+  LoadReport report;
+  EXPECT_EQ(AircraftModel::load_string("<propeller/>", ".", report), nullptr);
+  EXPECT_TRUE(report.has_errors());
+}
+
+TEST(Trim, ConvergesAndMatchesTheReferenceTrim) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  TrimRequest r = request(45.0, 14000.0);
+  r.psi_deg = 0.0;
+  const TrimResult t = trim(*m, r);
+  ASSERT_TRUE(t.converged) << t.message;
+  // The reference trim (JSBSim, README): throttle 0.15552751661017611, elevator
+  // -0.16341852628858583, aileron 0.027093252546266506, rudder 0.023552712669175253, theta
+  // 0.78155689 deg, RPM 4336.4517. JSBSim's trim stopped at wdot = 5.6e-5 ft/s^2.
+  EXPECT_NEAR(t.state.controls.throttle, 0.15552751661017611, 1e-4);
+  EXPECT_NEAR(t.state.controls.elevator, -0.16341852628858583, 1e-4);
+  EXPECT_NEAR(t.state.controls.aileron, 0.027093252546266506, 1e-4);
+  EXPECT_NEAR(t.state.controls.rudder, 0.023552712669175253, 1e-4);
+  EXPECT_NEAR(t.state.theta_rad / kD2R, 0.78155689352741142, 1e-3);
+  EXPECT_NEAR(t.state.prop_rpm, 4336.4517131537532, 0.5);
+}
+
+class TrimHolds : public ::testing::TestWithParam<std::tuple<double, double>> {};
+
+TEST_P(TrimHolds, AltitudeAndAirspeedFor10s) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  const auto [kts, alt] = GetParam();
+  const TrimResult t = trim(*m, request(kts, alt));
+  ASSERT_TRUE(t.converged) << t.message;
+  AircraftState s = m->make_state();
+  m->initialize(s, t.state);
+  const FlightData d0 = m->data(s);
+  double worst_alt = 0.0, worst_kts = 0.0;
+  for (int i = 0; i < 1200; ++i) {
+    m->step(s, kDt);
+    const FlightData d = m->data(s);
+    worst_alt = std::max(worst_alt, std::fabs(d.alt_msl_ft - d0.alt_msl_ft));
+    worst_kts = std::max(worst_kts, std::fabs(d.vtrue_kts - kts));
+  }
+  EXPECT_LT(worst_alt, 1.0);
+  EXPECT_LT(worst_kts, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(Speeds, TrimHolds,
+                         ::testing::Values(std::make_tuple(45.0, 14000.0),
+                                           std::make_tuple(35.0, 3000.0),
+                                           std::make_tuple(60.0, 8000.0)));
+
+TEST(Trim, SteadyTurnKeepsItsRate) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  const TrimResult t = trim(*m, request(50.0, 6000.0, 8.0));
+  ASSERT_TRUE(t.converged) << t.message;
+  EXPECT_GT(t.state.phi_rad, 0.1);  // banked right for a right turn
+  AircraftState s = m->make_state();
+  m->initialize(s, t.state);
+  const double psi0 = m->data(s).psi_deg;
+  const double alt0 = m->data(s).alt_msl_ft;
+  for (int i = 0; i < 600; ++i) m->step(s, kDt);
+  EXPECT_NEAR(std::remainder(m->data(s).psi_deg - psi0, 360.0), 40.0, 0.5);
+  EXPECT_NEAR(m->data(s).alt_msl_ft, alt0, 1.0);
+}
+
+TEST(Trim, ImpossibleSpeedFailsWithAReason) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  const TrimResult t = trim(*m, request(200.0, 1000.0));
+  EXPECT_FALSE(t.converged);
+  EXPECT_FALSE(t.message.empty());
+}
+
+// Potential energy per unit mass in the rotating frame: J2 gravitation plus the centrifugal
+// potential.
+double potential(const Vec3& p) {
+  const double r = norm(p);
+  const double s = p.z / r;
+  const double ar = earth::kSemiMajor_ft / r;
+  const double w = earth::kRotationRate_rad_s;
+  return -earth::kGM_ft3_s2 / r * (1.0 - 0.5 * earth::kJ2 * ar * ar * (3.0 * s * s - 1.0)) -
+         0.5 * w * w * (p.x * p.x + p.y * p.y);
+}
+
+TEST(Physics, EnergyIsConservedWithoutPropulsionAndDrag) {
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(rascal_xml().c_str()));
+  pugi::xml_node root = doc.child("fdm_config");
+  root.remove_child("propulsion");
+  pugi::xml_node aero = root.child("aerodynamics");
+  for (pugi::xml_node axis = aero.child("axis"); axis;) {
+    pugi::xml_node next = axis.next_sibling("axis");
+    if (std::string_view(axis.attribute("name").as_string()) == "DRAG") aero.remove_child(axis);
+    axis = next;
+  }
+  std::ostringstream out;
+  doc.save(out);
+  LoadReport report;
+  auto m = AircraftModel::load_string(out.str(), testing::rascal_dir(), report);
+  ASSERT_NE(m, nullptr) << report.format();
+  // Start from the reference cruise state (no thrust now: a glide with phugoid swings).
+  const auto ref = testing::read_csv(testing::data_dir() + "a_cruise.csv");
+  InitialState ic = testing::initial_state_from_row0(ref);
+  AircraftState s = m->make_state();
+  m->initialize(s, ic);
+  auto energy = [&](const AircraftState& st) {
+    const FlightData d = m->data(st);
+    return 0.5 * norm_squared(d.vned_fps) + potential(d.ecef_ft);
+  };
+  const double e0 = energy(s);
+  const FlightData d0 = m->data(s);
+  const double scale = 0.5 * norm_squared(d0.vned_fps) + 32.174 * d0.alt_msl_ft;
+  double worst = 0.0, min_alt = d0.alt_msl_ft, max_kinetic = 0.0;
+  for (int i = 0; i < 7200; ++i) {
+    m->step(s, kDt);
+    worst = std::max(worst, std::fabs(energy(s) - e0));
+    const FlightData d = m->data(s);
+    min_alt = std::min(min_alt, d.alt_msl_ft);
+    max_kinetic = std::max(max_kinetic, 0.5 * norm_squared(d.vned_fps));
+  }
+  EXPECT_LT(min_alt, d0.alt_msl_ft - 100.0);  // it did trade height for speed
+  EXPECT_LT(worst / scale, 1e-3);
+  // Stricter: within 0.1 % of the largest kinetic energy of the flight.
+  EXPECT_LT(worst / max_kinetic, 1e-3);
+}
+
+double lift_table_max(const std::string& xml) {
+  pugi::xml_document doc;
+  doc.load_string(xml.c_str());
+  double best = 0.0;
+  for (pugi::xml_node axis : doc.child("fdm_config").child("aerodynamics").children("axis")) {
+    if (std::string_view(axis.attribute("name").as_string()) != "LIFT") continue;
+    for (pugi::xml_node f : axis.children("function")) {
+      pugi::xml_node table = f.child("product").child("table");
+      if (!table) continue;
+      std::istringstream data(table.child("tableData").text().get());
+      double a = 0.0, cl = 0.0;
+      while (data >> a >> cl) best = std::max(best, cl);
+    }
+  }
+  return best;
+}
+
+TEST(Physics, StallSpeedFromTheLiftTable) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  const double cl_max = lift_table_max(rascal_xml());
+  ASSERT_NEAR(cl_max, 1.4, 1e-12);
+  const TrimResult t = trim(*m, request(40.0, 6000.0));
+  ASSERT_TRUE(t.converged) << t.message;
+  AircraftState s = m->make_state();
+  m->initialize(s, t.state);
+  const auto alpha = m->find_property("aero/alpha-rad");
+  ASSERT_TRUE(alpha.has_value());
+  // Power off, wings held level, and the elevator eased back slowly: the aircraft slows until
+  // the wing stalls (alpha passes the lift peak at 0.23 rad).
+  Controls c = t.state.controls;
+  c.throttle = 0.0;
+  double stall_fps = -1.0, stall_alt = 0.0;
+  for (int i = 0; i < 120 * 120 && stall_fps < 0.0; ++i) {
+    c.elevator = std::max(-1.0, t.state.controls.elevator - 0.01 * i * kDt);
+    const FlightData now = m->data(s);
+    c.aileron = std::clamp(
+        t.state.controls.aileron - 2.0 * now.phi_deg * kD2R - 0.5 * now.pqr_rad_s.x, -1.0, 1.0);
+    m->set_controls(s, c);
+    m->step(s, kDt);
+    if (s.props[*alpha] > 0.23) {
+      const FlightData d = m->data(s);
+      stall_fps = d.vtrue_kts * kKtsToFps;
+      stall_alt = d.alt_msl_ft;
+    }
+  }
+  ASSERT_GT(stall_fps, 0.0) << "never stalled";
+  const double rho = m->atmosphere().at(stall_alt).density_slug_ft3;
+  const double v_stall = std::sqrt(2.0 * m->weight_lbf() / (rho * m->wing_area_ft2() * cl_max));
+  EXPECT_NEAR(stall_fps / v_stall, 1.0, 0.10)
+      << "stall at " << stall_fps << " ft/s, predicted " << v_stall;
+}
+
+TEST(Physics, SitsStillOnItsGear) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  // On the equator h-sl equals the geodetic height; three-point attitude of the tail-dragger.
+  InitialState ic;
+  ic.lat_deg = 0.0;
+  ic.lon_deg = 10.0;
+  ic.alt_msl_ft = 1.30;
+  ic.theta_rad = 15.8 * kD2R;
+  ic.prop_rpm = 0.0;
+  AircraftState s = m->make_state();
+  m->initialize(s, ic);
+  for (int i = 0; i < 5 * 120; ++i) m->step(s, kDt);  // settle on the struts
+  const FlightData a = m->data(s);
+  for (int i = 0; i < 10 * 120; ++i) m->step(s, kDt);
+  const FlightData b = m->data(s);
+  const auto wow = m->find_property("gear/wow");
+  ASSERT_TRUE(wow.has_value());
+  EXPECT_EQ(s.props[*wow], 1.0);
+  EXPECT_LT(norm(b.ecef_ft - a.ecef_ft), 0.05);
+  EXPECT_LT(norm(b.uvw_fps), 0.01);
+  EXPECT_NEAR(b.theta_deg, a.theta_deg, 0.1);
+  EXPECT_GT(b.alt_geod_ft, 0.5);  // resting on the wheels, not on the fuselage
+}
+
+TEST(Physics, NonFiniteStateFailsOnlyThatAircraft) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  const TrimResult t = trim(*m, request(45.0, 14000.0));
+  ASSERT_TRUE(t.converged);
+  std::vector<AircraftState> fleet(3, m->make_state());
+  for (auto& s : fleet) m->initialize(s, t.state);
+  fleet[1].eom.vel_eci_fps.x = std::nan("");
+  for (int i = 0; i < 10; ++i) m->step_all(fleet, kDt);
+  EXPECT_FALSE(fleet[0].failed);
+  EXPECT_TRUE(fleet[1].failed);
+  EXPECT_FALSE(fleet[2].failed);
+  EXPECT_NEAR(fleet[2].eom.time_s, 10 * kDt, 1e-12);
+}
+
+TEST(Flight, ControlsCsvErrorsNameTheLine) {
+  std::string error;
+  EXPECT_FALSE(parse_controls_csv("frame,elevator_cmd\n1,0.1\n3,0.2\n", kDt, {}, error));
+  EXPECT_NE(error.find("line 3"), std::string::npos) << error;
+  EXPECT_FALSE(parse_controls_csv("frame,elevator_cmd\n1,abc\n", kDt, {}, error));
+  EXPECT_NE(error.find("column 2"), std::string::npos) << error;
+  auto rows = parse_controls_csv("time_s,throttle_cmd\n0.0083333333,1\n0.0166666667,0.5\n", kDt,
+                                 {0.1, 0.2, 0.3, 0.4}, error);
+  ASSERT_TRUE(rows.has_value()) << error;
+  EXPECT_EQ((*rows)[1].frame, 2);
+  EXPECT_DOUBLE_EQ((*rows)[1].controls.throttle, 0.5);
+  EXPECT_DOUBLE_EQ((*rows)[1].controls.elevator, 0.2);  // missing column keeps the initial value
+}
+
+TEST(Flight, InitJsonErrors) {
+  std::string error;
+  EXPECT_FALSE(parse_init_json("{\"lat_deg\": 1}", error));
+  EXPECT_NE(error.find("missing"), std::string::npos);
+  EXPECT_FALSE(parse_init_json("{\"trim\": {\"vtrue_kts\": 45, \"altitude\": 3}}", error));
+  EXPECT_NE(error.find("altitude"), std::string::npos);
+  auto t = parse_init_json("{\"trim\": {\"vtrue_kts\": 45, \"alt_msl_ft\": 14000}}", error);
+  ASSERT_TRUE(t.has_value()) << error;
+  EXPECT_TRUE(t->is_trim);
+  // What `aerie trim` prints reads back as the same state.
+  InitialState s;
+  s.lat_deg = 12.5;
+  s.theta_rad = 0.1;
+  s.controls.throttle = 0.3;
+  auto back = parse_init_json(init_json(s), error);
+  ASSERT_TRUE(back.has_value()) << error;
+  EXPECT_DOUBLE_EQ(back->state.lat_deg, 12.5);
+  EXPECT_DOUBLE_EQ(back->state.theta_rad, 0.1);
+  EXPECT_DOUBLE_EQ(back->state.controls.throttle, 0.3);
+}
+
+}  // namespace
+}  // namespace aerie::fdm
