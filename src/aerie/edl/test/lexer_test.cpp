@@ -149,6 +149,7 @@ TEST(Lexer, CModeSplitsOperators) {
   Diagnostics diags;
   const auto t = lex("A&&B+1>=0x2 || !defined(C)", diags, LexMode::C);
   std::vector<std::string> texts;
+  texts.reserve(t.size());
   for (const Token& x : t) texts.push_back(x.text);
   const std::vector<std::string> expected = {"A",  "&&", "B",       "+", "1", ">=", "0x2",
                                              "||", "!",  "defined", "",  "C", ""};

@@ -57,7 +57,7 @@ class TempDir final {
 
   const std::filesystem::path& path() const { return path_; }
   std::filesystem::path write(const std::string& rel, std::string_view text) const {
-    const std::filesystem::path p = path_ / rel;
+    std::filesystem::path p = path_ / rel;
     std::filesystem::create_directories(p.parent_path());
     std::ofstream(p, std::ios::binary) << text;
     return p;
@@ -73,7 +73,7 @@ inline std::string line_with(const std::string& messages, std::string_view needl
   while (start < messages.size()) {
     std::size_t end = messages.find('\n', start);
     if (end == std::string::npos) end = messages.size();
-    const std::string line = messages.substr(start, end - start);
+    std::string line = messages.substr(start, end - start);
     if (line.find(needle) != std::string::npos) return line;
     start = end + 1;
   }
