@@ -22,6 +22,7 @@ class Diagnostics;
 namespace aerie::core {
 
 struct TypeInfo;
+class Builder;
 
 class Component {
  public:
@@ -62,6 +63,14 @@ class Component {
   // children); the Factory calls it once all slots are set. Problems go to `diags` at the
   // location of the component (or child) they concern. The default accepts everything.
   virtual void validate(edl::Diagnostics& diags) const;
+
+  // Lets a type build one of its slots from the syntax itself (e.g. a generator that builds
+  // many players from one template form). Called by the Builder for every slot of the form
+  // before the usual conversion; return true when the slot was handled. The default: false.
+  virtual bool build_slot(const edl::Node& /*form*/, const edl::Slot& /*slot*/,
+                          Builder& /*builder*/) {
+    return false;
+  }
 
  private:
   Component* parent_ = nullptr;

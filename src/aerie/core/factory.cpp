@@ -318,6 +318,10 @@ std::unique_ptr<Component> Builder::build(const edl::Node& node, const TypeInfo*
   for (const SlotSpec* s : factory_.all_slots(*type)) known.push_back(s->name);
   std::vector<const edl::Slot*> given;
   for (const auto& slot : node.slots) {
+    if (slot.value && c->build_slot(node, slot, *this)) {
+      c->note_slot_given(slot.name);
+      continue;
+    }
     const SlotSpec* spec = factory_.find_slot(*type, slot.name);
     if (spec == nullptr) {
       diags_.error(slot.name_location, "unknown slot '" + slot.name + "' in " + type->name +

@@ -83,6 +83,11 @@ class Builder final {
   // "file:line:col" of a location plus its include chain: "(included from file:line)".
   std::string describe(const edl::Location& loc) const;
 
+  // For components that build slots themselves (Component::build_slot).
+  const Factory& factory() const { return factory_; }
+  const edl::SourceManager& sources() const { return sources_; }
+  edl::Diagnostics& diagnostics() const { return diags_; }
+
  private:
   bool convert(const SlotSpec& spec, const edl::Node& value, std::string_view owner,
                SlotValue& out);

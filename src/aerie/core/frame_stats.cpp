@@ -97,7 +97,7 @@ std::string stats_report(const StatsSummary& s) {
   std::snprintf(buf.data(), buf.size(),
                 "frames %llu (period %.3f ms)\n"
                 "P_rt %.2f%%\n"
-                "update ms: mean %.3f  p50 %.3f  p99 %.3f  max %.3f\n"
+                "update ms: mean %.4g  p50 %.4g  p99 %.4g  max %.4g\n"
                 "late frames %llu, max lag %.3f ms\n",
                 static_cast<unsigned long long>(s.frames), s.frame_period_ms, s.p_rt_percent,
                 s.mean_ms, s.p50_ms, s.p99_ms, s.max_ms,

@@ -55,6 +55,13 @@ class Player : public Component {
   // the direct ones (from any slot, in source order); a system runs the systems nested in it.
   const std::vector<System*>& systems() const { return all_systems_; }
 
+  // A player that stands for others (e.g. a randomly placed swarm) returns them here; they
+  // replace it in the simulation's players list when the simulation is initialised, before
+  // any reset, and it keeps owning them. The default: the player itself.
+  virtual std::vector<Player*> expand(Simulation& /*sim*/, std::uint64_t /*seed*/) {
+    return {this};
+  }
+
   // Called once by Simulation::initialize: links the player and its systems to the tree and
   // sets the state from the initial conditions. Overrides call the base first.
   virtual void reset(Simulation& sim, std::size_t index, std::uint16_t type_index);

@@ -75,6 +75,7 @@ void Simulation::initialize(std::uint64_t seed) {
   if (initialized()) throw std::logic_error("Simulation::initialize called twice");
   seed_ = seed;
   reference_ = geo::LocalFrame({ref_lat_rad_, ref_lon_rad_, 0.0});
+  expand_players(seed);
   player_types_.clear();
   for (std::size_t i = 0; i < players_.size(); ++i) {
     Player* p = players_[i];
@@ -85,6 +86,24 @@ void Simulation::initialize(std::uint64_t seed) {
   }
   scheduler_ = std::make_unique<FrameScheduler>(*this, players_, tc_threads(), bg_threads());
   scheduler_->publish_initial();
+}
+
+void Simulation::expand_players(std::uint64_t seed) {
+  std::vector<Player*> expanded;
+  expanded.reserve(players_.size());
+  for (Player* p : players_) {
+    const std::vector<Player*> some = p->expand(*this, seed);
+    expanded.insert(expanded.end(), some.begin(), some.end());
+  }
+  players_ = std::move(expanded);
+  std::map<std::uint32_t, const Player*> seen;
+  for (const Player* p : players_) {
+    const auto [it, fresh] = seen.emplace(p->id(), p);
+    if (!fresh) {
+      throw std::invalid_argument(p->origin() + ": duplicate player id " + std::to_string(p->id()) +
+                                  " (also " + it->second->origin() + ")");
+    }
+  }
 }
 
 const Snapshot& Simulation::snapshot() const {

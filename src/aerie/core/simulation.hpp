@@ -99,6 +99,9 @@ class Simulation final : public Component {
   void validate(edl::Diagnostics& diags) const override;
 
  private:
+  // Replaces players that stand for others (Player::expand) by what they expand into.
+  void expand_players(std::uint64_t seed);
+
   double ref_lat_rad_ = 0.0;
   double ref_lon_rad_ = 0.0;
   std::vector<Player*> players_;

@@ -1,0 +1,94 @@
+#pragma once
+// Options shared by every subcommand that reads a scenario: the file, -D NAME[=VALUE],
+// -I DIR and --plugin LIB.so, and the steps they all take: load plugins, read, build, and
+// print every problem. Header-only because the aerie target compiles only main.cpp and the
+// cmd_*.cpp files.
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aerie/core/plugin.hpp"
+#include "aerie/core/scenario.hpp"
+#include "aerie/edl/reader.hpp"
+#include "command.hpp"
+
+namespace aerie::app {
+
+struct ScenarioOptions {
+  std::string file;
+  std::vector<std::string> defines;
+  std::vector<std::string> include_dirs;
+  std::vector<std::string> plugins;
+};
+
+inline void add_plugin_option(CLI::App& sub, ScenarioOptions& o) {
+  sub.add_option("--plugin", o.plugins,
+                 "Load a shared library that registers more component types (repeatable); "
+                 "plugins are loaded before the scenario is read")
+      ->type_name("LIB.so");
+}
+
+inline void add_scenario_options(CLI::App& sub, ScenarioOptions& o) {
+  sub.add_option("file", o.file, "Scenario file (.edl or .epp)")->required()->type_name("FILE");
+  sub.add_option("-D,--define", o.defines,
+                 "Define a preprocessor macro, as for cpp: NAME or NAME=VALUE (repeatable)")
+      ->type_name("NAME[=VALUE]");
+  sub.add_option("-I,--include-dir", o.include_dirs,
+                 "Search DIR for #include files after the including file's folder (repeatable)")
+      ->type_name("DIR");
+  add_plugin_option(sub, o);
+}
+
+// Loads the plugins; prints the reason and returns false on the first that fails.
+inline bool load_plugins(const ScenarioOptions& o) {
+  for (const auto& p : o.plugins) {
+    const std::string error = core::load_plugin(p);
+    if (!error.empty()) {
+      std::cerr << "aerie: cannot load plugin " << p << ": " << error << '\n';
+      return false;
+    }
+  }
+  return true;
+}
+
+inline edl::ReadOptions read_options(const ScenarioOptions& o) {
+  edl::ReadOptions r;
+  for (const auto& d : o.include_dirs) r.include_dirs.emplace_back(d);
+  for (const auto& d : o.defines) {
+    const auto eq = d.find('=');
+    if (eq == std::string::npos) {
+      r.defines.emplace_back(d, "1");
+    } else {
+      r.defines.emplace_back(d.substr(0, eq), d.substr(eq + 1));
+    }
+  }
+  return r;
+}
+
+// A scenario read and built, with the files and messages that came with it.
+struct LoadedScenario {
+  edl::SourceManager sources;
+  edl::Diagnostics diags;
+  std::unique_ptr<core::Station> station;
+};
+
+// Loads plugins, reads and builds the scenario, and prints all problems to stderr. Returns
+// null (exit code 2 for the caller) when anything was wrong.
+inline std::unique_ptr<LoadedScenario> load_scenario_or_report(const ScenarioOptions& o) {
+  if (!load_plugins(o)) return nullptr;
+  auto s = std::make_unique<LoadedScenario>();
+  s->station = core::load_scenario(o.file, read_options(o), s->sources, s->diags);
+  const std::string messages = s->diags.format(s->sources);
+  if (!messages.empty()) std::cerr << messages;
+  if (!s->station || s->diags.has_errors()) {
+    std::cerr << o.file << ": " << s->diags.error_count() << " error(s)\n";
+    return nullptr;
+  }
+  return s;
+}
+
+}  // namespace aerie::app
