@@ -26,11 +26,23 @@ inline constexpr double kPoundToKilogram = 0.45359237;
 inline constexpr double kSlugToKilogram = 14.593902937206364;
 inline constexpr double kPoundForceToNewton = 4.4482216152605;
 
-inline constexpr double deg_to_rad(double deg) { return deg * kDegToRad; }
-inline constexpr double rad_to_deg(double rad) { return rad * kRadToDeg; }
-inline constexpr double ft_to_m(double ft) { return ft * kFootToMeter; }
-inline constexpr double m_to_ft(double m) { return m / kFootToMeter; }
-inline constexpr double kt_to_mps(double kt) { return kt * kKnotToMps; }
-inline constexpr double mps_to_kt(double mps) { return mps / kKnotToMps; }
+inline constexpr double deg_to_rad(double deg) {
+  return deg * kDegToRad;
+}
+inline constexpr double rad_to_deg(double rad) {
+  return rad * kRadToDeg;
+}
+inline constexpr double ft_to_m(double ft) {
+  return ft * kFootToMeter;
+}
+inline constexpr double m_to_ft(double m) {
+  return m / kFootToMeter;
+}
+inline constexpr double kt_to_mps(double kt) {
+  return kt * kKnotToMps;
+}
+inline constexpr double mps_to_kt(double mps) {
+  return mps / kKnotToMps;
+}
 
 }  // namespace aerie::units
