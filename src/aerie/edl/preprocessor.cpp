@@ -808,14 +808,23 @@ void Preprocessor::expand(Macro& macro, const Token& name, Source& src, std::siz
   const auto active = std::find(active_.begin(), active_.end(), &macro);
   if (active != active_.end()) {
     // As in C, a macro's name inside its own expansion is left alone: `#define Autopilot
-    // ( Autopilot ... )` is fine. Reaching it again through other macros (A -> B -> A) is
-    // almost surely a mistake, so that is an error instead of a silently kept word.
+    // ( Autopilot ... )` is fine. Reaching it again through other macros (A -> B -> A), or a
+    // function-like macro calling itself, is almost surely a mistake, so that is an error
+    // instead of a silently kept word.
     const bool call = !macro.function_like || src.next_is_lparen();
-    if (active + 1 != active_.end() && call) {
+    if (call && (active + 1 != active_.end() || macro.function_like)) {
       std::string chain;
       for (auto it = active; it != active_.end(); ++it) chain += (*it)->name + " -> ";
       chain += macro.name;
       diags_.error(name.location, "recursive macro: " + chain + " (a macro cannot use itself)");
+      if (macro.function_like) {
+        // Drop the call's arguments too, so they are not parsed as stray text.
+        int level = 0;
+        while (std::optional<Token> t = src.take()) {
+          if (t->kind == TokenKind::LParen) ++level;
+          if (t->kind == TokenKind::RParen && --level == 0) break;
+        }
+      }
       emit_invalid(out, name);
     } else {
       emit(out, name);

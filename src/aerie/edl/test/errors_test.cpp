@@ -204,6 +204,14 @@ TEST(Errors, IndirectMacroRecursion) {
   EXPECT_EQ(r.diags.error_count(), 1u) << r.messages;
 }
 
+TEST(Errors, FunctionLikeMacroCallingItself) {
+  const auto r = read_text("#define M(x) ( W v: M(x) )\n( R a: M(1) )");
+  EXPECT_FALSE(r.doc);
+  EXPECT_EQ(line_with(r.messages, "error"),
+            "test.edl:2:8: error: recursive macro: M -> M (a macro cannot use itself)");
+  EXPECT_EQ(r.diags.error_count(), 1u) << r.messages;
+}
+
 TEST(Errors, MacroExpansionDepthLimit) {
   std::string text;
   for (int i = 0; i < 40; ++i) {
@@ -385,6 +393,57 @@ TEST(Errors, DiagnosticsOfTheSameProblemAreNotRepeated) {
   diags.warning(Location{0, 1, 1}, "x");
   EXPECT_EQ(diags.error_count(), 1u);
   EXPECT_EQ(diags.all().size(), 2u);
+}
+
+}  // namespace
+}  // namespace aerie::edl
+
+namespace aerie::edl {
+namespace {
+
+// Inputs of the kind the fuzzer produces: each must end in diagnostics (or a document),
+// quickly, without a crash.
+TEST(Errors, HostileInputsEndInDiagnostics) {
+  const std::string inputs[] = {
+      "#define M(x) M(x)\nM(1)",
+      "#define M(x) x x x x\n( R v: [ M(M(M(M(M(M(M(M(M(M(1)))))))))) ] )",
+      "#define A(",
+      "#define A(x",
+      "#define A(x,",
+      "#if defined(",
+      "#if (((((",
+      "#if 1 ? 2",
+      "#ifdef\n#endif",
+      "#undef\n",
+      "#include \"",
+      "#include <",
+      "#include <>",
+      std::string("( A \0 b: \"\0\" )", 15),
+      "\"\\",
+      "/*",
+      "( A b: [ ( ( ( ] ) )",
+      "{ : : : }",
+      "a: b: c: d:",
+      "#elif\n#else\n#endif\n#endif",
+      "#define defined 1",
+      "#define F() x\nF(1)",
+      "#define F(a) a\nF((1)",
+      "#if 0x\n#endif",
+      "#if 99999999999999999999999\n#endif",
+      "#if -9223372036854775807 - 1 / -1\n#endif",
+      "#if 1 << 99\n#endif",
+      "\\\n\\\n#\\\ndefine X 1\nX",
+      "(((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((",
+  };
+  ReadOptions options;
+  options.allow_includes = false;
+  for (const std::string& in : inputs) {
+    const auto r = test::read_text(in, options);
+    if (!r.doc) {
+      EXPECT_TRUE(r.diags.has_errors()) << "failed without an error: " << in;
+    }
+    EXPECT_FALSE(r.doc && r.diags.has_errors()) << in;
+  }
 }
 
 }  // namespace
