@@ -56,6 +56,13 @@ enum class Function::Op : std::uint8_t {
   kJumpIfTrue,   // pop; if binary(v) pc = arg
   kSwitch,       // pop index; pc += 1 + clamp(round(index), 0, arg - 1) (onto a kJump table)
   kInterp1d,     // pop arg values (x, x1, y1, ..., xn, yn); push JSBSim's interpolate1d
+  // Fused forms of "push operand; binary op" (same arithmetic, one dispatch).
+  kAddProp,  // top += value * props[arg]
+  kSubProp,
+  kMulProp,
+  kAddConst,  // top += value
+  kSubConst,
+  kMulConst,
 };
 
 namespace {
@@ -158,7 +165,8 @@ const std::unordered_map<std::string_view, OpInfo>& fixed_ops() {
 }
 
 bool reads_state(Op op) {
-  return op == Op::kProp || op == Op::kTable || op == Op::kStore;
+  return op == Op::kProp || op == Op::kTable || op == Op::kStore || op == Op::kAddProp ||
+         op == Op::kSubProp || op == Op::kMulProp;
 }
 
 }  // namespace
@@ -238,8 +246,9 @@ class FunctionCompiler {
       if (name == "max") op = Op::kMax;
       ok = expression(args[0], nesting + 1);
       for (int i = 1; i < n; ++i) {
+        const std::size_t arg_start = f_.code_.size();
         ok = expression(args[static_cast<std::size_t>(i)], nesting + 1) && ok;
-        emit(op, 0, 0.0, -1);
+        if (!fuse(arg_start, op)) emit(op, 0, 0.0, -1);
       }
       if (name == "avg") emit(Op::kDivConst, 0, static_cast<double>(n), 0);
     } else if (name == "and" || name == "or") {
@@ -344,6 +353,31 @@ class FunctionCompiler {
     return f_.code_.size() - 1;
   }
 
+  // When the operand just compiled is one push of a property or constant, turns it and the
+  // binary op into one fused instruction. Jumps already patched point at or before arg_start,
+  // where the fused instruction now does the push and the op together.
+  bool fuse(std::size_t arg_start, Op op) {
+    if (f_.code_.size() != arg_start + 1) return false;
+    Function::Instr& in = f_.code_[arg_start];
+    const bool prop = in.op == Op::kProp;
+    if (!prop && in.op != Op::kConst) return false;
+    switch (op) {
+      case Op::kAdd:
+        in.op = prop ? Op::kAddProp : Op::kAddConst;
+        break;
+      case Op::kSub:
+        in.op = prop ? Op::kSubProp : Op::kSubConst;
+        break;
+      case Op::kMul:
+        in.op = prop ? Op::kMulProp : Op::kMulConst;
+        break;
+      default:
+        return false;
+    }
+    depth_ -= 1;
+    return true;
+  }
+
   void patch(std::size_t jump) { f_.code_[jump].arg = static_cast<std::uint32_t>(f_.code_.size()); }
 
   // A sub-tree that reads nothing is replaced by its value, as JSBSim does.
@@ -409,6 +443,9 @@ Function Function::compile(pugi::xml_node function_element, const XmlDocument& d
     f.tables_.clear();
     f.max_depth_ = 1;
   }
+  if (function_element.attribute("copyto")) {
+    report.error(doc.where(function_element), "copyto= is not supported");
+  }
   if (const char* name = function_element.attribute("name").value(); *name != '\0') {
     f.output_ = catalog.intern(output_name(name, prefix));
     catalog.note_written(*f.output_, doc.where(function_element));
@@ -465,7 +502,9 @@ bool Function::is_constant() const {
 std::vector<PropertyId> Function::inputs() const {
   std::vector<PropertyId> out;
   for (const Instr& i : code_) {
-    if (i.op == Op::kProp) out.push_back(i.arg);
+    if (i.op == Op::kProp || i.op == Op::kAddProp || i.op == Op::kSubProp || i.op == Op::kMulProp) {
+      out.push_back(i.arg);
+    }
     if (i.op == Op::kTable) tables_[i.arg].append_inputs(out);
   }
   std::sort(out.begin(), out.end());
@@ -524,6 +563,24 @@ double Function::run_range(std::size_t pc, const double* props, double* store) c
       case Op::kMax:
         --sp;
         if (stack[sp] > stack[sp - 1] || std::isnan(stack[sp - 1])) stack[sp - 1] = stack[sp];
+        break;
+      case Op::kAddProp:
+        stack[sp - 1] += in.value * props[in.arg];
+        break;
+      case Op::kSubProp:
+        stack[sp - 1] -= in.value * props[in.arg];
+        break;
+      case Op::kMulProp:
+        stack[sp - 1] *= in.value * props[in.arg];
+        break;
+      case Op::kAddConst:
+        stack[sp - 1] += in.value;
+        break;
+      case Op::kSubConst:
+        stack[sp - 1] -= in.value;
+        break;
+      case Op::kMulConst:
+        stack[sp - 1] *= in.value;
         break;
       case Op::kDivConst:
         stack[sp - 1] /= in.value;

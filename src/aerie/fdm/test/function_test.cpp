@@ -155,8 +155,8 @@ TEST(Function, ConstantSubtreesAreFolded) {
   Compiled c(R"(<function><product><p>x</p>
       <sum><v>1</v><v>2</v></sum><quotient><v>1</v><v>4</v></quotient></product></function>)");
   ASSERT_FALSE(c.report.has_errors());
-  // p(x), const 3, mul, const 0.25, mul.
-  EXPECT_EQ(c.f.program_size(), 5U);
+  // p(x), then "times 3" and "times 0.25" fused into one instruction each.
+  EXPECT_EQ(c.f.program_size(), 3U);
   c.p("x") = 8.0;
   EXPECT_EQ(c.eval(), 6.0);
   EXPECT_FALSE(c.f.is_constant());
