@@ -96,7 +96,13 @@ std::string describe(const Token& token) {
 }
 
 Lexer::Lexer(std::string_view text, std::uint32_t file_id, Diagnostics& diags)
-    : text_(text), file_id_(file_id), diags_(diags) {}
+    : text_(text), file_id_(file_id), diags_(diags) {
+  // A UTF-8 byte order mark (some Windows editors write one) is not part of the text.
+  if (text_.substr(0, 3) == "\xEF\xBB\xBF") {
+    pos_ = 3;
+    line_begin_ = 3;
+  }
+}
 
 Location Lexer::here() const {
   return Location{file_id_, line_, static_cast<std::uint32_t>(pos_ - line_begin_ + 1)};

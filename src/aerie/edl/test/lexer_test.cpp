@@ -198,6 +198,21 @@ TEST(Lexer, UnexpectedCharacterIsReportedAndMarked) {
   EXPECT_EQ(t[4].text, "c");
 }
 
+TEST(Lexer, ByteOrderMarkIsSkipped) {
+  const auto t = lex_ok("\xEF\xBB\xBF( A )");
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].location.column, 1u);
+  EXPECT_TRUE(t[0].at_line_start);
+}
+
+TEST(Lexer, WindowsLineEndings) {
+  const auto t = lex_ok("( A\r\n  x: \"s\"\r\n)\r\n");
+  ASSERT_EQ(t.size(), 5u);
+  EXPECT_EQ(t[3].text, "s");
+  EXPECT_EQ(t[4].location.line, 3u);
+  EXPECT_EQ(t[4].location.column, 1u);
+}
+
 TEST(Lexer, QuietModeSuppressesStringErrors) {
   Diagnostics diags;
   Lexer lexer("don't \"x", 0, diags);
