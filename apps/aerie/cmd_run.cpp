@@ -7,6 +7,7 @@
 
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
+#include "aerie/flight/swarm_outputs.hpp"
 #include "command.hpp"
 #include "scenario_options.hpp"
 
@@ -34,6 +35,7 @@ struct RunArgs {
   std::string stats;
   std::string frames_csv;
   bool quiet = false;
+  flight::SwarmOutputOptions swarm;  // --summary, --trajectories (swarm layer)
 };
 
 CommandRun add_run(CLI::App& sub) {
@@ -64,6 +66,17 @@ CommandRun add_run(CLI::App& sub) {
                  "Write one row per frame (frame,sim_time_s,update_ms,lag_ms,late) to FILE")
       ->type_name("FILE");
   sub.add_flag("--quiet", a->quiet, "Do not print the end-of-run report");
+  sub.add_option("--summary", a->swarm.summary_json,
+                 "Write the swarm summary (separation, near misses, radius, groups, losses) as "
+                 "JSON to FILE; the summary is printed whenever the scenario has UAVs")
+      ->type_name("FILE");
+  sub.add_option("--trajectories", a->swarm.trajectories_csv,
+                 "Write every UAV's position and attitude to FILE (CSV)")
+      ->type_name("FILE");
+  sub.add_option("--trajectory-rate", a->swarm.trajectory_rate_hz,
+                 "Rows per UAV per simulated second in --trajectories (default 1)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("HZ");
   sub.footer(
       "Statistics (thesis eq. 1): the update duration of a frame is all its time-critical "
       "work (every player and its systems, and publishing the snapshot); P_rt is the share "
@@ -96,6 +109,15 @@ CommandRun add_run(CLI::App& sub) {
         std::cerr << "aerie: cannot write " << a->frames_csv << '\n';
         return kExitBadInput;
       }
+    }
+
+    a->swarm.print_summary = !a->quiet;
+    std::unique_ptr<flight::SwarmOutputs> swarm;
+    try {
+      swarm = std::make_unique<flight::SwarmOutputs>(sim, a->swarm);
+    } catch (const std::exception& e) {
+      std::cerr << "aerie: " << e.what() << '\n';
+      return kExitBadInput;
     }
 
     g_stop_requested.store(false);
@@ -139,6 +161,7 @@ CommandRun add_run(CLI::App& sub) {
       if (res.interrupted) std::cout << "interrupted at t = " << sim.time_s() << " s\n";
       std::cout << core::stats_report(summary);
     }
+    std::cout << swarm->finish();
     return kExitOk;
   };
 }

@@ -5,10 +5,17 @@ set(AERIE_FLIGHT_DEPS aerie_base nlohmann_json::nlohmann_json)
 if(TARGET aerie_core AND TARGET aerie_fdm)
   list(APPEND AERIE_FLIGHT_SOURCES
     swarm_world.cpp flight_model.cpp swarm_autopilot.cpp simap.cpp waypoint.cpp navigation.cpp
-    onboard_control_agent.cpp reynolds_agent.cpp uav.cpp)
+    onboard_control_agent.cpp reynolds_agent.cpp uav.cpp random_swarm.cpp swarm_outputs.cpp)
   list(APPEND AERIE_FLIGHT_DEPS aerie_core aerie_fdm)
 endif()
-aerie_add_library(flight SOURCES ${AERIE_FLIGHT_SOURCES} DEPS ${AERIE_FLIGHT_DEPS})
+# An OBJECT library rather than aerie_add_library's static one: the types register themselves
+# with the Factory from static initialisers that nothing references, which a static archive
+# would drop at link time. Otherwise the same settings as aerie_add_library.
+add_library(aerie_flight OBJECT ${AERIE_FLIGHT_SOURCES})
+add_library(aerie::flight ALIAS aerie_flight)
+target_include_directories(aerie_flight PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(aerie_flight PUBLIC ${AERIE_FLIGHT_DEPS} PRIVATE aerie_options)
 # Where FlightModel looks for aircraft after the scenario's folder: the source tree, then
 # the install prefix's data folder.
 target_compile_definitions(aerie_flight PRIVATE AERIE_FLIGHT_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}"
