@@ -51,7 +51,7 @@ struct OutputSlot {
 // The parts every JSBSim component has (FGFCSComponent): inputs, outputs, clipping.
 class BasicComponent : public FcsComponent {
  public:
-  std::vector<Param> inputs;  // properties only (sign in value)
+  std::vector<Param> inputs;
   std::vector<OutputSlot> outputs;
   bool clip = false;
   bool cyclic = false;
@@ -696,10 +696,9 @@ class FcsLoader {
       report_.error(where, str_cat({"<", c.type, "> needs a name= attribute"}));
       ok = false;
     }
+    // Inputs are properties (with an optional '-'); a number is taken as a constant input.
     for (pugi::xml_node in = e.child("input"); in; in = in.next_sibling("input")) {
-      const PropertyRef ref =
-          parse_property_ref(trimmed_text(in), "", catalog_, doc.where(in), report_);
-      c.inputs.push_back({true, ref.id, ref.sign});
+      c.inputs.push_back(param(in, doc));
     }
     const int n = static_cast<int>(c.inputs.size());
     if (n < min_inputs || (max_inputs >= 0 && n > max_inputs)) {

@@ -79,6 +79,18 @@ TEST(FcsSummer, SumsSignedInputsBiasAndClips) {
   EXPECT_EQ(r.p("fcs/pitch-trim-sum"), -1.0);
 }
 
+TEST(FcsSummer, ConstantInputsAndCyclicClip) {
+  Rig r(channel(R"(<summer name="heading"><input>fcs/psi</input><input>0.25</input>
+      <clipto type="cyclic"><min>0</min><max>360</max></clipto></summer>)"));
+  ASSERT_FALSE(r.report.has_errors()) << r.report.format();
+  r.p("fcs/psi") = 359.75 + 10.0;
+  r.run(0.01);
+  EXPECT_DOUBLE_EQ(r.p("fcs/heading"), 10.0);  // 370 wraps to 10
+  r.p("fcs/psi") = -20.25;
+  r.run(0.01);
+  EXPECT_DOUBLE_EQ(r.p("fcs/heading"), 340.0);
+}
+
 TEST(FcsGain, PureScheduledAndAerosurfaceScale) {
   Rig r(channel(R"(
       <pure_gain name="g1"><input>fcs/in</input><gain>fcs/k</gain></pure_gain>
