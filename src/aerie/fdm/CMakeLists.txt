@@ -20,3 +20,5 @@ target_sources(aerie_fdm PRIVATE
   atmosphere.cpp earth.cpp eom.cpp propulsion.cpp ground.cpp
   aircraft_load.cpp aircraft_step.cpp trim.cpp flight.cpp)
 aerie_add_test(aerie_fdm_physics_tests SOURCES test/physics_test.cpp DEPS aerie_fdm)
+aerie_add_test(aerie_fdm_aircraft_tests SOURCES test/aircraft_test.cpp DEPS aerie_fdm)
+aerie_add_test(aerie_fdm_validation_tests SOURCES test/validation_test.cpp DEPS aerie_fdm)

@@ -231,12 +231,6 @@ void AircraftLoader::intern_slots() {
   s.v_down = written("velocities/v-down-fps");
   s.h_dot = written("velocities/h-dot-fps");
   s.gamma = written("flight-path/gamma-rad");
-  s.phi = written("attitude/phi-rad");
-  s.theta = written("attitude/theta-rad");
-  s.psi = written("attitude/psi-rad");
-  s.phi_deg = written("attitude/phi-deg");
-  s.theta_deg = written("attitude/theta-deg");
-  s.psi_deg = written("attitude/psi-deg");
   s.h_sl = written("position/h-sl-ft");
   s.h_agl = written("position/h-agl-ft");
   s.lat_gc = written("position/lat-gc-rad");
@@ -749,6 +743,18 @@ void AircraftLoader::load() {
       report_.warning(doc_.where(c),
                       std::string("<") + std::string(n) + "> is not supported and is ignored");
   }
+  // Euler angles cost three inverse trigonometric calls a step: computed only if read.
+  ModelSlots& s = m_.slots_;
+  for (const char* n : {"attitude/phi-rad", "attitude/theta-rad", "attitude/psi-rad",
+                        "attitude/phi-deg", "attitude/theta-deg", "attitude/psi-deg"}) {
+    if (m_.catalog_.find(n)) m_.euler_read_ = true;
+  }
+  s.phi = written("attitude/phi-rad");
+  s.theta = written("attitude/theta-rad");
+  s.psi = written("attitude/psi-rad");
+  s.phi_deg = written("attitude/phi-deg");
+  s.theta_deg = written("attitude/theta-deg");
+  s.psi_deg = written("attitude/psi-deg");
   m_.catalog_.report_unwritten(report_);
 }
 

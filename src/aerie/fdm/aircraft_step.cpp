@@ -61,7 +61,7 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
   EomState& eom = s.eom;
 
   // Inertial: J2 gravitation at the new position.
-  const Vec3 gravity = earth::gravity_j2(k.ecef_ft);
+  const Vec3& gravity = k.gravity_ecef;
   const double radius = norm(k.ecef_ft);
   const double sin_lat_gc = k.ecef_ft.z / radius;
   const double sea_level_radius =
@@ -80,13 +80,15 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
   p[sl.v_east] = k.vned_fps.y;
   p[sl.v_down] = k.vned_fps.z;
   p[sl.h_dot] = -k.vned_fps.z;
-  const Vec3 euler = euler_angles(k.tl2b);
-  p[sl.phi] = euler.x;
-  p[sl.theta] = euler.y;
-  p[sl.psi] = euler.z;
-  p[sl.phi_deg] = euler.x * kRadToDeg;
-  p[sl.theta_deg] = euler.y * kRadToDeg;
-  p[sl.psi_deg] = euler.z * kRadToDeg;
+  if (euler_read_) {
+    const Vec3 euler = euler_angles(k.tl2b);
+    p[sl.phi] = euler.x;
+    p[sl.theta] = euler.y;
+    p[sl.psi] = euler.z;
+    p[sl.phi_deg] = euler.x * kRadToDeg;
+    p[sl.theta_deg] = euler.y * kRadToDeg;
+    p[sl.psi_deg] = euler.z * kRadToDeg;
+  }
 
   // Atmosphere at h-sl.
   const AtmosphereSample atm = atmosphere_.at(h_sl);
@@ -97,8 +99,13 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
   p[sl.rho_sl] = atmosphere_.sea_level_density();
   p[sl.sigma] = atm.density_slug_ft3 / atmosphere_.sea_level_density();
 
-  // Flight control system.
-  fcs_.run(p, dt);
+  // Flight control system. JSBSim runs it during RunIC and trim with dt = 0 (a rate-1 channel
+  // executes whenever its frame count has reached its rate, which holds with integration
+  // suspended); FlightControlSystem::run skips channels when dt == 0, so a passes without
+  // integration use a vanishing step instead: summers and gains are unaffected and filters,
+  // integrators and actuators move by nothing, as with JSBSim's dt = 0.
+  constexpr double kSuspendedDt = 1e-300;
+  fcs_.run(p, dt > 0.0 ? dt : kSuspendedDt);
 
   // Auxiliary: air-relative velocity, alpha, beta and their rates (with the previous step's
   // udot/wdot, as JSBSim), qbar, Mach.
@@ -122,8 +129,18 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
       bdot = (uvwdot.y * vt - aero_uvw.y * vtdot) / (vt * std::sqrt(muw));
     }
   }
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
-  const double cb = std::cos(beta), sb = std::sin(beta);
+  // cos/sin of alpha and beta straight from the velocity (the same values as the trigonometric
+  // functions of the atan2 results, without the calls).
+  double ca = 1.0, sa = 0.0, cb = 1.0, sb = 0.0;
+  if (vt > 0.001) {
+    const double uw = std::sqrt(muw);
+    cb = uw / vt;
+    sb = aero_uvw.y / vt;
+    if (muw >= 1e-6) {
+      ca = aero_uvw.x / uw;
+      sa = aero_uvw.z / uw;
+    }
+  }
   Mat3 tw2b;
   tw2b.m[0][0] = ca * cb;
   tw2b.m[0][1] = -ca * sb;

@@ -4,6 +4,36 @@
 
 namespace aerie::fdm::earth {
 
+namespace {
+
+// Fukushima (2006), one Halley iteration, exactly as FGLocation does it: the geodetic latitude
+// is atan(s1 / cc) (signed as z) and the height follows from s1, cc.
+struct Fukushima {
+  double rxy, s0, s1, cc;
+};
+
+Fukushima fukushima(const Vec3& p) {
+  Fukushima f;
+  f.rxy = std::hypot(p.x, p.y);
+  f.s0 = std::fabs(p.z);
+  const double zc = kEc * f.s0;
+  const double c0 = kEc * f.rxy;
+  const double c02 = c0 * c0;
+  const double s02 = f.s0 * f.s0;
+  const double a02 = c02 + s02;
+  const double a0 = std::sqrt(a02);
+  const double a03 = a02 * a0;
+  double s1 = zc * a03 + kC * s02 * f.s0;
+  const double c1 = f.rxy * a03 - kC * c02 * c0;
+  const double cs0c0 = kC * c0 * f.s0;
+  const double b0 = 1.5 * cs0c0 * ((f.rxy * f.s0 - zc * c0) * a0 - cs0c0);
+  f.s1 = s1 * a03 - b0 * f.s0;
+  f.cc = kEc * (c1 * a03 - b0 * c0);
+  return f;
+}
+
+}  // namespace
+
 Vec3 gravity_j2(const Vec3& p) {
   const double r = norm(p);
   const double sin_lat = p.z / r;
@@ -18,29 +48,14 @@ Vec3 gravity_j2(const Vec3& p) {
 }
 
 GeodeticPoint to_geodetic(const Vec3& p) {
-  // Fukushima (2006), one Halley iteration, exactly as FGLocation does it.
-  const double rxy = std::hypot(p.x, p.y);
+  const Fukushima f = fukushima(p);
   GeodeticPoint g;
   g.lon_rad = (p.x == 0.0 && p.y == 0.0) ? 0.0 : std::atan2(p.y, p.x);
-  const double s0 = std::fabs(p.z);
-  const double zc = kEc * s0;
-  const double c0 = kEc * rxy;
-  const double c02 = c0 * c0;
-  const double s02 = s0 * s0;
-  const double a02 = c02 + s02;
-  const double a0 = std::sqrt(a02);
-  const double a03 = a02 * a0;
-  double s1 = zc * a03 + kC * s02 * s0;
-  const double c1 = rxy * a03 - kC * c02 * c0;
-  const double cs0c0 = kC * c0 * s0;
-  const double b0 = 1.5 * cs0c0 * ((rxy * s0 - zc * c0) * a0 - cs0c0);
-  s1 = s1 * a03 - b0 * s0;
-  const double cc = kEc * (c1 * a03 - b0 * c0);
-  g.lat_rad = (p.z < 0.0 ? -1.0 : 1.0) * std::atan(s1 / cc);
-  const double s12 = s1 * s1;
-  const double cc2 = cc * cc;
-  g.alt_ft =
-      (rxy * cc + s0 * s1 - kSemiMajor_ft * std::sqrt(kEc2 * s12 + cc2)) / std::sqrt(s12 + cc2);
+  g.lat_rad = (p.z < 0.0 ? -1.0 : 1.0) * std::atan(f.s1 / f.cc);
+  const double s12 = f.s1 * f.s1;
+  const double cc2 = f.cc * f.cc;
+  g.alt_ft = (f.rxy * f.cc + f.s0 * f.s1 - kSemiMajor_ft * std::sqrt(kEc2 * s12 + cc2)) /
+             std::sqrt(s12 + cc2);
   return g;
 }
 
@@ -66,13 +81,27 @@ double altitude_msl(const Vec3& p) {
 }
 
 Mat3 local_to_ecef(const Vec3& p) {
-  const GeodeticPoint g = to_geodetic(p);
-  const Vec3 sea_level = from_geodetic(g.lat_rad, g.lon_rad, 0.0);
+  return local_to_ecef(p, gravity_j2(p));
+}
+
+Mat3 local_to_ecef(const Vec3& p, const Vec3& gravity) {
+  // The sea-level point below p needs only the sine and cosine of the geodetic latitude, which
+  // Fukushima's iteration gives as a ratio (s1 / cc): no trigonometric call is needed.
+  const Fukushima f = fukushima(p);
+  const double rxy = f.rxy;
+  const double s1 = f.s1;
+  const double cc = f.cc;
+  const double h = std::sqrt(s1 * s1 + cc * cc);
+  const double slat = (p.z < 0.0 ? -1.0 : 1.0) * s1 / h;
+  const double clat = cc / h;
+  const double clon = rxy > 0.0 ? p.x / rxy : 1.0;
+  const double slon = rxy > 0.0 ? p.y / rxy : 0.0;
+  const double rn = kSemiMajor_ft / std::sqrt(1.0 - kE2 * slat * slat);
   const double w2 = kRotationRate_rad_s * kRotationRate_rad_s;
   // omega x (omega x s) = -w^2 (sx, sy, 0); subtracting it adds w^2 (sx, sy, 0).
-  Vec3 down = gravity_j2(p) + Vec3{w2 * sea_level.x, w2 * sea_level.y, 0.0};
+  Vec3 down = gravity + Vec3{w2 * rn * clat * clon, w2 * rn * clat * slon, 0.0};
   down = normalized(down);
-  const Vec3 east = normalized(Vec3{-p.y, p.x, 0.0});
+  const Vec3 east = rxy > 0.0 ? Vec3{-slon, clon, 0.0} : Vec3{0.0, 1.0, 0.0};
   const Vec3 north = cross(east, down);
   Mat3 t;
   t.m[0][0] = north.x;

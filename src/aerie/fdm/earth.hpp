@@ -41,6 +41,8 @@ double altitude_msl(const Vec3& ecef_ft);
 // gravitation minus the centrifugal acceleration at the sea-level point below (FGInertial::
 // GetTl2ec), which is the geodetic vertical to within a few microradians.
 Mat3 local_to_ecef(const Vec3& ecef_ft);
+// The same with the J2 gravitation at ecef_ft already computed.
+Mat3 local_to_ecef(const Vec3& ecef_ft, const Vec3& gravity_ecef);
 
 // The ECEF point at geodetic latitude/longitude whose h-sl equals alt_msl_ft (iterated).
 Vec3 from_geodetic_msl(double lat_rad, double lon_rad, double alt_msl_ft);

@@ -76,7 +76,8 @@ Kinematics compute_kinematics(const EomState& s) {
   k.ti2ec = earth_rotation(s.epa_rad);
   k.tec2i = k.ti2ec.transposed();
   k.ecef_ft = k.ti2ec * s.pos_eci_ft;
-  k.tl2ec = earth::local_to_ecef(k.ecef_ft);
+  k.gravity_ecef = earth::gravity_j2(k.ecef_ft);
+  k.tl2ec = earth::local_to_ecef(k.ecef_ft, k.gravity_ecef);
   k.tec2l = k.tl2ec.transposed();
   const Mat3 ti2l = k.tec2l * k.ti2ec;
   k.ti2b = s.q_eci_to_body.to_matrix();

@@ -40,10 +40,11 @@ struct Kinematics {
   Mat3 ti2b, tb2i;
   Mat3 tl2b, tb2l;
   Mat3 tec2b, tb2ec;
-  Vec3 uvw_fps;     // velocity relative to ECEF, body axes
-  Vec3 pqr_rad_s;   // body rates relative to ECEF
-  Vec3 vned_fps;    // velocity relative to ECEF in the local frame
-  Vec3 omega_body;  // Earth rate in body axes
+  Vec3 uvw_fps;       // velocity relative to ECEF, body axes
+  Vec3 pqr_rad_s;     // body rates relative to ECEF
+  Vec3 vned_fps;      // velocity relative to ECEF in the local frame
+  Vec3 omega_body;    // Earth rate in body axes
+  Vec3 gravity_ecef;  // J2 gravitation at the position (ft/s^2)
 };
 
 inline constexpr Vec3 kEarthOmega{0.0, 0.0, 0.00007292115};
