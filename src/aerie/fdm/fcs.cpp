@@ -1122,6 +1122,8 @@ FlightControlSystem FlightControlSystem::load(const std::vector<pugi::xml_node>&
                                               const std::filesystem::path& aircraft_dir,
                                               PropertyCatalog& catalog, LoadReport& report) {
   FlightControlSystem fcs;
+  fcs.dt_slot_ = catalog.add_hidden("fcs step");
+  catalog.set_initial(fcs.dt_slot_, 1.0 / 120.0);  // JSBSim's default step until the first run
   FcsLoader loader(fcs, aircraft_dir, catalog, report);
   for (const pugi::xml_node el : elements) loader.load_element(el, doc);
   return fcs;
@@ -1134,18 +1136,28 @@ void FlightControlSystem::add_passthrough(PropertyId from, PropertyId to) {
 void FlightControlSystem::run(double* props, double dt, bool trimming) const {
   for (const Function& f : pre_functions_) f.eval_and_store(props);
   for (const auto& [from, to] : passthrough_) props[to] = props[from];
+  if (channels_.empty()) {
+    for (const Function& f : post_functions_) f.eval_and_store(props);
+    return;
+  }
+  // JSBSim's components keep the step they were built with; a pass with dt == 0 (integration
+  // suspended, as in RunIC and trim) still runs them with that step.
+  if (dt != 0.0) props[dt_slot_] = dt;
+  const double step = props[dt_slot_];
   for (const Channel& ch : channels_) {
+    // FGFCSChannel::Execute.
     if (ch.has_switch && props[ch.on_off] == 0.0) continue;
-    if (dt == 0.0) continue;
     double& count = props[ch.counter];
-    if (count >= ch.exec_rate) count = 0.0;
-    if (count == 0.0) {
-      const double channel_dt = dt * ch.exec_rate;
+    if (dt != 0.0) {
+      if (count >= ch.exec_rate) count = 0.0;
+      count += 1.0;
+    }
+    if (trimming || count >= ch.exec_rate) {
+      const double channel_dt = step * ch.exec_rate;
       for (std::size_t i = ch.first; i < ch.first + ch.count; ++i) {
         components_[i]->run(props, channel_dt, trimming);
       }
     }
-    count += 1.0;
   }
   for (const Function& f : post_functions_) f.eval_and_store(props);
 }

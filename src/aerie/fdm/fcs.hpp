@@ -73,8 +73,12 @@ class FlightControlSystem final {
 
   // One FCS pass with step dt (s), as FGFCS::Run: "pre" functions of the systems, the
   // pass-throughs, every channel and component in order, then "post" functions. A channel with
-  // execrate="n" runs every n-th pass with n * dt; a channel with execute="prop" runs only while
-  // prop is non-zero; nothing runs when dt is 0 (JSBSim's hold). `trimming`: see FcsComponent.
+  // execrate="n" runs every n-th pass with n * dt (after initialize() the first run comes on
+  // the n-th pass); a channel with execute="prop" runs only while prop is non-zero. dt == 0 is
+  // JSBSim's suspended integration (RunIC, trim): as in FGFCSChannel::Execute the channel
+  // counters do not advance but the channels that are due still run, with the last non-zero
+  // dt (1/120 s, JSBSim's default, before any), since JSBSim's components keep the step they
+  // were built with. `trimming`: see FcsComponent; every channel runs while trimming.
   // No allocation, no exceptions.
   void run(double* props, double dt, bool trimming = false) const;
 
@@ -101,6 +105,7 @@ class FlightControlSystem final {
   std::vector<std::unique_ptr<const FcsComponent>> components_;
   std::vector<Channel> channels_;
   std::vector<std::pair<PropertyId, PropertyId>> passthrough_;
+  PropertyId dt_slot_ = 0;  // hidden: the step components use when run() gets dt == 0
   std::vector<Function> pre_functions_;
   std::vector<Function> post_functions_;
 };

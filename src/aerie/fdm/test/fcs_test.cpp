@@ -368,7 +368,7 @@ TEST(FcsFunctionComponent, FunctionTimesOptionalInput) {
   EXPECT_DOUBLE_EQ(r.p("fcs/ff-raw"), 6.0);  // the named function defines its property
 }
 
-TEST(FcsChannels, ExecRateExecuteSwitchAndOrder) {
+TEST(FcsChannels, ExecRateExecuteSwitchAndHold) {
   Rig r(R"(<system name="s">
       <property value="2.5">fcs/declared</property>
       <channel name="slow" execrate="2">
@@ -379,17 +379,32 @@ TEST(FcsChannels, ExecRateExecuteSwitchAndOrder) {
       </channel></system>)");
   ASSERT_FALSE(r.report.has_errors()) << r.report.format();
   EXPECT_EQ(r.p("fcs/declared"), 2.5);
+  r.run(0.1);  // FGFCSChannel: after a reset a rate-2 channel first runs on the 2nd pass
+  EXPECT_EQ(r.p("fcs/i"), 0.0);
   r.run(0.1);  // runs with dt 0.2: trapezoid 0.5 * (2.5 + 0) * 0.2
   EXPECT_DOUBLE_EQ(r.p("fcs/i"), 0.25);
   EXPECT_EQ(r.p("fcs/g"), 0.0);  // gated off
-  r.run(0.1);                    // skipped
-  EXPECT_DOUBLE_EQ(r.p("fcs/i"), 0.25);
   r.p("fcs/enable") = 1.0;
+  r.run(0.1);  // slow channel skipped, gated one runs
+  EXPECT_DOUBLE_EQ(r.p("fcs/i"), 0.25);
+  EXPECT_DOUBLE_EQ(r.p("fcs/g"), 0.5);
+  r.p("fcs/declared") = 5.0;
+  r.run(0.0);  // suspended: counters hold; the rate-1 channel still runs, the slow one is not due
+  EXPECT_DOUBLE_EQ(r.p("fcs/i"), 0.25);
   r.run(0.1);
-  EXPECT_DOUBLE_EQ(r.p("fcs/i"), 0.25 + 0.5);
-  EXPECT_DOUBLE_EQ(r.p("fcs/g"), 1.5);
-  r.run(0.0);  // dt 0 is JSBSim's hold: nothing runs
-  EXPECT_DOUBLE_EQ(r.p("fcs/i"), 0.75);
+  EXPECT_DOUBLE_EQ(r.p("fcs/i"), 0.25 + 0.5 * (5.0 + 2.5) * 0.2);
+  r.fcs.initialize(r.props.data());
+  r.run(0.0);  // right after a reset every channel is due, and runs with the last dt (0.1)
+  EXPECT_DOUBLE_EQ(r.p("fcs/i"), 0.5 * 5.0 * 0.2);
+}
+
+TEST(FcsChannels, SuspendedPassUsesTheLastStep) {
+  Rig r(channel(R"(<lag_filter name="lag"><input>fcs/in</input><c1>10</c1></lag_filter>)"));
+  r.p("fcs/in") = 1.0;
+  r.run(0.0);  // first pass (initialisation) with JSBSim's default step
+  r.run(0.0);
+  const double dt = 1.0 / 120;
+  EXPECT_DOUBLE_EQ(r.p("fcs/lag"), dt * 10 / (2 + dt * 10));
 }
 
 TEST(FcsSurfaces, RadiansAlsoSetDegreesAndMagnitude) {
