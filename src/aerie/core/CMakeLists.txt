@@ -14,3 +14,25 @@ if(AERIE_BUILD_TESTS)
   add_test(NAME core.types_reference_is_current
            COMMAND $<TARGET_FILE:aerie> doc types --check ${CMAKE_SOURCE_DIR}/docs/reference/types.md)
 endif()
+
+# --plugin: a plugin library registers a type; without it the same scenario is rejected.
+if(AERIE_BUILD_TESTS)
+  add_library(aerie_core_test_plugin MODULE test/test_plugin.cpp)
+  target_include_directories(aerie_core_test_plugin PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(aerie_core_test_plugin PRIVATE aerie_options)
+  add_dependencies(aerie_core_tests aerie_core_test_plugin)
+  set(plugin_scenario ${CMAKE_CURRENT_SOURCE_DIR}/test/plugin_scenario.edl)
+  add_test(NAME core.plugin_registers_types
+           COMMAND $<TARGET_FILE:aerie> dump --plugin $<TARGET_FILE:aerie_core_test_plugin>
+                   ${plugin_scenario})
+  set_tests_properties(core.plugin_registers_types PROPERTIES
+                       PASS_REGULAR_EXPRESSION "b1: PluginBeacon.*blinkRate = 2 Hz")
+  add_test(NAME core.unknown_type_without_plugin COMMAND $<TARGET_FILE:aerie> check ${plugin_scenario})
+  set_tests_properties(core.unknown_type_without_plugin PROPERTIES
+                       PASS_REGULAR_EXPRESSION "plugin_scenario.edl:4:9: error: unknown type 'PluginBeacon'")
+  add_test(NAME core.bad_plugin_path_is_an_error
+           COMMAND $<TARGET_FILE:aerie> check --plugin ${CMAKE_CURRENT_BINARY_DIR}/no-such-plugin.so
+                   ${plugin_scenario})
+  set_tests_properties(core.bad_plugin_path_is_an_error PROPERTIES
+                       PASS_REGULAR_EXPRESSION "cannot load plugin .*no-such-plugin.so")
+endif()
