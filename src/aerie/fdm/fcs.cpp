@@ -915,6 +915,11 @@ class FcsLoader {
         }
         Switch::Test test;
         test.is_default = n == "default";
+        // FGSwitch takes the first <default> (evaluated before the tests) and ignores others.
+        if (test.is_default && !c->tests.empty() && c->tests.front().is_default) {
+          report_.warning(doc.where(t), "a second <default> in <switch> is ignored");
+          continue;
+        }
         if (!test.is_default) ok = condition_group(t, doc, test.condition) && ok;
         const pugi::xml_attribute v = t.attribute("value");
         if (!v) {
@@ -923,7 +928,11 @@ class FcsLoader {
         } else {
           test.value = param_text(v.value(), doc.where(t));
         }
-        c->tests.push_back(std::move(test));
+        if (test.is_default) {
+          c->tests.insert(c->tests.begin(), std::move(test));
+        } else {
+          c->tests.push_back(std::move(test));
+        }
       }
       return done(std::move(c), ok);
     }
@@ -1032,10 +1041,21 @@ class FcsLoader {
         ok = comparisons(c.value(), doc.where(t), out) && ok;
       } else if (c.type() == pugi::node_element) {
         if (std::string_view(c.name()) == "description") continue;
+        if (std::string_view(c.name()) != std::string_view(t.name())) {
+          // FGCondition: a nested group has the tag of its parent (<test> in a switch).
+          report_.error(doc.where(c), str_cat({"unrecognized <", c.name(), "> in <", t.name(),
+                                               "> (a nested group is a <", t.name(), ">)"}));
+          ok = false;
+          continue;
+        }
         Condition sub;
         ok = condition_group(c, doc, sub) && ok;
         out.children.push_back(std::move(sub));
       }
+    }
+    if (ok && out.children.empty()) {
+      report_.error(doc.where(t), "empty condition");
+      ok = false;
     }
     return ok;
   }
