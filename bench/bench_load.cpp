@@ -35,17 +35,24 @@ std::filesystem::path write_scenario(int players) {
   return dir / "main.edl";
 }
 
+// One read + build (and optionally initialize) of the scenario; false if it failed.
+bool load_once(const std::filesystem::path& file, bool initialize) {
+  edl::SourceManager sources;
+  edl::Diagnostics diags;
+  auto station = core::load_scenario(file, {}, sources, diags);
+  if (!station || station->simulation()->players().size() != 1000) return false;
+  if (initialize) station->simulation()->initialize(1);
+  benchmark::DoNotOptimize(station.get());
+  return true;
+}
+
 void BM_ReadAndBuild1000(benchmark::State& state) {
   const auto file = write_scenario(1000);
   for (auto _ : state) {
-    edl::SourceManager sources;
-    edl::Diagnostics diags;
-    auto station = core::load_scenario(file, {}, sources, diags);
-    if (!station || station->simulation()->players().size() != 1000) {
+    if (!load_once(file, false)) {
       state.SkipWithError("load failed");
       return;
     }
-    benchmark::DoNotOptimize(station.get());
   }
 }
 
@@ -78,11 +85,10 @@ void BM_BuildOnly1000(benchmark::State& state) {
 void BM_LoadAndInitialize1000(benchmark::State& state) {
   const auto file = write_scenario(1000);
   for (auto _ : state) {
-    edl::SourceManager sources;
-    edl::Diagnostics diags;
-    auto station = core::load_scenario(file, {}, sources, diags);
-    station->simulation()->initialize(1);
-    benchmark::DoNotOptimize(station.get());
+    if (!load_once(file, true)) {
+      state.SkipWithError("load failed");
+      return;
+    }
   }
 }
 
