@@ -163,6 +163,7 @@ class AircraftModel final {
   // Slots the engine writes each step (pre-interned before any function is compiled).
   ModelSlots slots_;
   bool euler_read_ = false;  // a model function or FCS component reads attitude/*
+  bool gamma_read_ = false;  // ... or flight-path/gamma-rad
 };
 
 }  // namespace aerie::fdm

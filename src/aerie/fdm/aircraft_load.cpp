@@ -230,7 +230,6 @@ void AircraftLoader::intern_slots() {
   s.v_east = written("velocities/v-east-fps");
   s.v_down = written("velocities/v-down-fps");
   s.h_dot = written("velocities/h-dot-fps");
-  s.gamma = written("flight-path/gamma-rad");
   s.h_sl = written("position/h-sl-ft");
   s.h_agl = written("position/h-agl-ft");
   s.lat_gc = written("position/lat-gc-rad");
@@ -749,6 +748,8 @@ void AircraftLoader::load() {
                         "attitude/phi-deg", "attitude/theta-deg", "attitude/psi-deg"}) {
     if (m_.catalog_.find(n)) m_.euler_read_ = true;
   }
+  m_.gamma_read_ = m_.catalog_.find("flight-path/gamma-rad").has_value();
+  s.gamma = written("flight-path/gamma-rad");
   s.phi = written("attitude/phi-rad");
   s.theta = written("attitude/theta-rad");
   s.psi = written("attitude/psi-rad");

@@ -170,8 +170,10 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
   p[sl.mach] = mach;
   p[sl.mach_u] = aero_uvw.x / atm.sound_speed_fps;
   p[sl.ve_kts] = std::sqrt(2.0 * qbar / atmosphere_.sea_level_density()) * kFpsToKts;
-  p[sl.vg_fps] = std::hypot(k.vned_fps.x, k.vned_fps.y);
-  p[sl.gamma] = std::atan2(-k.vned_fps.z, p[sl.vg_fps]);
+  // sqrt of the sum of squares rather than std::hypot: no overflow is possible here and it is
+  // several times cheaper.
+  p[sl.vg_fps] = std::sqrt(k.vned_fps.x * k.vned_fps.x + k.vned_fps.y * k.vned_fps.y);
+  if (gamma_read_) p[sl.gamma] = std::atan2(-k.vned_fps.z, p[sl.vg_fps]);
   p[sl.p_aero] = aero_pqr.x;
   p[sl.q_aero] = aero_pqr.y;
   p[sl.r_aero] = aero_pqr.z;

@@ -14,7 +14,7 @@ struct Fukushima {
 
 Fukushima fukushima(const Vec3& p) {
   Fukushima f;
-  f.rxy = std::hypot(p.x, p.y);
+  f.rxy = std::sqrt(p.x * p.x + p.y * p.y);  // not std::hypot: no overflow here, and cheaper
   f.s0 = std::fabs(p.z);
   const double zc = kEc * f.s0;
   const double c0 = kEc * f.rxy;

@@ -156,7 +156,8 @@ void run_engine(const Engine& e, const PropulsionInputs& in, double* props, Vec3
     double acting_y = props[e.acting_y];
     double acting_z = props[e.acting_z];
     if (p.p_factor > 0.0001) {
-      const double tangential = std::hypot(local_aero.y, local_aero.z);
+      const double tangential =
+          std::sqrt(local_aero.y * local_aero.y + local_aero.z * local_aero.z);
       if (tangential > 0.0001) {
         const double angle = std::atan2(tangential, vel + vinduced);
         const double factor = p.sense * p.p_factor * angle / tangential;
