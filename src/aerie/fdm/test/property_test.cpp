@@ -15,6 +15,30 @@ TEST(PropertyCatalog, NormalizesJsbsimSpellings) {
             "propulsion/engine[1]/thrust-lbs");
 }
 
+TEST(PropertyCatalog, MakePropertyNameAsJsbsim) {
+  EXPECT_EQ(PropertyCatalog::make_property_name("Pitch Trim Sum", true), "pitch-trim-sum");
+  EXPECT_EQ(PropertyCatalog::make_property_name("aero/My Coef", false), "aero/My-Coef");
+  EXPECT_TRUE(is_index_prefix("12"));
+  EXPECT_FALSE(is_index_prefix(""));
+  EXPECT_FALSE(is_index_prefix("1a"));
+}
+
+TEST(PropertyCatalog, PropertyReferencesWithSignAndIndex) {
+  PropertyCatalog c;
+  LoadReport report;
+  const PropertyRef a =
+      parse_property_ref("  -fcs/throttle-cmd-norm[#] ", "2", c, "e.xml:1", report);
+  EXPECT_EQ(a.sign, -1.0);
+  EXPECT_EQ(c.name(a.id), "fcs/throttle-cmd-norm[2]");
+  const PropertyRef b = parse_property_ref("x[#]", "", c, "e.xml:2", report);
+  EXPECT_EQ(report.error_count(), 1U);
+  EXPECT_TRUE(report.mentions("illegal use of '#'"));
+  EXPECT_EQ(b.sign, 1.0);
+  (void)parse_property_ref("  ", "", c, "e.xml:3", report);
+  EXPECT_TRUE(report.mentions("empty property name"));
+  EXPECT_EQ(report.diagnostics().back().where, "e.xml:3");
+}
+
 TEST(PropertyCatalog, InternFindsExistingSlots) {
   PropertyCatalog c;
   PropertyId a = c.intern("aero/alpha-rad");
