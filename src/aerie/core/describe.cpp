@@ -48,7 +48,7 @@ std::string range_text(const SlotSpec& s) {
   return out;
 }
 
-std::string escape(std::string text) {
+std::string escape(const std::string& text) {
   std::string out;
   for (char ch : text) {
     if (ch == '|')
