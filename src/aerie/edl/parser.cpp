@@ -184,11 +184,13 @@ class Parser final {
 
   // At a token that cannot continue the construct opened by `open`: the matching closer is
   // consumed; anything else is reported (once per offending token) and left for the caller.
-  void close(const Token& open, TokenKind expected, const std::string& what) {
+  void close(const Token& open, std::size_t open_index, TokenKind expected,
+             const std::string& what) {
     const Token& t = cur();
     if (t.kind == expected) {
       if (open_.size() >= 2) {
-        open_[open_.size() - 2].last_child = Closed{open.location, t.location, what, pos_};
+        open_[open_.size() - 2].last_child =
+            Closed{open.location, t.location, what, open_index, pos_};
       }
       advance();
       return;
@@ -197,10 +199,13 @@ class Parser final {
       error(open.location, describe(open) + " of " + what + " is never closed: the input ends at " +
                                at(t.location) + " while looking for " + closer_text(expected));
       diags_.note(t.location, "the parser gave up here");
-      // When the last closer of the input closed a child of this construct, that child took
-      // in everything after it: the missing closer is most likely inside the child.
+      // When the last closer of the input closed a child of this construct, and that closer
+      // is not indented like the line the child starts on, the child probably took in
+      // everything after it: the missing closer is then most likely inside the child.
       const std::optional<Closed>& child = open_.back().last_child;
-      if (child && last_closer_index() == child->close_index) {
+      if (child && last_closer_index() == child->close_index &&
+          tokens_[child->close_index].at_line_start &&
+          child->close.column != indentation(child->open_index)) {
         diags_.note(child->open, "perhaps a closer is missing inside " + child->what +
                                      " opened here: the last one, at " + at(child->close) +
                                      ", closes it");
@@ -219,6 +224,7 @@ class Parser final {
 
   NodePtr form() {
     const Token open = cur();
+    const std::size_t open_index = pos_;
     advance();
     auto n = std::make_unique<Node>();
     n->kind = NodeKind::Form;
@@ -252,13 +258,14 @@ class Parser final {
       NodePtr arg = value();
       if (arg) n->args.push_back(std::move(arg));
     }
-    if (!aborted_) close(open, TokenKind::RParen, what);
+    if (!aborted_) close(open, open_index, TokenKind::RParen, what);
     open_.pop_back();
     return n;
   }
 
   NodePtr list() {
     const Token open = cur();
+    const std::size_t open_index = pos_;
     advance();
     auto n = std::make_unique<Node>();
     n->kind = NodeKind::List;
@@ -275,13 +282,14 @@ class Parser final {
       }
       item(n->items);
     }
-    if (!aborted_) close(open, TokenKind::RBrace, "a list");
+    if (!aborted_) close(open, open_index, TokenKind::RBrace, "a list");
     open_.pop_back();
     return n;
   }
 
   NodePtr vector() {
     const Token open = cur();
+    const std::size_t open_index = pos_;
     advance();
     auto n = std::make_unique<Node>();
     n->kind = NodeKind::Vector;
@@ -313,7 +321,7 @@ class Parser final {
         advance();
       }
     }
-    if (!aborted_) close(open, TokenKind::RBracket, "a vector");
+    if (!aborted_) close(open, open_index, TokenKind::RBracket, "a vector");
     open_.pop_back();
     return n;
   }
@@ -329,12 +337,23 @@ class Parser final {
     Location open;
     Location close;
     std::string what;
+    std::size_t open_index;
     std::size_t close_index;
   };
   struct Open {
     TokenKind closer;                  // what this construct waits for
     std::optional<Closed> last_child;  // the most recently closed construct inside it
   };
+  // Column of the first token on the line of token `index` (same file): its indentation.
+  std::size_t indentation(std::size_t index) const {
+    const Location& at_loc = tokens_[index].location;
+    std::size_t i = index;
+    while (i > 0 && tokens_[i - 1].location.file_id == at_loc.file_id &&
+           tokens_[i - 1].location.line == at_loc.line) {
+      --i;
+    }
+    return tokens_[i].location.column;
+  }
   std::size_t last_closer_index() const {
     for (std::size_t i = tokens_.size(); i-- > 0;) {
       if (is_closer(tokens_[i].kind)) return i;

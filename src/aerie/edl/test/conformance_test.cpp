@@ -164,6 +164,24 @@ std::pair<std::size_t, std::size_t> first_error(const test::ReadResult& r) {
   return {0, 0};
 }
 
+TEST(Conformance, MissingMixrHeadersAreReportedAsSuch) {
+  REQUIRE_CORPUS();
+  const fs::path file = corpus_dir() / "testRecorderRead/configs/test.epp";
+  const auto r = test::read_path(file, corpus_options(file));
+  EXPECT_TRUE(r.doc) << r.messages;
+  EXPECT_NE(test::line_with(r.messages,
+                            "warning: cannot find include file "
+                            "'mixr/simulation/dataRecorderTokens.hpp'"),
+            "")
+      << r.messages;
+  // Without the syntax-only option the same file fails on the missing header.
+  ReadOptions strict = corpus_options(file);
+  strict.missing_includes_are_warnings = false;
+  const auto s = test::read_path(file, strict);
+  EXPECT_FALSE(s.doc);
+  EXPECT_NE(test::line_with(s.messages, "error: cannot find include file"), "") << s.messages;
+}
+
 TEST(ConformanceBroken, CutStringFailsAtTheOpeningQuote) {
   REQUIRE_CORPUS();
   const std::string rel = "tutorial07/file0.edl";

@@ -33,6 +33,18 @@ TEST(Errors, UnclosedParenthesisPointsAtOpenerAndEnd) {
   EXPECT_EQ(r.diags.error_count(), 1u) << r.messages;
 }
 
+TEST(Errors, HintAtTheFormThatTookInTheRest) {
+  const auto r = read_text("( Aircraft\n  initAlt: ( Feet 5000\n  initHeading: ( Degrees 0 )\n)\n");
+  EXPECT_EQ(line_with(r.messages, "perhaps"),
+            "test.edl:2:12: note: perhaps a closer is missing inside form 'Feet' opened here: the "
+            "last one, at 4:1, closes it");
+  // No hint when the last closer is indented like the line its construct starts on: then
+  // the construct is complete and only the outer closer is missing.
+  const auto s = read_text("( Host\n  map: {\n    ( A )\n  }\n");
+  EXPECT_NE(line_with(s.messages, "never closed"), "") << s.messages;
+  EXPECT_EQ(line_with(s.messages, "perhaps"), "") << s.messages;
+}
+
 TEST(Errors, UnclosedBraceAndBracket) {
   const auto a = read_text("( A list: { 1 2 )");
   EXPECT_EQ(line_with(a.messages, "error"),
