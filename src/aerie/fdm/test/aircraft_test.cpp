@@ -298,6 +298,41 @@ TEST(Physics, SitsStillOnItsGear) {
   EXPECT_GT(b.alt_geod_ft, 0.5);  // resting on the wheels, not on the fuselage
 }
 
+TEST(Physics, TakesOffFromTheRunway) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  // Resting on its wheels with the propeller spinning (JSBSim's electric model is singular at
+  // 0 RPM: its reaction torque is P / max(omega, 0.01)), then 60 % power, wings held level.
+  InitialState ic;
+  ic.lat_deg = 0.0;
+  ic.lon_deg = 10.0;
+  ic.alt_msl_ft = 1.19;
+  ic.theta_rad = 17.1 * kD2R;
+  ic.prop_rpm = 6000.0;
+  AircraftState s = m->make_state();
+  m->initialize(s, ic);
+  const auto wow = m->find_property("gear/wow");
+  ASSERT_TRUE(wow.has_value());
+  EXPECT_EQ(s.props[*wow], 1.0);
+  Controls c;
+  c.throttle = 0.6;
+  double liftoff_s = -1.0;
+  for (int i = 0; i < 15 * 120; ++i) {
+    const FlightData d = m->data(s);
+    c.aileron = std::clamp(-2.0 * d.phi_deg * kD2R - 0.5 * d.pqr_rad_s.x, -1.0, 1.0);
+    m->set_controls(s, c);
+    m->step(s, kDt);
+    if (liftoff_s < 0.0 && s.props[*wow] == 0.0 && m->data(s).alt_geod_ft > 5.0)
+      liftoff_s = s.eom.time_s;
+    ASSERT_FALSE(s.failed);
+  }
+  EXPECT_GT(liftoff_s, 0.5);  // it rolled first
+  EXPECT_LT(liftoff_s, 10.0);
+  const FlightData end = m->data(s);
+  EXPECT_GT(end.alt_geod_ft, 20.0);  // and climbing away
+  EXPECT_LT(std::fabs(end.phi_deg), 20.0);
+}
+
 TEST(Physics, NonFiniteStateFailsOnlyThatAircraft) {
   auto m = rascal();
   ASSERT_NE(m, nullptr);
