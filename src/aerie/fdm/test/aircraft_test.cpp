@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
+#include <unistd.h>
 #include <pugixml.hpp>
 
 #include "aerie/fdm/aircraft.hpp"
@@ -58,6 +60,27 @@ TEST(Aircraft, LoadsFromFolderOrFile) {
   EXPECT_NE(AircraftModel::load(testing::rascal_dir(), a), nullptr) << a.format();
   EXPECT_NE(AircraftModel::load(testing::rascal_dir() + "/rascal110.xml", b), nullptr)
       << b.format();
+}
+
+TEST(Aircraft, FolderAndFileNamesMayDifferInCase) {
+  // The reference layout: aircraft/Rascal110/rascal110.xml-style names, engines two levels up
+  // in engine/ as in a JSBSim root.
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() / ("aerie_fdm_case_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "aircraft" / "Rascal110");
+  std::filesystem::create_directories(root / "engine");
+  std::filesystem::copy_file(testing::rascal_dir() + "/rascal110.xml",
+                             root / "aircraft" / "Rascal110" / "rascal110.xml");
+  for (const char* f : {"electric_2207w.xml", "prop_18x8.xml"})
+    std::filesystem::copy_file(testing::rascal_dir() + "/Engines/" + f, root / "engine" / f);
+  LoadReport report;
+  auto m = AircraftModel::load(root / "aircraft" / "Rascal110", report);
+  EXPECT_NE(m, nullptr) << report.format();
+  if (m) {
+    EXPECT_EQ(m->engine_count(), 1u);
+  }
+  std::filesystem::remove_all(root);
 }
 
 TEST(Aircraft, MassPropertiesAsJsbsim) {
