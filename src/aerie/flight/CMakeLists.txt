@@ -24,6 +24,6 @@ target_compile_definitions(aerie_flight PRIVATE AERIE_FLIGHT_SOURCE_DATA_DIR="${
 set(AERIE_FLIGHT_TESTS test/neighbour_index_test.cpp test/reynolds_test.cpp
   test/swarm_summary_test.cpp)
 if(TARGET aerie_core AND TARGET aerie_fdm)
-  list(APPEND AERIE_FLIGHT_TESTS test/simap_flight_test.cpp)
+  list(APPEND AERIE_FLIGHT_TESTS test/simap_flight_test.cpp test/swarm_scenario_test.cpp)
 endif()
 aerie_add_test(aerie_flight_tests SOURCES ${AERIE_FLIGHT_TESTS} DEPS aerie_flight)

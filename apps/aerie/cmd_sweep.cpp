@@ -1,0 +1,241 @@
+// `aerie sweep SCENARIO --sizes 1,10,... --duration S [--fast] [--out DIR]`: the thesis's
+// scale measurement (Table 3, Figures 28 and 29). The scenario is run once per size with
+// -D SWARM_SIZE=n, in real time at its frame rate unless --fast, and the table of P_rt and
+// update durations is printed; each size's stats JSON, a sweep.csv and the plots go to DIR.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "aerie/core/frame_stats.hpp"
+#include "aerie/core/simulation.hpp"
+#include "aerie/flight/swarm_outputs.hpp"
+#include "command.hpp"
+#include "scenario_options.hpp"
+
+namespace aerie::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Set by SIGINT/SIGTERM; checked at every frame boundary and between sizes.
+std::atomic<bool> g_sweep_stop{
+    false};  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+extern "C" void on_sweep_signal(int /*sig*/) {
+  g_sweep_stop.store(true);
+}
+
+struct SweepArgs {
+  ScenarioOptions scenario;
+  std::string sizes = "1,10,20,30,40,50,60,64,70";
+  double duration_s = 60.0;
+  bool fast = false;
+  std::string out = "sweep";
+  unsigned threads = 0;
+  int bg_threads = -1;
+  std::uint64_t seed = 1;
+  std::string macro = "SWARM_SIZE";
+  bool summaries = false;
+  bool plots = true;
+};
+
+std::vector<long long> parse_sizes(const std::string& text) {
+  std::vector<long long> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    long long v = -1;
+    try {
+      v = std::stoll(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || v < 0) {
+      throw std::invalid_argument("--sizes: '" + item + "' is not a whole number >= 0");
+    }
+    out.push_back(v);
+  }
+  if (out.empty()) throw std::invalid_argument("--sizes: no sizes given");
+  return out;
+}
+
+// tools/plot_frames.py beside the source tree the executable was built in, or installed.
+fs::path find_plot_tool() {
+  if (const char* env = std::getenv("AERIE_PLOT_TOOL")) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path();
+         dir = dir.parent_path()) {
+      for (const fs::path& c :
+           {dir / "tools/plot_frames.py", dir / "share/aerie/tools/plot_frames.py"}) {
+        if (fs::exists(c, ec)) return c;
+      }
+    }
+  }
+  return {};
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct SizeResult {
+  long long size = 0;
+  core::StatsSummary stats;
+  std::size_t players = 0;
+  double wall_s = 0.0;
+  fs::path json;
+};
+
+CommandRun add_sweep(CLI::App& sub) {
+  auto a = std::make_shared<SweepArgs>();
+  add_scenario_options(sub, a->scenario);
+  sub.add_option("--sizes", a->sizes, "Comma-separated swarm sizes (default 1,10,...,70)")
+      ->type_name("N,N,...");
+  sub.add_option("--duration", a->duration_s, "Simulated seconds per size (default 60)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("S");
+  sub.add_flag("--fast", a->fast, "As fast as possible instead of real time");
+  sub.add_option("--out", a->out, "Folder for the stats, sweep.csv and plots (default sweep)")
+      ->type_name("DIR");
+  sub.add_option("--threads", a->threads, "Time-critical threads (overrides the scenario)")
+      ->check(CLI::Range(1U, 256U))
+      ->type_name("N");
+  sub.add_option("--bg-threads", a->bg_threads, "Background threads (overrides the scenario)")
+      ->check(CLI::Range(0, 256))
+      ->type_name("N");
+  sub.add_option("--seed", a->seed, "Seed of every run (default 1)")->type_name("N");
+  sub.add_option("--size-macro", a->macro, "Macro that carries the size (default SWARM_SIZE)")
+      ->type_name("NAME");
+  sub.add_flag("--summaries", a->summaries,
+               "Also write each size's swarm summary (summary_<n>.json); its per-frame work runs "
+               "between frames, so leave it off when measuring real time");
+  sub.add_flag("!--no-plots", a->plots, "Do not draw the plots");
+  sub.footer(
+      "Prints one row per size: size p_rt p50_ms p99_ms max_ms (thesis Table 3; P_rt per eq. 1, "
+      "the share of frames whose update took at most the frame period). Writes "
+      "DIR/stats_<n>.json, DIR/sweep.csv, and with python3-matplotlib DIR/sizes.png (Figure 28) "
+      "and DIR/prt.png (P_rt versus size).");
+  return [a]() -> int {
+    std::vector<long long> sizes;
+    try {
+      sizes = parse_sizes(a->sizes);
+    } catch (const std::exception& e) {
+      std::cerr << "aerie sweep: " << e.what() << '\n';
+      return kExitBadInput;
+    }
+    std::error_code ec;
+    fs::create_directories(a->out, ec);
+    std::ofstream csv(fs::path(a->out) / "sweep.csv");
+    if (ec || !csv) {
+      std::cerr << "aerie sweep: cannot write to " << a->out << '\n';
+      return kExitBadInput;
+    }
+    if (!load_plugins(a->scenario)) return kExitBadInput;
+    ScenarioOptions no_plugins = a->scenario;  // loaded once above
+    no_plugins.plugins.clear();
+
+    g_sweep_stop.store(false);
+    std::signal(SIGINT, on_sweep_signal);
+    std::signal(SIGTERM, on_sweep_signal);
+    std::vector<SizeResult> results;
+    std::cout << "size p_rt p50_ms p99_ms max_ms\n" << std::flush;
+    csv << "size,players,frames,p_rt_percent,p50_ms,p99_ms,max_ms,mean_ms,late_frames,"
+           "max_lag_ms,wall_s\n";
+    for (long long n : sizes) {
+      if (g_sweep_stop.load()) break;
+      ScenarioOptions o = no_plugins;
+      o.defines.push_back(a->macro + "=" + std::to_string(n));
+      const auto s = load_scenario_or_report(o);
+      if (!s) return kExitBadInput;
+      core::Simulation& sim = *s->station->simulation();
+      const unsigned tc = a->threads > 0 ? a->threads : sim.tc_threads();
+      const unsigned bg =
+          a->bg_threads >= 0 ? static_cast<unsigned>(a->bg_threads) : sim.bg_threads();
+      sim.set_threads(tc, bg);
+      sim.initialize(a->seed);
+      flight::SwarmOutputOptions so;
+      so.print_summary = false;
+      if (a->summaries) {
+        so.summary_json = (fs::path(a->out) / ("summary_" + std::to_string(n) + ".json")).string();
+      }
+      const auto outputs = a->summaries ? std::make_unique<flight::SwarmOutputs>(sim, so) : nullptr;
+      core::RunOptions opt;
+      opt.duration_s = a->duration_s;
+      opt.realtime = !a->fast;
+      opt.stop = &g_sweep_stop;
+      core::SteadyClock clock;
+      core::FrameStats stats(sim.frame_period_s());
+      const core::RunResult res = sim.run(opt, clock, stats);
+      if (outputs) outputs->finish();
+
+      SizeResult r;
+      r.size = n;
+      r.stats = stats.summarize();
+      r.players = sim.players().size();
+      r.wall_s = res.wall_s;
+      r.json = fs::path(a->out) / ("stats_" + std::to_string(n) + ".json");
+      core::RunInfo info;
+      info.scenario = a->scenario.file;
+      info.players = r.players;
+      info.tc_threads = tc;
+      info.bg_threads = bg;
+      info.realtime = opt.realtime;
+      info.seed = a->seed;
+      info.sim_duration_s = sim.time_s();
+      info.wall_duration_s = res.wall_s;
+      info.interrupted = res.interrupted;
+      std::ofstream(r.json) << core::stats_json(r.stats, info);
+      char row[160];
+      std::snprintf(row, sizeof row, "%lld %.2f%% %.3g %.3g %.3g\n", n, r.stats.p_rt_percent,
+                    r.stats.p50_ms, r.stats.p99_ms, r.stats.max_ms);
+      std::cout << row << std::flush;
+      csv << n << ',' << r.players << ',' << r.stats.frames << ',' << r.stats.p_rt_percent << ','
+          << r.stats.p50_ms << ',' << r.stats.p99_ms << ',' << r.stats.max_ms << ','
+          << r.stats.mean_ms << ',' << r.stats.late_frames << ',' << r.stats.max_lag_ms << ','
+          << r.wall_s << '\n';
+      results.push_back(r);
+    }
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    csv.close();
+    if (a->plots && !results.empty()) {
+      const fs::path tool = find_plot_tool();
+      if (tool.empty()) {
+        std::cerr
+            << "aerie sweep: tools/plot_frames.py not found (set AERIE_PLOT_TOOL); no plots\n";
+      } else {
+        std::string files;
+        for (const SizeResult& r : results) files += " " + shell_quote(r.json.string());
+        const std::string base = "python3 " + shell_quote(tool.string());
+        const fs::path out(a->out);
+        const int rc1 = std::system(
+            (base + " sizes" + files + " -o " + shell_quote((out / "sizes.png").string())).c_str());
+        const int rc2 = std::system(
+            (base + " prt" + files + " -o " + shell_quote((out / "prt.png").string())).c_str());
+        if (rc1 != 0 || rc2 != 0)
+          std::cerr << "aerie sweep: plotting failed (python3-matplotlib?)\n";
+      }
+    }
+    std::cout << "wrote " << (fs::path(a->out) / "sweep.csv").string() << '\n';
+    return kExitOk;
+  };
+}
+
+const CommandRegistration kSweep{"sweep", "Run a swarm scenario at several sizes (thesis Table 3)",
+                                 add_sweep};
+
+}  // namespace
+}  // namespace aerie::app

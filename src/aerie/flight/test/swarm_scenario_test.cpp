@@ -1,0 +1,214 @@
+// The swarm layer in the simulation tree: the thesis scenarios loaded from their files, the
+// random placement, the agents' schedule, determinism across thread counts and the 10-minute
+// flocking flight of demo 2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aerie/core/clock.hpp"
+#include "aerie/core/factory.hpp"
+#include "aerie/core/scenario.hpp"
+#include "aerie/core/simulation.hpp"
+#include "aerie/edl/reader.hpp"
+#include "aerie/flight/navigation.hpp"
+#include "aerie/flight/onboard_control_agent.hpp"
+#include "aerie/flight/random_swarm.hpp"
+#include "aerie/flight/swarm_autopilot.hpp"
+#include "aerie/flight/swarm_outputs.hpp"
+#include "aerie/flight/uav.hpp"
+
+namespace aerie::flight {
+namespace {
+
+const std::string kDemo2 = AERIE_SOURCE_DIR "/scenarios/thesis/demo2.epp";
+const std::string kDemo1 = AERIE_SOURCE_DIR "/scenarios/thesis/demo1.epp";
+
+struct Loaded {
+  edl::SourceManager sources;
+  edl::Diagnostics diags;
+  std::unique_ptr<core::Station> station;
+  core::Simulation& sim() const { return *station->simulation(); }
+};
+
+std::unique_ptr<Loaded> load(const std::string& file,
+                             std::vector<std::pair<std::string, std::string>> defines = {}) {
+  auto l = std::make_unique<Loaded>();
+  edl::ReadOptions opt;
+  opt.defines = std::move(defines);
+  l->station = core::load_scenario(file, opt, l->sources, l->diags);
+  EXPECT_TRUE(l->station) << l->diags.format(l->sources);
+  EXPECT_FALSE(l->diags.has_errors()) << l->diags.format(l->sources);
+  return l;
+}
+
+std::vector<core::PlayerState> run_frames(core::Simulation& sim, int frames) {
+  core::ManualClock clock;
+  for (int k = 0; k < frames; ++k) sim.step(clock);
+  const auto p = sim.snapshot().players();
+  return {p.begin(), p.end()};
+}
+
+TEST(SwarmScenario, RandomSwarmPlacesAsAskedAndFollowsTheSeed) {
+  auto a = load(kDemo2, {{"SWARM_SIZE", "300"}});
+  a->sim().initialize(7);
+  ASSERT_EQ(a->sim().players().size(), 303U);
+  const auto& players = a->sim().players();
+  for (std::size_t i = 3; i < players.size(); ++i) {
+    const core::PlayerState& s = players[i]->state();
+    EXPECT_EQ(s.id, 100 + (i - 3));
+    EXPECT_TRUE(s.is_uav());
+    EXPECT_LE(std::hypot(players[i]->init_north_m(), players[i]->init_east_m()), 3704.0 + 1e-6);
+    EXPECT_GE(players[i]->init_alt_m(), 13700 * 0.3048 - 1e-6);
+    EXPECT_LE(players[i]->init_alt_m(), 14300 * 0.3048 + 1e-6);
+    for (std::size_t j = 3; j < i; ++j) {
+      const Vec3 pi{players[i]->init_north_m(), players[i]->init_east_m(),
+                    players[i]->init_alt_m()};
+      const Vec3 pj{players[j]->init_north_m(), players[j]->init_east_m(),
+                    players[j]->init_alt_m()};
+      ASSERT_GE(norm(pi - pj), 100.0) << i << " " << j;
+    }
+  }
+  auto b = load(kDemo2, {{"SWARM_SIZE", "300"}});
+  b->sim().initialize(7);
+  auto c = load(kDemo2, {{"SWARM_SIZE", "300"}});
+  c->sim().initialize(8);
+  EXPECT_EQ(b->sim().players()[50]->init_north_m(), players[50]->init_north_m());
+  EXPECT_NE(c->sim().players()[50]->init_north_m(), players[50]->init_north_m());
+}
+
+TEST(SwarmScenario, TemplateProblemIsReportedOnce) {
+  edl::SourceManager sources;
+  edl::Diagnostics diags;
+  const std::string text = R"(( Simulation latitude: 39 longitude: -104 players: {
+      s: ( RandomSwarm id: 10 count: 50 template: ( UAV pilot: ( SimAP rollKpp: 1 ) ) ) } ))";
+  edl::ReadOptions opt;
+  auto doc = edl::read_string(text, "<test>", opt, sources, diags);
+  ASSERT_TRUE(doc);
+  auto station = core::build_scenario(*doc, sources, diags);
+  EXPECT_EQ(diags.error_count(), 1U) << diags.format(sources);
+  EXPECT_NE(diags.format(sources).find("rollKpp"), std::string::npos);
+}
+
+// An agent that records what it saw, to check the background schedule.
+class ProbeAgent final : public OnboardControlAgent {
+ public:
+  std::vector<std::uint64_t> seen_frames;  // snapshot frame read at each decision
+ protected:
+  bool decide(const AgentView& view, Vec3& wp) override {
+    seen_frames.push_back(view.snapshot.frame());
+    wp = view.own.pos_ned_m + Vec3{1000.0, static_cast<double>(seen_frames.size()), 0.0};
+    return true;
+  }
+};
+const core::Registration<ProbeAgent, OnboardControlAgent> kProbe{"TestProbeAgent", "test"};
+
+TEST(SwarmScenario, AgentReadsSnapshotKMinus1AndActsAtKPlus1) {
+  edl::SourceManager sources;
+  edl::Diagnostics diags;
+  const std::string text = R"(( Simulation latitude: 39.0084648 longitude: -104.8887177
+      frameRate: 50 players: {
+      a: ( UAV id: 5 initAlt: ( Feet 14000 ) initVelocity: ( Knots 45 )
+           dynamicsModel: ( FlightModel ) pilot: ( SimAP ) oca: ( TestProbeAgent rate: 10 ) ) } ))";
+  edl::ReadOptions opt;
+  auto doc =
+      edl::read_string(text, AERIE_SOURCE_DIR "/scenarios/thesis/probe.epp", opt, sources, diags);
+  ASSERT_TRUE(doc);
+  auto station = core::build_scenario(*doc, sources, diags);
+  ASSERT_TRUE(station) << diags.format(sources);
+  core::Simulation& sim = *station->simulation();
+  sim.initialize(1);
+  auto* uav = dynamic_cast<UAV*>(sim.players()[0]);
+  ASSERT_NE(uav, nullptr);
+  auto* agent = dynamic_cast<ProbeAgent*>(uav->agent());
+  ASSERT_NE(agent, nullptr);
+  core::ManualClock clock;
+  std::uint64_t applied_at = 0;
+  for (int k = 1; k <= 12; ++k) {
+    sim.step(clock);
+    if (applied_at == 0 && uav->pilot()->waypoint().valid &&
+        uav->pilot()->waypoint().ned_m.y != 0.0 && agent->decisions() > 0) {
+      applied_at = sim.frame();
+    }
+  }
+  // 10 Hz at 50 Hz frames: every 5th frame. Each decision reads the snapshot of the frame
+  // before the one it ran in.
+  ASSERT_GE(agent->seen_frames.size(), 2U);
+  EXPECT_EQ(agent->seen_frames[1] - agent->seen_frames[0], 5U);
+  // The first decision ran in frame seen+1 and took effect in frame seen+2.
+  EXPECT_EQ(applied_at, agent->seen_frames[0] + 2);
+}
+
+TEST(SwarmScenario, NavigatorsFlyTheirRoutes) {
+  auto l = load(kDemo2, {{"SWARM_SIZE", "0"}});
+  l->sim().initialize(1);
+  run_frames(l->sim(), 900 * 50);
+  for (int i = 0; i < 3; ++i) {
+    auto* uav = dynamic_cast<UAV*>(l->sim().players()[i]);
+    ASSERT_NE(uav, nullptr);
+    const Navigation* nav = uav->navigation();
+    ASSERT_NE(nav, nullptr);
+    // At about 40 m/s (full throttle), 900 s cover 36 km: N1's perimeter (29 km) at least
+    // once, and many legs of the others (a UAV circling a missed waypoint would make none).
+    EXPECT_GE(nav->leg() + nav->laps() * nav->size(), 7U) << "N" << (i + 1);
+    if (i == 0) {
+      EXPECT_GE(nav->laps(), 1U);
+    }
+    EXPECT_TRUE(uav->state().alive());
+    EXPECT_GT(uav->state().alt_m, 13500 * 0.3048);
+    EXPECT_LT(uav->state().alt_m, 14500 * 0.3048);
+  }
+}
+
+TEST(SwarmScenario, IdenticalAcrossThreadCounts) {
+  std::vector<core::PlayerState> reference;
+  for (const auto& [tc, bg] :
+       std::vector<std::pair<unsigned, unsigned>>{{1, 0}, {2, 0}, {2, 1}, {3, 2}}) {
+    auto l = load(kDemo2, {{"SWARM_SIZE", "40"}, {"AGENT_RATE", "5"}});
+    l->sim().set_threads(tc, bg);
+    l->sim().initialize(3);
+    const auto out = run_frames(l->sim(), 20 * 50);
+    ASSERT_EQ(out.size(), 43U);
+    if (reference.empty()) {
+      reference = out;
+      continue;
+    }
+    EXPECT_EQ(std::memcmp(out.data(), reference.data(), out.size() * sizeof(core::PlayerState)), 0)
+        << tc << " TC + " << bg << " BG threads differ from 1 + 0";
+  }
+}
+
+TEST(SwarmScenario, Demo2FlocksForTenMinutesWithoutLossOrCollision) {
+  auto l = load(kDemo2);
+  l->sim().set_threads(2, 0);
+  l->sim().initialize(1);
+  SwarmOutputOptions opt;
+  opt.print_summary = false;
+  opt.summary_json = testing::TempDir() + "/demo2_summary.json";
+  SwarmOutputs outputs(l->sim(), opt);
+  core::ManualClock clock;
+  core::RunOptions run;
+  run.duration_s = 600.0;
+  run.realtime = false;
+  core::FrameStats stats(l->sim().frame_period_s());
+  l->sim().run(run, clock, stats);
+  outputs.finish();
+  const SwarmSummary& s = outputs.summary()->summary();
+  EXPECT_EQ(s.frames(), 30001U);
+  EXPECT_EQ(s.lost(), 0U);
+  EXPECT_GT(s.min_separation_m(), 10.0);
+  EXPECT_EQ(s.near_misses(), 0U);
+  ASSERT_GE(s.samples().size(), 600U);
+  const double start = s.samples().front().swarm_radius_m;
+  const double end = s.samples().back().swarm_radius_m;
+  EXPECT_GT(start, 1500.0);  // 64 UAVs spread over a 2 nm disc
+  EXPECT_LT(end, 0.4 * start) << "the agents do not flock";
+  EXPECT_EQ(s.samples().back().groups, 1);
+  for (const core::Player* p : l->sim().players()) EXPECT_TRUE(p->state().alive());
+}
+
+}  // namespace
+}  // namespace aerie::flight
