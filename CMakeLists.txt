@@ -47,3 +47,19 @@ endif()
 if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt AND AERIE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Install: the aerie executable (apps/aerie), the headers, the data (aircraft, scenarios,
+# tools) and a CMake package so plugins build with find_package(aerie) (examples/custom_agent).
+install(DIRECTORY src/aerie DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "test" EXCLUDE)
+install(DIRECTORY aircraft scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/aerie)
+install(PROGRAMS tools/plot_frames.py DESTINATION ${CMAKE_INSTALL_DATADIR}/aerie/tools)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/aerieConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/aerieConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerie
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_BINDIR CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/aerieConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/aerieConfig.cmake ${CMAKE_BINARY_DIR}/aerieConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerie)

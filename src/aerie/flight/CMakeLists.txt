@@ -27,3 +27,13 @@ if(TARGET aerie_core AND TARGET aerie_fdm)
   list(APPEND AERIE_FLIGHT_TESTS test/simap_flight_test.cpp test/swarm_scenario_test.cpp)
 endif()
 aerie_add_test(aerie_flight_tests SOURCES ${AERIE_FLIGHT_TESTS} DEPS aerie_flight)
+
+# The plugin example, as a user builds it: install into a fresh prefix, build
+# examples/custom_agent with find_package(aerie), run it with --plugin.
+if(AERIE_BUILD_TESTS AND TARGET aerie_core AND TARGET aerie_fdm)
+  add_test(NAME flight.plugin_example
+           COMMAND sh ${CMAKE_SOURCE_DIR}/examples/custom_agent/run_example.sh
+                   ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plugin_example)
+  set_tests_properties(flight.plugin_example PROPERTIES TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "8 swarming UAVs, 3 navigators.*UAVs lost: 0")
+endif()
