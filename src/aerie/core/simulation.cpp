@@ -133,7 +133,10 @@ RunResult Simulation::run(const RunOptions& options, Clock& clock, FrameStats& s
       options.duration_s > 0.0
           ? static_cast<std::uint64_t>(std::llround(options.duration_s * frame_rate_hz_))
           : std::numeric_limits<std::uint64_t>::max();
-  stats.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(frames, 1U << 22U)));
+  // Recording happens outside the timed update; reserving keeps it from reallocating in a
+  // bounded run (an unbounded one reserves ten minutes and grows after that).
+  const auto ten_minutes = static_cast<std::uint64_t>(600.0 * frame_rate_hz_);
+  stats.reserve(static_cast<std::size_t>(std::min(frames, ten_minutes)));
   for (FrameObserver* o : observers_) o->on_start(snapshot());
 
   Pacer pacer(clock, frame_rate_hz_, options.realtime);
