@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace aerie::fdm {
@@ -87,26 +88,15 @@ void clamp_unknowns(Vec& x) {
   x[6] = std::max(x[6], 1.0);
 }
 
-}  // namespace
-
-TrimResult trim(const AircraftModel& model, const TrimRequest& request) {
-  TrimResult result;
-  if (!(request.vtrue_kts > 0.0)) {
-    result.message = "the true airspeed must be positive";
-    return result;
-  }
-  AircraftState st = model.make_state();
-  const bool has_prop = model.engine_count() > 0;
-  if (!has_prop) {
-    result.message = "the aircraft has no engine: level flight cannot be trimmed";
-    return result;
-  }
-  Vec x{0.05, 0.0, has_prop ? 0.3 : 0.0, 0.0, 0.0, 0.0, has_prop ? 3000.0 : 1.0};
+// Damped Newton iteration from x; returns the final cost and leaves the solution in x.
+double newton(const AircraftModel& model, AircraftState& st, const TrimRequest& request, Vec& x,
+              int& iterations, bool& singular) {
   Vec f = residual(model, st, request, x);
   double c = cost(f);
   const Vec steps{1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-3};
+  singular = false;
   int it = 0;
-  for (; it < 100 && c > 1e-22; ++it) {
+  for (; it < 60 && c > 1e-22; ++it) {
     Mat jac{};
     for (int j = 0; j < kN; ++j) {
       Vec xp = x;
@@ -118,7 +108,7 @@ TrimResult trim(const AircraftModel& model, const TrimRequest& request) {
     for (int i = 0; i < kN; ++i) rhs[i] = -f[i];
     Vec dx{};
     if (!solve(jac, rhs, dx)) {
-      result.message = "trim Jacobian is singular (a control has no effect)";
+      singular = true;
       break;
     }
     double lambda = 1.0;
@@ -140,26 +130,77 @@ TrimResult trim(const AircraftModel& model, const TrimRequest& request) {
     }
     if (!improved) break;
   }
-  result.iterations = it;
+  iterations += it;
+  return c;
+}
+
+}  // namespace
+
+TrimResult trim(const AircraftModel& model, const TrimRequest& request) {
+  TrimResult result;
+  if (!(request.vtrue_kts > 0.0)) {
+    result.message = "the true airspeed must be positive";
+    return result;
+  }
+  AircraftState st = model.make_state();
+  if (model.engine_count() == 0) {
+    result.message = "the aircraft has no engine: level flight cannot be trimmed";
+    return result;
+  }
+  constexpr double kConverged = 1e-16;
+  Vec x{0.05, 0.0, 0.3, 0.0, 0.0, 0.0, 3000.0};
+  int iterations = 0;
+  bool singular = false;
+  double c = newton(model, st, request, x, iterations, singular);
+  if (c > kConverged) {
+    // Continuation: trim at an easy speed first and walk to the requested one in small steps,
+    // each Newton iteration starting from the previous solution.
+    constexpr double kEasyKts = 40.0, kStepKts = 4.0;
+    Vec y{0.05, 0.0, 0.3, 0.0, 0.0, 0.0, 3000.0};
+    TrimRequest r = request;
+    r.vtrue_kts = kEasyKts;
+    double cy = newton(model, st, r, y, iterations, singular);
+    const int n = static_cast<int>(std::ceil(std::fabs(request.vtrue_kts - kEasyKts) / kStepKts));
+    for (int i = 1; i <= n && cy <= 1e-8; ++i) {
+      r.vtrue_kts = kEasyKts + (request.vtrue_kts - kEasyKts) * i / n;
+      cy = newton(model, st, r, y, iterations, singular);
+    }
+    if (cy < c && r.vtrue_kts == request.vtrue_kts) {
+      x = y;
+      c = cy;
+    } else if (y[2] >= 0.999) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "not enough power: level flight tops out near %.0f kt",
+                    r.vtrue_kts);
+      result.message = buf;
+    }
+  }
+  result.iterations = iterations;
+  if (singular && c > kConverged)
+    result.message = "trim Jacobian is singular (a control has no effect)";
   result.state = make_state(request, from_vec(x));
   model.initialize(st, result.state);
   result.uvw_dot = AircraftModel::uvw_dot(st);
   result.pqr_dot = AircraftModel::pqr_dot(st);
-  result.excess_power = has_prop ? model.excess_power(st, 0) : 0.0;
+  result.excess_power = model.excess_power(st, 0);
   const double acc = std::max(
       {std::fabs(result.uvw_dot.x), std::fabs(result.uvw_dot.y), std::fabs(result.uvw_dot.z)});
   const double rot = std::max(
       {std::fabs(result.pqr_dot.x), std::fabs(result.pqr_dot.y), std::fabs(result.pqr_dot.z)});
   result.converged = acc < 1e-6 && rot < 1e-6 && std::fabs(result.excess_power) < 1e-4;
   if (!result.converged && result.message.empty()) {
-    if (x[2] >= 1.0)
+    if (x[2] >= 0.999)
       result.message = "not enough power: the throttle is at its limit";
-    else if (std::fabs(x[3]) >= 1.0)
+    else if (x[2] <= 0.001)
+      result.message = "too fast to hold level even at idle power";
+    else if (std::fabs(x[3]) >= 0.999)
       result.message = "the elevator is at its limit";
-    else if (std::fabs(x[4]) >= 1.0 || std::fabs(x[5]) >= 1.0)
+    else if (std::fabs(x[4]) >= 0.999 || std::fabs(x[5]) >= 0.999)
       result.message = "a lateral control is at its limit";
+    else if (x[0] >= 0.499)
+      result.message = "too slow: no lift enough below the stall";
     else
-      result.message = "no trim found near the starting point";
+      result.message = "no trim found (the accelerations could not be driven to zero)";
   }
   return result;
 }
