@@ -71,7 +71,7 @@ TEST(Random, BelowCoversEveryValueEvenly) {
     ASSERT_LT(v, 7U);
     ++counts[v];
   }
-  for (int c : counts) EXPECT_NEAR(c, kN / 7, 400);
+  for (int c : counts) EXPECT_NEAR(c, kN / 7.0, 400);
   for (int i = 0; i < 1000; ++i) {
     const std::int64_t v = r.between(-2, 2);
     ASSERT_GE(v, -2);
