@@ -71,22 +71,46 @@ Vec3 euler_angles(const Mat3& t) {
   return e;
 }
 
+namespace {
+
+// a * Tec2i, Tec2i being the rotation about z by the earth position angle (cos c, sin s): a
+// third of the work of a general product.
+Mat3 times_z_rotation(const Mat3& a, double c, double s) {
+  Mat3 r;
+  for (int i = 0; i < 3; ++i) {
+    r.m[i][0] = a.m[i][0] * c + a.m[i][1] * s;
+    r.m[i][1] = -a.m[i][0] * s + a.m[i][1] * c;
+    r.m[i][2] = a.m[i][2];
+  }
+  return r;
+}
+
+}  // namespace
+
 Kinematics compute_kinematics(const EomState& s) {
   Kinematics k;
-  k.ti2ec = earth_rotation(s.epa_rad);
+  const double c = std::cos(s.epa_rad);
+  const double sn = std::sin(s.epa_rad);
+  k.ti2ec.m[0][0] = c;
+  k.ti2ec.m[0][1] = sn;
+  k.ti2ec.m[1][0] = -sn;
+  k.ti2ec.m[1][1] = c;
+  k.ti2ec.m[2][2] = 1.0;
   k.tec2i = k.ti2ec.transposed();
-  k.ecef_ft = k.ti2ec * s.pos_eci_ft;
+  k.ecef_ft = {c * s.pos_eci_ft.x + sn * s.pos_eci_ft.y, -sn * s.pos_eci_ft.x + c * s.pos_eci_ft.y,
+               s.pos_eci_ft.z};
   k.gravity_ecef = earth::gravity_j2(k.ecef_ft);
   k.tl2ec = earth::local_to_ecef(k.ecef_ft, k.gravity_ecef);
   k.tec2l = k.tl2ec.transposed();
-  const Mat3 ti2l = k.tec2l * k.ti2ec;
   k.ti2b = s.q_eci_to_body.to_matrix();
   k.tb2i = k.ti2b.transposed();
-  k.tl2b = k.ti2b * ti2l.transposed();
-  k.tb2l = k.tl2b.transposed();
-  k.tec2b = k.ti2b * k.tec2i;
+  // Tec2b = Ti2b * Tec2i; Tl2b = Tec2b * Tl2ec (= Ti2b * Tl2i).
+  k.tec2b = times_z_rotation(k.ti2b, c, sn);
   k.tb2ec = k.tec2b.transposed();
-  k.omega_body = k.ti2b * kEarthOmega;
+  k.tl2b = k.tec2b * k.tl2ec;
+  k.tb2l = k.tl2b.transposed();
+  const double w = kEarthOmega.z;
+  k.omega_body = {w * k.ti2b.m[0][2], w * k.ti2b.m[1][2], w * k.ti2b.m[2][2]};
   k.uvw_fps = k.ti2b * (s.vel_eci_fps - cross(kEarthOmega, s.pos_eci_ft));
   k.pqr_rad_s = s.pqr_eci_rad_s - k.omega_body;
   k.vned_fps = k.tb2l * k.uvw_fps;

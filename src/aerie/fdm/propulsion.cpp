@@ -23,8 +23,16 @@ inline void locate(const std::vector<double>& bp, double x, std::size_t& r, doub
     f = 1.0;
     return;
   }
-  r = 1;
-  while (r < n - 1 && bp[r] <= x) ++r;
+  // Binary search for the first breakpoint above x (bp[0] < x < bp[n-1] here).
+  std::size_t lo = 1, hi = n - 1;
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (bp[mid] <= x)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  r = lo;
   f = (x - bp[r - 1]) / (bp[r] - bp[r - 1]);
 }
 
