@@ -165,7 +165,12 @@ CommandRun add_sweep(CLI::App& sub) {
       const unsigned bg =
           a->bg_threads >= 0 ? static_cast<unsigned>(a->bg_threads) : sim.bg_threads();
       sim.set_threads(tc, bg);
-      sim.initialize(a->seed);
+      try {
+        sim.initialize(a->seed);
+      } catch (const std::invalid_argument& e) {  // e.g. a swarm that cannot be placed
+        std::cerr << "aerie sweep: size " << n << ": " << e.what() << '\n';
+        return kExitBadInput;
+      }
       flight::SwarmOutputOptions so;
       so.print_summary = false;
       if (a->summaries) {
