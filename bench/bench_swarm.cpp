@@ -27,6 +27,8 @@ std::unique_ptr<Scenario> load_demo2(long long size, unsigned threads) {
   auto s = std::make_unique<Scenario>();
   edl::ReadOptions opt;
   opt.defines = {{"SWARM_SIZE", std::to_string(size)}};
+  // 10,000 UAVs 100 m apart need a wider disc than 2 nm (see demo2.epp).
+  if (size > 6000) opt.defines.emplace_back("SWARM_RADIUS_NM", "3");
   s->station = core::load_scenario(AERIE_SOURCE_DIR "/scenarios/thesis/demo2.epp", opt, s->sources,
                                    s->diags);
   if (!s->station) return nullptr;
