@@ -51,6 +51,11 @@ TEST(Validation, AileronDoubletMatchesJsbsimFor60s) {
 TEST(Validation, FullThrottleMatchesJsbsimFor10s) {
   check("e_full_throttle", "e_controls", 10.0);
 }
+// Beyond the window: the chaotic rolling and looping flight stays on JSBSim's path for
+// the whole minute, which only an identical formulation can do.
+TEST(Validation, FullThrottleStaysOnJsbsimsPathFor60s) {
+  check("e_full_throttle", "e_controls", 60.0);
+}
 
 }  // namespace
 }  // namespace aerie::fdm
