@@ -63,6 +63,8 @@ enum class Function::Op : std::uint8_t {
   kAddConst,  // top += value
   kSubConst,
   kMulConst,
+  kAddTable,  // top += tables_[arg].eval(props)
+  kMulTable,  // top *= tables_[arg].eval(props)
 };
 
 namespace {
@@ -166,7 +168,7 @@ const std::unordered_map<std::string_view, OpInfo>& fixed_ops() {
 
 bool reads_state(Op op) {
   return op == Op::kProp || op == Op::kTable || op == Op::kStore || op == Op::kAddProp ||
-         op == Op::kSubProp || op == Op::kMulProp;
+         op == Op::kSubProp || op == Op::kMulProp || op == Op::kAddTable || op == Op::kMulTable;
 }
 
 }  // namespace
@@ -359,6 +361,11 @@ class FunctionCompiler {
   bool fuse(std::size_t arg_start, Op op) {
     if (f_.code_.size() != arg_start + 1) return false;
     Function::Instr& in = f_.code_[arg_start];
+    if (in.op == Op::kTable && (op == Op::kMul || op == Op::kAdd)) {
+      in.op = op == Op::kMul ? Op::kMulTable : Op::kAddTable;
+      depth_ -= 1;
+      return true;
+    }
     const bool prop = in.op == Op::kProp;
     if (!prop && in.op != Op::kConst) return false;
     switch (op) {
@@ -505,7 +512,9 @@ std::vector<PropertyId> Function::inputs() const {
     if (i.op == Op::kProp || i.op == Op::kAddProp || i.op == Op::kSubProp || i.op == Op::kMulProp) {
       out.push_back(i.arg);
     }
-    if (i.op == Op::kTable) tables_[i.arg].append_inputs(out);
+    if (i.op == Op::kTable || i.op == Op::kAddTable || i.op == Op::kMulTable) {
+      tables_[i.arg].append_inputs(out);
+    }
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -581,6 +590,12 @@ double Function::run_range(std::size_t pc, const double* props, double* store) c
         break;
       case Op::kMulConst:
         stack[sp - 1] *= in.value;
+        break;
+      case Op::kAddTable:
+        stack[sp - 1] += tables_[in.arg].eval(props);
+        break;
+      case Op::kMulTable:
+        stack[sp - 1] *= tables_[in.arg].eval(props);
         break;
       case Op::kDivConst:
         stack[sp - 1] /= in.value;
