@@ -36,7 +36,7 @@ tidy: build
 
 fuzz: deps
 	@cmake --preset fuzz >/dev/null
-	@cmake --build --preset fuzz -j $(JOBS)
+	@cmake --build --preset fuzz -j $(JOBS) --target fuzzers
 	@scripts/run-fuzzers.sh $(FUZZ_SECONDS)
 
 bench: build
