@@ -120,7 +120,8 @@ class JsonReader {
     const char* b = t_.data() + i_;
     const char* e = t_.data() + t_.size();
     auto [ptr, ec] = std::from_chars(b, e, v);
-    if (ec != std::errc() || ptr == b) return fail("expected a number", error);
+    if (ec != std::errc() || ptr == b || !std::isfinite(v))
+      return fail("expected a finite number", error);
     i_ += static_cast<std::size_t>(ptr - b);
     return true;
   }
