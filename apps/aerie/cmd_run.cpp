@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
@@ -91,7 +92,12 @@ CommandRun add_run(CLI::App& sub) {
     const unsigned bg =
         a->bg_threads >= 0 ? static_cast<unsigned>(a->bg_threads) : sim.bg_threads();
     sim.set_threads(tc, bg);
-    sim.initialize(a->seed);
+    try {
+      sim.initialize(a->seed);  // expands generators (e.g. a random swarm), which may refuse
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "aerie: " << e.what() << '\n';
+      return kExitBadInput;
+    }
 
     // Open outputs before running, so a bad path fails at once rather than after the run.
     std::ofstream stats_out;

@@ -316,8 +316,23 @@ std::unique_ptr<Component> Builder::build(const edl::Node& node, const TypeInfo*
   }
   std::vector<std::string> known;
   for (const SlotSpec* s : factory_.all_slots(*type)) known.push_back(s->name);
-  std::vector<const edl::Slot*> given;
+  // Plain values first, nested components after, each group in source order: a nested
+  // component (or a build_slot hook) then sees its parent's values whatever their order.
+  std::vector<const edl::Slot*> order;
+  order.reserve(node.slots.size());
+  auto nested = [&](const edl::Slot& slot) {
+    const SlotSpec* spec = factory_.find_slot(*type, slot.name);
+    return spec != nullptr && (spec->kind == SlotKind::Component || spec->kind == SlotKind::List);
+  };
   for (const auto& slot : node.slots) {
+    if (!nested(slot)) order.push_back(&slot);
+  }
+  for (const auto& slot : node.slots) {
+    if (nested(slot)) order.push_back(&slot);
+  }
+  std::vector<const edl::Slot*> given;
+  for (const edl::Slot* slot_ptr : order) {
+    const edl::Slot& slot = *slot_ptr;
     if (slot.value && c->build_slot(node, slot, *this)) {
       c->note_slot_given(slot.name);
       continue;
