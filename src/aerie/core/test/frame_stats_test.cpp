@@ -46,10 +46,9 @@ TEST(FrameStats, ThesisFigure19Example) {
 TEST(FrameStats, MeanPercentilesMaxAndLagOnKnownInputs) {
   FrameStats stats(0.02);
   // 1..100 ms in shuffled order; lags 0 except one of 7.5 ms.
-  for (int i = 0; i < 100; ++i) {
-    const int v = (i * 37) % 100 + 1;
-    stats.record(
-        frame(static_cast<std::uint64_t>(i + 1), v * 1'000'000LL, i == 42 ? 7'500'000 : 0));
+  for (std::uint64_t i = 0; i < 100; ++i) {
+    const auto v = static_cast<std::int64_t>((i * 37) % 100 + 1);
+    stats.record(frame(i + 1, v * 1'000'000, i == 42 ? 7'500'000 : 0));
   }
   const StatsSummary s = stats.summarize();
   EXPECT_DOUBLE_EQ(s.mean_ms, 50.5);
