@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -208,6 +209,42 @@ TEST(SwarmScenario, Demo2FlocksForTenMinutesWithoutLossOrCollision) {
   EXPECT_LT(end, 0.4 * start) << "the agents do not flock";
   EXPECT_EQ(s.samples().back().groups, 1);
   for (const core::Player* p : l->sim().players()) EXPECT_TRUE(p->state().alive());
+}
+
+}  // namespace
+}  // namespace aerie::flight
+
+namespace aerie::flight {
+namespace {
+
+TEST(SwarmScenario, TrajectoriesHaveARowPerUavPerSample) {
+  auto l = load(kDemo2, {{"SWARM_SIZE", "5"}});
+  l->sim().initialize(1);
+  SwarmOutputOptions opt;
+  opt.print_summary = false;
+  opt.trajectories_csv = testing::TempDir() + "/trajectories.csv";
+  opt.trajectory_rate_hz = 10.0;
+  SwarmOutputs outputs(l->sim(), opt);
+  core::ManualClock clock;
+  core::RunOptions run;
+  run.duration_s = 2.0;
+  run.realtime = false;
+  core::FrameStats stats(l->sim().frame_period_s());
+  l->sim().run(run, clock, stats);
+  outputs.finish();
+  std::ifstream in(opt.trajectories_csv);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line.rfind("time_s,id,lat_deg,lon_deg,alt_m", 0), 0U);
+  std::size_t rows = 0;
+  double last_t = -1.0;
+  while (std::getline(in, line)) {
+    ++rows;
+    last_t = std::stod(line.substr(0, line.find(',')));
+  }
+  // t = 0, 0.1, ..., 2.0 s: 21 samples of 8 UAVs.
+  EXPECT_EQ(rows, 21U * 8U);
+  EXPECT_DOUBLE_EQ(last_t, 2.0);
 }
 
 }  // namespace
