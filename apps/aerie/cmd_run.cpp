@@ -4,7 +4,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <stdexcept>
 
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
@@ -88,16 +87,13 @@ CommandRun add_run(CLI::App& sub) {
     const auto s = load_scenario_or_report(a->scenario);
     if (!s) return kExitBadInput;
     core::Simulation& sim = *s->station->simulation();
-    const unsigned tc = a->threads > 0 ? a->threads : sim.tc_threads();
-    const unsigned bg =
-        a->bg_threads >= 0 ? static_cast<unsigned>(a->bg_threads) : sim.bg_threads();
-    sim.set_threads(tc, bg);
-    try {
-      sim.initialize(a->seed);  // expands generators (e.g. a random swarm), which may refuse
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "aerie: " << e.what() << '\n';
+    const std::string refused = initialize_simulation(sim, a->threads, a->bg_threads, a->seed);
+    if (!refused.empty()) {
+      std::cerr << "aerie: " << refused << '\n';
       return kExitBadInput;
     }
+    const unsigned tc = sim.tc_threads();
+    const unsigned bg = sim.bg_threads();
 
     // Open outputs before running, so a bad path fails at once rather than after the run.
     std::ofstream stats_out;

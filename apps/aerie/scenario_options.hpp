@@ -8,11 +8,13 @@
 
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "aerie/core/plugin.hpp"
 #include "aerie/core/scenario.hpp"
+#include "aerie/core/simulation.hpp"
 #include "aerie/edl/reader.hpp"
 #include "command.hpp"
 
@@ -89,6 +91,22 @@ inline std::unique_ptr<LoadedScenario> load_scenario_or_report(const ScenarioOpt
     return nullptr;
   }
   return s;
+}
+
+// Applies the --threads / --bg-threads overrides (0 and -1 keep the scenario's numTcThreads
+// and numBgThreads) and initialises the simulation with `seed`. Returns an empty string, or
+// why the scenario refused (e.g. a generator that cannot place its swarm): bad input.
+inline std::string initialize_simulation(core::Simulation& sim, unsigned threads, int bg_threads,
+                                         std::uint64_t seed) {
+  const unsigned tc = threads > 0 ? threads : sim.tc_threads();
+  const unsigned bg = bg_threads >= 0 ? static_cast<unsigned>(bg_threads) : sim.bg_threads();
+  sim.set_threads(tc, bg);
+  try {
+    sim.initialize(seed);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return {};
 }
 
 }  // namespace aerie::app
