@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/flight/swarm_outputs.hpp"
@@ -224,7 +226,10 @@ CommandRun add_sweep(CLI::App& sub) {
       } else {
         std::string files;
         for (const SizeResult& r : results) files += " " + shell_quote(r.json.string());
-        const std::string base = "python3 " + shell_quote(tool.string());
+        // Run the tool itself when it is executable, so its #!/usr/bin/python3 (Debian's,
+        // with python3-matplotlib) is used rather than whatever python3 is first on PATH.
+        const bool executable = access(tool.c_str(), X_OK) == 0;
+        const std::string base = (executable ? "" : "python3 ") + shell_quote(tool.string());
         const fs::path out(a->out);
         const int rc1 = std::system(
             (base + " sizes" + files + " -o " + shell_quote((out / "sizes.png").string())).c_str());
