@@ -1,6 +1,8 @@
 #include "aerie/flight/navigation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "aerie/core/factory.hpp"
 #include "aerie/core/simulation.hpp"
@@ -41,6 +43,7 @@ void Navigation::reset(core::Simulation& sim) {
   laps_ = 0;
   handed_ = false;
   finished_ = false;
+  closest_m_ = std::numeric_limits<double>::infinity();
 }
 
 void Navigation::steer(const core::PlayerState& own, SwarmAutopilot& pilot) {
@@ -48,7 +51,13 @@ void Navigation::steer(const core::PlayerState& own, SwarmAutopilot& pilot) {
   const DynamicWaypoint& wp = resolved_[leg_];
   const double dn = wp.ned_m.x - own.pos_ned_m.x;
   const double de = wp.ned_m.y - own.pos_ned_m.y;
-  if (!finished_ && std::hypot(dn, de) <= capture_m_) {
+  const double d = std::hypot(dn, de);
+  closest_m_ = std::min(closest_m_, d);
+  // Reached: within the capture radius, or passed by within three capture radii (the UAV
+  // turned too wide to get inside the radius; without this it would circle the point).
+  const bool passed = closest_m_ <= 3.0 * capture_m_ && d > closest_m_ + 0.5 * capture_m_;
+  if (!finished_ && (d <= capture_m_ || passed)) {
+    closest_m_ = std::numeric_limits<double>::infinity();
     if (leg_ + 1 < resolved_.size()) {
       ++leg_;
       handed_ = false;

@@ -1,9 +1,11 @@
 #pragma once
 // Navigation: a route of waypoints that feeds the UAV's autopilot when no onboard agent does
 // (the thesis's "piloted" navigators). The route is flown in order; a waypoint counts as
-// reached when the UAV comes within the capture radius horizontally; with `cycle` (the
+// reached when the UAV comes within the capture radius horizontally (or passes it within
+// three capture radii, so a turn too wide for the radius does not circle it); with `cycle` (the
 // default) the route repeats forever, otherwise the autopilot circles the last waypoint.
 
+#include <limits>
 #include <vector>
 
 #include "aerie/core/slot.hpp"
@@ -41,6 +43,7 @@ class Navigation final : public core::System {
   std::size_t laps_ = 0;
   bool handed_ = false;
   bool finished_ = false;
+  double closest_m_ = std::numeric_limits<double>::infinity();  // to the current waypoint
 };
 
 }  // namespace aerie::flight

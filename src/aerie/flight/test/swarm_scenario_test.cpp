@@ -249,3 +249,37 @@ TEST(SwarmScenario, TrajectoriesHaveARowPerUavPerSample) {
 
 }  // namespace
 }  // namespace aerie::flight
+
+namespace aerie::flight {
+namespace {
+
+// A UAV without a flight model moves straight on, whatever its autopilot wants: the route
+// must count a waypoint passed within three capture radii, and not one passed farther away.
+std::size_t legs_after_straight_pass(double offset_m) {
+  edl::SourceManager sources;
+  edl::Diagnostics diags;
+  const std::string text =
+      "( Simulation latitude: 39 longitude: -104 players: { a: ( UAV id: 1 initAlt: 4000 "
+      "initHeading: 0 initVelocity: 40 pilot: ( SimAP ) nav: ( Navigation capture: 200 route: { "
+      "( Waypoint north: 2000 east: " +
+      std::to_string(offset_m) +
+      " altitude: 4000 ) ( Waypoint north: 20000 altitude: 4000 ) "
+      "} ) ) } )";
+  auto doc = edl::read_string(text, "<test>", {}, sources, diags);
+  auto station = doc ? core::build_scenario(*doc, sources, diags) : nullptr;
+  EXPECT_TRUE(station) << diags.format(sources);
+  if (!station) return 99;
+  core::Simulation& sim = *station->simulation();
+  sim.initialize(1);
+  run_frames(sim, 100 * 50);  // 4 km north
+  return dynamic_cast<UAV*>(sim.players()[0])->navigation()->leg();
+}
+
+TEST(SwarmScenario, NavigationCountsAWaypointPassedCloseBy) {
+  EXPECT_EQ(legs_after_straight_pass(100.0), 1U);  // inside the capture radius
+  EXPECT_EQ(legs_after_straight_pass(500.0), 1U);  // passed by, within 3 x 200 m
+  EXPECT_EQ(legs_after_straight_pass(900.0), 0U);  // too far: not reached
+}
+
+}  // namespace
+}  // namespace aerie::flight
