@@ -1,7 +1,8 @@
 # The two commands a user needs: `make demo` and `make test`. Both install what is missing first.
 JOBS ?= $(shell nproc)
-SCENARIO ?= scenarios/demo/simple.edl
-DURATION ?= 10
+# The default scenario: thesis demo 2, 64 Reynolds-flocking UAVs and three navigators.
+SCENARIO ?= scenarios/thesis/demo2.epp
+DURATION ?= 60
 
 .PHONY: all deps build demo test test-asan format format-check tidy fuzz bench clean
 
@@ -15,7 +16,7 @@ build: deps
 	@cmake --build --preset release -j $(JOBS)
 
 demo: build
-	build/bin/aerie run $(SCENARIO) --duration $(DURATION) --realtime
+	build/bin/aerie run $(SCENARIO) --duration $(DURATION) --realtime --stats build/demo-stats.json --summary build/demo-summary.json
 
 test: build format-check
 	ctest --preset release -j $(JOBS)
