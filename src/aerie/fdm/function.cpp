@@ -534,223 +534,222 @@ double Function::eval_and_store(double* props) const {
 }
 
 double Function::run_range(std::size_t pc, const double* props, double* store) const {
-  double stack[kMaxStack];
-  int sp = 0;  // number of values on the stack
-  const std::size_t end = code_.size();
-  while (pc < end) {
-    const Instr& in = code_[pc];
-    ++pc;
+  // The top of the stack lives in `top` (a register) and only the values below it in memory:
+  // most instructions are fused "top op= operand" forms, so this saves a load and a store per
+  // instruction. The tape and table bases are locals so that the stores to `store` (which may
+  // alias the property array) do not force them to be reloaded. Values below the top are
+  // stack[1 .. depth-1]; stack[0] receives the meaningless top of the empty stack on the first
+  // push, and one extra slot lets kInterp1d spill the top next to its arguments.
+  double stack[kMaxStack + 1];
+  double* sp = stack;  // depth = sp - stack
+  double top = 0.0;
+  const Instr* const begin = code_.data();
+  const Instr* const end = begin + code_.size();
+  const Table* const tables = tables_.data();
+  for (const Instr* ip = begin + pc; ip < end;) {
+    const Instr& in = *ip;
+    ++ip;
     switch (in.op) {
       case Op::kConst:
-        stack[sp++] = in.value;
+        *sp++ = top;
+        top = in.value;
         break;
       case Op::kProp:
-        stack[sp++] = in.value * props[in.arg];
+        *sp++ = top;
+        top = in.value * props[in.arg];
         break;
       case Op::kTable:
-        stack[sp++] = tables_[in.arg].eval(props);
+        *sp++ = top;
+        top = tables[in.arg].eval(props);
         break;
       case Op::kStore:
-        if (store != nullptr) store[in.arg] = stack[sp - 1];
+        if (store != nullptr) store[in.arg] = top;
         break;
       case Op::kAdd:
-        --sp;
-        stack[sp - 1] += stack[sp];
+        top = *--sp + top;
         break;
       case Op::kSub:
-        --sp;
-        stack[sp - 1] -= stack[sp];
+        top = *--sp - top;
         break;
       case Op::kMul:
-        --sp;
-        stack[sp - 1] *= stack[sp];
+        top = *--sp * top;
         break;
-      case Op::kMin:
-        --sp;
-        if (stack[sp] < stack[sp - 1] || std::isnan(stack[sp - 1])) stack[sp - 1] = stack[sp];
+      case Op::kMin: {
+        // JSBSim: the right operand replaces the running value only if strictly smaller.
+        const double left = *--sp;
+        if (!(top < left || std::isnan(left))) top = left;
         break;
-      case Op::kMax:
-        --sp;
-        if (stack[sp] > stack[sp - 1] || std::isnan(stack[sp - 1])) stack[sp - 1] = stack[sp];
+      }
+      case Op::kMax: {
+        const double left = *--sp;
+        if (!(top > left || std::isnan(left))) top = left;
         break;
+      }
       case Op::kAddProp:
-        stack[sp - 1] += in.value * props[in.arg];
+        top += in.value * props[in.arg];
         break;
       case Op::kSubProp:
-        stack[sp - 1] -= in.value * props[in.arg];
+        top -= in.value * props[in.arg];
         break;
       case Op::kMulProp:
-        stack[sp - 1] *= in.value * props[in.arg];
+        top *= in.value * props[in.arg];
         break;
       case Op::kAddConst:
-        stack[sp - 1] += in.value;
+        top += in.value;
         break;
       case Op::kSubConst:
-        stack[sp - 1] -= in.value;
+        top -= in.value;
         break;
       case Op::kMulConst:
-        stack[sp - 1] *= in.value;
+        top *= in.value;
         break;
       case Op::kAddTable:
-        stack[sp - 1] += tables_[in.arg].eval(props);
+        top += tables[in.arg].eval(props);
         break;
       case Op::kMulTable:
-        stack[sp - 1] *= tables_[in.arg].eval(props);
+        top *= tables[in.arg].eval(props);
         break;
       case Op::kDivConst:
-        stack[sp - 1] /= in.value;
+        top /= in.value;
         break;
       case Op::kQuotient: {
-        --sp;
-        const double y = stack[sp];
-        stack[sp - 1] = y != 0.0 ? stack[sp - 1] / y : HUGE_VAL;
+        const double x = *--sp;
+        top = top != 0.0 ? x / top : HUGE_VAL;
         break;
       }
       case Op::kPow:
-        --sp;
-        stack[sp - 1] = std::pow(stack[sp - 1], stack[sp]);
+        top = std::pow(*--sp, top);
         break;
       case Op::kAtan2:
-        --sp;
-        stack[sp - 1] = std::atan2(stack[sp - 1], stack[sp]);
+        top = std::atan2(*--sp, top);
         break;
       case Op::kFmod: {
-        --sp;
-        const double y = stack[sp];
-        stack[sp - 1] = y != 0.0 ? std::fmod(stack[sp - 1], y) : HUGE_VAL;
+        const double x = *--sp;
+        top = top != 0.0 ? std::fmod(x, top) : HUGE_VAL;
         break;
       }
       case Op::kMod:
-        --sp;
-        stack[sp - 1] = int_mod(stack[sp - 1], stack[sp]);
+        top = int_mod(*--sp, top);
         break;
       case Op::kLt:
-        --sp;
-        stack[sp - 1] = stack[sp - 1] < stack[sp] ? 1.0 : 0.0;
+        top = *--sp < top ? 1.0 : 0.0;
         break;
       case Op::kLe:
-        --sp;
-        stack[sp - 1] = stack[sp - 1] <= stack[sp] ? 1.0 : 0.0;
+        top = *--sp <= top ? 1.0 : 0.0;
         break;
       case Op::kGt:
-        --sp;
-        stack[sp - 1] = stack[sp - 1] > stack[sp] ? 1.0 : 0.0;
+        top = *--sp > top ? 1.0 : 0.0;
         break;
       case Op::kGe:
-        --sp;
-        stack[sp - 1] = stack[sp - 1] >= stack[sp] ? 1.0 : 0.0;
+        top = *--sp >= top ? 1.0 : 0.0;
         break;
       case Op::kEq:
-        --sp;
-        stack[sp - 1] = stack[sp - 1] == stack[sp] ? 1.0 : 0.0;
+        top = *--sp == top ? 1.0 : 0.0;
         break;
       case Op::kNq:
-        --sp;
-        stack[sp - 1] = stack[sp - 1] != stack[sp] ? 1.0 : 0.0;
+        top = *--sp != top ? 1.0 : 0.0;
         break;
       case Op::kAbs:
-        stack[sp - 1] = std::fabs(stack[sp - 1]);
+        top = std::fabs(top);
         break;
       case Op::kSin:
-        stack[sp - 1] = std::sin(stack[sp - 1]);
+        top = std::sin(top);
         break;
       case Op::kCos:
-        stack[sp - 1] = std::cos(stack[sp - 1]);
+        top = std::cos(top);
         break;
       case Op::kTan:
-        stack[sp - 1] = std::tan(stack[sp - 1]);
+        top = std::tan(top);
         break;
       case Op::kAsin:
-        stack[sp - 1] = std::asin(stack[sp - 1]);
+        top = std::asin(top);
         break;
       case Op::kAcos:
-        stack[sp - 1] = std::acos(stack[sp - 1]);
+        top = std::acos(top);
         break;
       case Op::kAtan:
-        stack[sp - 1] = std::atan(stack[sp - 1]);
+        top = std::atan(top);
         break;
       case Op::kExp:
-        stack[sp - 1] = std::exp(stack[sp - 1]);
+        top = std::exp(top);
         break;
-      case Op::kLn: {
-        const double x = stack[sp - 1];
-        stack[sp - 1] = x > 0.0 ? std::log(x) : -HUGE_VAL;
+      case Op::kLn:
+        top = top > 0.0 ? std::log(top) : -HUGE_VAL;
         break;
-      }
-      case Op::kLog10: {
-        const double x = stack[sp - 1];
-        stack[sp - 1] = x > 0.0 ? std::log10(x) : -HUGE_VAL;
+      case Op::kLog10:
+        top = top > 0.0 ? std::log10(top) : -HUGE_VAL;
         break;
-      }
-      case Op::kLog2: {
+      case Op::kLog2:
         // JSBSim: log10(x) * (1 / log10(2)).
-        const double x = stack[sp - 1];
-        stack[sp - 1] = x > 0.0 ? std::log10(x) * (1.0 / std::log10(2.0)) : -HUGE_VAL;
+        top = top > 0.0 ? std::log10(top) * (1.0 / std::log10(2.0)) : -HUGE_VAL;
         break;
-      }
-      case Op::kSqrt: {
-        const double x = stack[sp - 1];
-        stack[sp - 1] = x >= 0.0 ? std::sqrt(x) : -HUGE_VAL;
+      case Op::kSqrt:
+        top = top >= 0.0 ? std::sqrt(top) : -HUGE_VAL;
         break;
-      }
       case Op::kSign:
-        stack[sp - 1] = stack[sp - 1] < 0.0 ? -1.0 : 1.0;
+        top = top < 0.0 ? -1.0 : 1.0;
         break;
       case Op::kFloor:
-        stack[sp - 1] = std::floor(stack[sp - 1]);
+        top = std::floor(top);
         break;
       case Op::kCeil:
-        stack[sp - 1] = std::ceil(stack[sp - 1]);
+        top = std::ceil(top);
         break;
       case Op::kFraction: {
         double whole = 0.0;
-        stack[sp - 1] = std::modf(stack[sp - 1], &whole);
+        top = std::modf(top, &whole);
         break;
       }
       case Op::kInteger: {
         double whole = 0.0;
-        std::modf(stack[sp - 1], &whole);
-        stack[sp - 1] = whole;
+        std::modf(top, &whole);
+        top = whole;
         break;
       }
       case Op::kToRad:
-        stack[sp - 1] = stack[sp - 1] * std::numbers::pi / 180.;
+        top = top * std::numbers::pi / 180.;
         break;
       case Op::kToDeg:
-        stack[sp - 1] = stack[sp - 1] * 180. / std::numbers::pi;
+        top = top * 180. / std::numbers::pi;
         break;
       case Op::kNot:
-        stack[sp - 1] = binary(stack[sp - 1]) ? 0.0 : 1.0;
+        top = binary(top) ? 0.0 : 1.0;
         break;
       case Op::kJump:
-        pc = in.arg;
+        ip = begin + in.arg;
         break;
-      case Op::kJumpIfFalse:
-        --sp;
-        if (!binary(stack[sp])) pc = in.arg;
+      case Op::kJumpIfFalse: {
+        const double v = top;
+        top = *--sp;
+        if (!binary(v)) ip = begin + in.arg;
         break;
-      case Op::kJumpIfTrue:
-        --sp;
-        if (binary(stack[sp])) pc = in.arg;
+      }
+      case Op::kJumpIfTrue: {
+        const double v = top;
+        top = *--sp;
+        if (binary(v)) ip = begin + in.arg;
         break;
+      }
       case Op::kSwitch: {
         // JSBSim stops on an index below 0 or past the last value; we clamp instead.
-        --sp;
-        const double index = stack[sp] + 0.5;
+        const double index = top + 0.5;
+        top = *--sp;
         const double last = static_cast<double>(in.arg - 1);
         const double i = index >= 0.0 ? (index <= last ? std::floor(index) : last) : 0.0;
-        pc += static_cast<std::size_t>(i);
+        ip += static_cast<std::size_t>(i);
         break;
       }
       case Op::kInterp1d: {
-        sp -= static_cast<int>(in.arg);
-        stack[sp] = interpolate1d(&stack[sp], in.arg);
-        ++sp;
+        // Spill the top next to the other arguments so that they are contiguous.
+        *sp = top;
+        const std::size_t n = in.arg;
+        sp -= n - 1;
+        top = interpolate1d(sp, n);
         break;
       }
     }
   }
-  return sp > 0 ? stack[sp - 1] : 0.0;
+  return sp > stack ? top : 0.0;
 }
 
 }  // namespace aerie::fdm
