@@ -65,6 +65,11 @@ enum class Function::Op : std::uint8_t {
   kMulConst,
   kAddTable,  // top += tables_[arg].eval(props)
   kMulTable,  // top *= tables_[arg].eval(props)
+  // Runs of unsigned property factors (the qbar * S * b * ... of aerodynamic coefficients),
+  // fused at the end of compilation: one dispatch for the whole run, same products in the same
+  // order. arg indexes runs_: the count, then the slots.
+  kPushProduct,  // push props[s1] * props[s2] * ... (left to right)
+  kMulProduct,   // top = ((top * props[s1]) * props[s2]) ...
 };
 
 namespace {
@@ -168,7 +173,12 @@ const std::unordered_map<std::string_view, OpInfo>& fixed_ops() {
 
 bool reads_state(Op op) {
   return op == Op::kProp || op == Op::kTable || op == Op::kStore || op == Op::kAddProp ||
-         op == Op::kSubProp || op == Op::kMulProp || op == Op::kAddTable || op == Op::kMulTable;
+         op == Op::kSubProp || op == Op::kMulProp || op == Op::kAddTable || op == Op::kMulTable ||
+         op == Op::kPushProduct || op == Op::kMulProduct;
+}
+
+bool is_jump(Op op) {
+  return op == Op::kJump || op == Op::kJumpIfFalse || op == Op::kJumpIfTrue;
 }
 
 }  // namespace
@@ -450,6 +460,7 @@ Function Function::compile(pugi::xml_node function_element, const XmlDocument& d
     f.tables_.clear();
     f.max_depth_ = 1;
   }
+  f.fuse_products();
   if (function_element.attribute("copyto")) {
     report.error(doc.where(function_element), "copyto= is not supported");
   }
@@ -473,6 +484,7 @@ Function Function::compile_expression(pugi::xml_node expression_element, const X
     f.tables_.clear();
     f.max_depth_ = 1;
   }
+  f.fuse_products();
   return f;
 }
 
@@ -515,10 +527,53 @@ std::vector<PropertyId> Function::inputs() const {
     if (i.op == Op::kTable || i.op == Op::kAddTable || i.op == Op::kMulTable) {
       tables_[i.arg].append_inputs(out);
     }
+    if (i.op == Op::kPushProduct || i.op == Op::kMulProduct) {
+      const auto first = runs_.begin() + i.arg + 1;
+      out.insert(out.end(), first, first + runs_[i.arg]);
+    }
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+void Function::fuse_products() {
+  // An instruction may join the run before it only if no jump lands on it.
+  std::vector<bool> target(code_.size() + 1, false);
+  for (const Instr& in : code_) {
+    if (is_jump(in.op)) target[in.arg] = true;
+  }
+  const auto unsigned_prop = [](const Instr& in, Op op) { return in.op == op && in.value == 1.0; };
+  std::vector<Instr> out;
+  std::vector<std::uint32_t> new_index(code_.size() + 1);
+  for (std::size_t i = 0; i < code_.size();) {
+    new_index[i] = static_cast<std::uint32_t>(out.size());
+    const bool push = unsigned_prop(code_[i], Op::kProp);
+    std::size_t j = i;
+    if (push || unsigned_prop(code_[i], Op::kMulProp)) {
+      ++j;
+      while (j < code_.size() && !target[j] && unsigned_prop(code_[j], Op::kMulProp)) ++j;
+    }
+    // Worth it from two factors on (a lone kMulProp is already one dispatch).
+    if (j - i >= 2) {
+      const auto run = static_cast<std::uint32_t>(runs_.size());
+      runs_.push_back(static_cast<std::uint32_t>(j - i));
+      for (std::size_t k = i; k < j; ++k) {
+        runs_.push_back(code_[k].arg);
+        new_index[k] = static_cast<std::uint32_t>(out.size());
+      }
+      out.push_back({push ? Op::kPushProduct : Op::kMulProduct, run, 0.0});
+      i = j;
+    } else {
+      out.push_back(code_[i]);
+      ++i;
+    }
+  }
+  new_index[code_.size()] = static_cast<std::uint32_t>(out.size());
+  for (Instr& in : out) {
+    if (is_jump(in.op)) in.arg = new_index[in.arg];
+  }
+  code_ = std::move(out);
 }
 
 double Function::eval(const double* props) const {
@@ -546,6 +601,7 @@ double Function::run_range(std::size_t pc, const double* props, double* store) c
   const Instr* const begin = code_.data();
   const Instr* const end = begin + code_.size();
   const Table* const tables = tables_.data();
+  const std::uint32_t* const runs = runs_.data();
   for (const Instr* ip = begin + pc; ip < end;) {
     const Instr& in = *ip;
     ++ip;
@@ -609,6 +665,20 @@ double Function::run_range(std::size_t pc, const double* props, double* store) c
       case Op::kMulTable:
         top *= tables[in.arg].eval(props);
         break;
+      case Op::kPushProduct: {
+        *sp++ = top;
+        const std::uint32_t* slot = runs + in.arg;
+        const std::uint32_t* const last = slot + *slot;
+        top = props[*++slot];
+        while (slot != last) top *= props[*++slot];
+        break;
+      }
+      case Op::kMulProduct: {
+        const std::uint32_t* slot = runs + in.arg;
+        const std::uint32_t* const last = slot + *slot;
+        while (slot != last) top *= props[*++slot];
+        break;
+      }
       case Op::kDivConst:
         top /= in.value;
         break;

@@ -86,9 +86,12 @@ class Function final {
   friend class FunctionCompiler;
   // Runs the tape from instruction `pc`; named tables inside store to `store` when not null.
   double run_range(std::size_t pc, const double* props, double* store) const;
+  // Load-time peephole: runs of unsigned property factors become one instruction.
+  void fuse_products();
 
   std::vector<Instr> code_;
   std::vector<Table> tables_;
+  std::vector<std::uint32_t> runs_;  // product runs: count, then that many property slots
   std::optional<PropertyId> output_;
   int max_depth_ = 0;
 };

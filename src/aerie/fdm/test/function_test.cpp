@@ -166,6 +166,31 @@ TEST(Function, ConstantSubtreesAreFolded) {
   EXPECT_EQ(k.eval(), 9.0);
 }
 
+TEST(Function, PropertyProductRunsAreOneInstructionAndKeepJumps) {
+  // p(a) * p(b) * p(c) * 0.5 is fused to "push a*b*c; times 0.5"; a negated factor ends a run.
+  Compiled c(R"(<function><product><p>a</p><p>b</p><p>c</p><v>0.5</v></product></function>)");
+  ASSERT_FALSE(c.report.has_errors());
+  EXPECT_EQ(c.f.program_size(), 2U);
+  c.p("a") = 3.0;
+  c.p("b") = -2.0;
+  c.p("c") = 5.0;
+  EXPECT_EQ(c.eval(), -15.0);
+  EXPECT_EQ(c.f.inputs().size(), 3U);
+  EXPECT_FALSE(c.f.is_constant());
+  // Runs inside both branches of an ifthen, and after it: the jumps must still land right.
+  Compiled j(R"(<function><product><ifthen><p>k</p>
+      <product><p>a</p><p>b</p><p>-c</p><p>b</p></product>
+      <product><p>c</p><p>c</p></product></ifthen><p>a</p><p>a</p></product></function>)");
+  ASSERT_FALSE(j.report.has_errors()) << j.report.format();
+  j.p("a") = 3.0;
+  j.p("b") = -2.0;
+  j.p("c") = 5.0;
+  j.p("k") = 1.0;
+  EXPECT_EQ(j.eval(), 3.0 * -2.0 * -5.0 * -2.0 * 3.0 * 3.0);
+  j.p("k") = 0.0;
+  EXPECT_EQ(j.eval(), 5.0 * 5.0 * 3.0 * 3.0);
+}
+
 TEST(Function, TablesInsideFunctions) {
   Compiled c(R"(<function><product><p>q</p><table>
       <independentVar>aero/alpha-rad</independentVar>
