@@ -20,9 +20,7 @@ bool finite(const Vec3& v) {
 }
 
 double sum_functions(const std::vector<Function>& fs, double* p) {
-  double total = 0.0;
-  for (const Function& f : fs) total += f.eval_and_store(p);
-  return total;
+  return Function::sum_and_store(fs, p);
 }
 
 }  // namespace
@@ -206,7 +204,7 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
     const double cl = s.lift_lbf / (wing_area_ * qbar);
     p[sl.cl_squared] = cl * cl;
   }
-  for (const Function& f : aero_pre_) f.eval_and_store(p);
+  Function::sum_and_store(aero_pre_, p);
   if (vt != 0.0) {
     p[sl.bi2vel] = wing_span_ / (2.0 * vt);
     p[sl.ci2vel] = chord_ / (2.0 * vt);

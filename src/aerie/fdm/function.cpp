@@ -183,6 +183,242 @@ bool is_jump(Op op) {
 
 }  // namespace
 
+// Inlined into its callers so that sum_and_store sets up the frame once for many functions.
+[[gnu::always_inline]] inline double Function::run_range(std::size_t pc, const double* props,
+                                                         double* store) const {
+  // The top of the stack lives in `top` (a register) and only the values below it in memory:
+  // most instructions are fused "top op= operand" forms, so this saves a load and a store per
+  // instruction. The tape and table bases are locals so that the stores to `store` (which may
+  // alias the property array) do not force them to be reloaded. Values below the top are
+  // stack[1 .. depth-1]; stack[0] receives the meaningless top of the empty stack on the first
+  // push, and one extra slot lets kInterp1d spill the top next to its arguments.
+  double stack[kMaxStack + 1];
+  double* sp = stack;  // depth = sp - stack
+  double top = 0.0;
+  const Instr* const begin = code_.data();
+  const Instr* const end = begin + code_.size();
+  const Table* const tables = tables_.data();
+  const std::uint32_t* const runs = runs_.data();
+  for (const Instr* ip = begin + pc; ip < end;) {
+    const Instr& in = *ip;
+    ++ip;
+    switch (in.op) {
+      case Op::kConst:
+        *sp++ = top;
+        top = in.value;
+        break;
+      case Op::kProp:
+        *sp++ = top;
+        top = in.value * props[in.arg];
+        break;
+      case Op::kTable:
+        *sp++ = top;
+        top = tables[in.arg].eval(props);
+        break;
+      case Op::kStore:
+        if (store != nullptr) store[in.arg] = top;
+        break;
+      case Op::kAdd:
+        top = *--sp + top;
+        break;
+      case Op::kSub:
+        top = *--sp - top;
+        break;
+      case Op::kMul:
+        top = *--sp * top;
+        break;
+      case Op::kMin: {
+        // JSBSim: the right operand replaces the running value only if strictly smaller.
+        const double left = *--sp;
+        if (!(top < left || std::isnan(left))) top = left;
+        break;
+      }
+      case Op::kMax: {
+        const double left = *--sp;
+        if (!(top > left || std::isnan(left))) top = left;
+        break;
+      }
+      case Op::kAddProp:
+        top += in.value * props[in.arg];
+        break;
+      case Op::kSubProp:
+        top -= in.value * props[in.arg];
+        break;
+      case Op::kMulProp:
+        top *= in.value * props[in.arg];
+        break;
+      case Op::kAddConst:
+        top += in.value;
+        break;
+      case Op::kSubConst:
+        top -= in.value;
+        break;
+      case Op::kMulConst:
+        top *= in.value;
+        break;
+      case Op::kAddTable:
+        top += tables[in.arg].eval(props);
+        break;
+      case Op::kMulTable:
+        top *= tables[in.arg].eval(props);
+        break;
+      case Op::kPushProduct: {
+        *sp++ = top;
+        const std::uint32_t* slot = runs + in.arg;
+        const std::uint32_t* const last = slot + *slot;
+        top = props[*++slot];
+        while (slot != last) top *= props[*++slot];
+        break;
+      }
+      case Op::kMulProduct: {
+        const std::uint32_t* slot = runs + in.arg;
+        const std::uint32_t* const last = slot + *slot;
+        while (slot != last) top *= props[*++slot];
+        break;
+      }
+      case Op::kDivConst:
+        top /= in.value;
+        break;
+      case Op::kQuotient: {
+        const double x = *--sp;
+        top = top != 0.0 ? x / top : HUGE_VAL;
+        break;
+      }
+      case Op::kPow:
+        top = std::pow(*--sp, top);
+        break;
+      case Op::kAtan2:
+        top = std::atan2(*--sp, top);
+        break;
+      case Op::kFmod: {
+        const double x = *--sp;
+        top = top != 0.0 ? std::fmod(x, top) : HUGE_VAL;
+        break;
+      }
+      case Op::kMod:
+        top = int_mod(*--sp, top);
+        break;
+      case Op::kLt:
+        top = *--sp < top ? 1.0 : 0.0;
+        break;
+      case Op::kLe:
+        top = *--sp <= top ? 1.0 : 0.0;
+        break;
+      case Op::kGt:
+        top = *--sp > top ? 1.0 : 0.0;
+        break;
+      case Op::kGe:
+        top = *--sp >= top ? 1.0 : 0.0;
+        break;
+      case Op::kEq:
+        top = *--sp == top ? 1.0 : 0.0;
+        break;
+      case Op::kNq:
+        top = *--sp != top ? 1.0 : 0.0;
+        break;
+      case Op::kAbs:
+        top = std::fabs(top);
+        break;
+      case Op::kSin:
+        top = std::sin(top);
+        break;
+      case Op::kCos:
+        top = std::cos(top);
+        break;
+      case Op::kTan:
+        top = std::tan(top);
+        break;
+      case Op::kAsin:
+        top = std::asin(top);
+        break;
+      case Op::kAcos:
+        top = std::acos(top);
+        break;
+      case Op::kAtan:
+        top = std::atan(top);
+        break;
+      case Op::kExp:
+        top = std::exp(top);
+        break;
+      case Op::kLn:
+        top = top > 0.0 ? std::log(top) : -HUGE_VAL;
+        break;
+      case Op::kLog10:
+        top = top > 0.0 ? std::log10(top) : -HUGE_VAL;
+        break;
+      case Op::kLog2:
+        // JSBSim: log10(x) * (1 / log10(2)).
+        top = top > 0.0 ? std::log10(top) * (1.0 / std::log10(2.0)) : -HUGE_VAL;
+        break;
+      case Op::kSqrt:
+        top = top >= 0.0 ? std::sqrt(top) : -HUGE_VAL;
+        break;
+      case Op::kSign:
+        top = top < 0.0 ? -1.0 : 1.0;
+        break;
+      case Op::kFloor:
+        top = std::floor(top);
+        break;
+      case Op::kCeil:
+        top = std::ceil(top);
+        break;
+      case Op::kFraction: {
+        double whole = 0.0;
+        top = std::modf(top, &whole);
+        break;
+      }
+      case Op::kInteger: {
+        double whole = 0.0;
+        std::modf(top, &whole);
+        top = whole;
+        break;
+      }
+      case Op::kToRad:
+        top = top * std::numbers::pi / 180.;
+        break;
+      case Op::kToDeg:
+        top = top * 180. / std::numbers::pi;
+        break;
+      case Op::kNot:
+        top = binary(top) ? 0.0 : 1.0;
+        break;
+      case Op::kJump:
+        ip = begin + in.arg;
+        break;
+      case Op::kJumpIfFalse: {
+        const double v = top;
+        top = *--sp;
+        if (!binary(v)) ip = begin + in.arg;
+        break;
+      }
+      case Op::kJumpIfTrue: {
+        const double v = top;
+        top = *--sp;
+        if (binary(v)) ip = begin + in.arg;
+        break;
+      }
+      case Op::kSwitch: {
+        // JSBSim stops on an index below 0 or past the last value; we clamp instead.
+        const double index = top + 0.5;
+        top = *--sp;
+        const double last = static_cast<double>(in.arg - 1);
+        const double i = index >= 0.0 ? (index <= last ? std::floor(index) : last) : 0.0;
+        ip += static_cast<std::size_t>(i);
+        break;
+      }
+      case Op::kInterp1d: {
+        // Spill the top next to the other arguments so that they are contiguous.
+        *sp = top;
+        const std::size_t n = in.arg;
+        sp -= n - 1;
+        top = interpolate1d(sp, n);
+        break;
+      }
+    }
+  }
+  return sp > stack ? top : 0.0;
+}
+
 // Compiles one XML expression tree into a Function's tape.
 class FunctionCompiler {
  public:
@@ -588,238 +824,18 @@ double Function::eval_and_store(double* props) const {
   return v;
 }
 
-double Function::run_range(std::size_t pc, const double* props, double* store) const {
-  // The top of the stack lives in `top` (a register) and only the values below it in memory:
-  // most instructions are fused "top op= operand" forms, so this saves a load and a store per
-  // instruction. The tape and table bases are locals so that the stores to `store` (which may
-  // alias the property array) do not force them to be reloaded. Values below the top are
-  // stack[1 .. depth-1]; stack[0] receives the meaningless top of the empty stack on the first
-  // push, and one extra slot lets kInterp1d spill the top next to its arguments.
-  double stack[kMaxStack + 1];
-  double* sp = stack;  // depth = sp - stack
-  double top = 0.0;
-  const Instr* const begin = code_.data();
-  const Instr* const end = begin + code_.size();
-  const Table* const tables = tables_.data();
-  const std::uint32_t* const runs = runs_.data();
-  for (const Instr* ip = begin + pc; ip < end;) {
-    const Instr& in = *ip;
-    ++ip;
-    switch (in.op) {
-      case Op::kConst:
-        *sp++ = top;
-        top = in.value;
-        break;
-      case Op::kProp:
-        *sp++ = top;
-        top = in.value * props[in.arg];
-        break;
-      case Op::kTable:
-        *sp++ = top;
-        top = tables[in.arg].eval(props);
-        break;
-      case Op::kStore:
-        if (store != nullptr) store[in.arg] = top;
-        break;
-      case Op::kAdd:
-        top = *--sp + top;
-        break;
-      case Op::kSub:
-        top = *--sp - top;
-        break;
-      case Op::kMul:
-        top = *--sp * top;
-        break;
-      case Op::kMin: {
-        // JSBSim: the right operand replaces the running value only if strictly smaller.
-        const double left = *--sp;
-        if (!(top < left || std::isnan(left))) top = left;
-        break;
-      }
-      case Op::kMax: {
-        const double left = *--sp;
-        if (!(top > left || std::isnan(left))) top = left;
-        break;
-      }
-      case Op::kAddProp:
-        top += in.value * props[in.arg];
-        break;
-      case Op::kSubProp:
-        top -= in.value * props[in.arg];
-        break;
-      case Op::kMulProp:
-        top *= in.value * props[in.arg];
-        break;
-      case Op::kAddConst:
-        top += in.value;
-        break;
-      case Op::kSubConst:
-        top -= in.value;
-        break;
-      case Op::kMulConst:
-        top *= in.value;
-        break;
-      case Op::kAddTable:
-        top += tables[in.arg].eval(props);
-        break;
-      case Op::kMulTable:
-        top *= tables[in.arg].eval(props);
-        break;
-      case Op::kPushProduct: {
-        *sp++ = top;
-        const std::uint32_t* slot = runs + in.arg;
-        const std::uint32_t* const last = slot + *slot;
-        top = props[*++slot];
-        while (slot != last) top *= props[*++slot];
-        break;
-      }
-      case Op::kMulProduct: {
-        const std::uint32_t* slot = runs + in.arg;
-        const std::uint32_t* const last = slot + *slot;
-        while (slot != last) top *= props[*++slot];
-        break;
-      }
-      case Op::kDivConst:
-        top /= in.value;
-        break;
-      case Op::kQuotient: {
-        const double x = *--sp;
-        top = top != 0.0 ? x / top : HUGE_VAL;
-        break;
-      }
-      case Op::kPow:
-        top = std::pow(*--sp, top);
-        break;
-      case Op::kAtan2:
-        top = std::atan2(*--sp, top);
-        break;
-      case Op::kFmod: {
-        const double x = *--sp;
-        top = top != 0.0 ? std::fmod(x, top) : HUGE_VAL;
-        break;
-      }
-      case Op::kMod:
-        top = int_mod(*--sp, top);
-        break;
-      case Op::kLt:
-        top = *--sp < top ? 1.0 : 0.0;
-        break;
-      case Op::kLe:
-        top = *--sp <= top ? 1.0 : 0.0;
-        break;
-      case Op::kGt:
-        top = *--sp > top ? 1.0 : 0.0;
-        break;
-      case Op::kGe:
-        top = *--sp >= top ? 1.0 : 0.0;
-        break;
-      case Op::kEq:
-        top = *--sp == top ? 1.0 : 0.0;
-        break;
-      case Op::kNq:
-        top = *--sp != top ? 1.0 : 0.0;
-        break;
-      case Op::kAbs:
-        top = std::fabs(top);
-        break;
-      case Op::kSin:
-        top = std::sin(top);
-        break;
-      case Op::kCos:
-        top = std::cos(top);
-        break;
-      case Op::kTan:
-        top = std::tan(top);
-        break;
-      case Op::kAsin:
-        top = std::asin(top);
-        break;
-      case Op::kAcos:
-        top = std::acos(top);
-        break;
-      case Op::kAtan:
-        top = std::atan(top);
-        break;
-      case Op::kExp:
-        top = std::exp(top);
-        break;
-      case Op::kLn:
-        top = top > 0.0 ? std::log(top) : -HUGE_VAL;
-        break;
-      case Op::kLog10:
-        top = top > 0.0 ? std::log10(top) : -HUGE_VAL;
-        break;
-      case Op::kLog2:
-        // JSBSim: log10(x) * (1 / log10(2)).
-        top = top > 0.0 ? std::log10(top) * (1.0 / std::log10(2.0)) : -HUGE_VAL;
-        break;
-      case Op::kSqrt:
-        top = top >= 0.0 ? std::sqrt(top) : -HUGE_VAL;
-        break;
-      case Op::kSign:
-        top = top < 0.0 ? -1.0 : 1.0;
-        break;
-      case Op::kFloor:
-        top = std::floor(top);
-        break;
-      case Op::kCeil:
-        top = std::ceil(top);
-        break;
-      case Op::kFraction: {
-        double whole = 0.0;
-        top = std::modf(top, &whole);
-        break;
-      }
-      case Op::kInteger: {
-        double whole = 0.0;
-        std::modf(top, &whole);
-        top = whole;
-        break;
-      }
-      case Op::kToRad:
-        top = top * std::numbers::pi / 180.;
-        break;
-      case Op::kToDeg:
-        top = top * 180. / std::numbers::pi;
-        break;
-      case Op::kNot:
-        top = binary(top) ? 0.0 : 1.0;
-        break;
-      case Op::kJump:
-        ip = begin + in.arg;
-        break;
-      case Op::kJumpIfFalse: {
-        const double v = top;
-        top = *--sp;
-        if (!binary(v)) ip = begin + in.arg;
-        break;
-      }
-      case Op::kJumpIfTrue: {
-        const double v = top;
-        top = *--sp;
-        if (binary(v)) ip = begin + in.arg;
-        break;
-      }
-      case Op::kSwitch: {
-        // JSBSim stops on an index below 0 or past the last value; we clamp instead.
-        const double index = top + 0.5;
-        top = *--sp;
-        const double last = static_cast<double>(in.arg - 1);
-        const double i = index >= 0.0 ? (index <= last ? std::floor(index) : last) : 0.0;
-        ip += static_cast<std::size_t>(i);
-        break;
-      }
-      case Op::kInterp1d: {
-        // Spill the top next to the other arguments so that they are contiguous.
-        *sp = top;
-        const std::size_t n = in.arg;
-        sp -= n - 1;
-        top = interpolate1d(sp, n);
-        break;
-      }
+double Function::sum_and_store(std::span<const Function> functions, double* props) {
+  double total = 0.0;
+  for (const Function& f : functions) {
+    if (f.code_.empty()) {
+      total += 0.0;  // as eval_and_store's 0 would be added
+      continue;
     }
+    const double v = f.run_range(0, props, props);
+    if (f.output_) props[*f.output_] = v;
+    total += v;
   }
-  return sp > stack ? top : 0.0;
+  return total;
 }
 
 }  // namespace aerie::fdm

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -61,6 +62,12 @@ class Function final {
   [[nodiscard]] double eval(const double* props) const;
   // eval(), and the value written to output() if there is one. Returns the value.
   double eval_and_store(double* props) const;
+
+  // eval_and_store() of each function in order, and the sum of the values (0 plus each value,
+  // as a loop over eval_and_store would add them). One interpreter frame serves the whole list:
+  // for the many small aerodynamic functions the call and frame set-up cost as much as the
+  // evaluation itself.
+  static double sum_and_store(std::span<const Function> functions, double* props);
 
   [[nodiscard]] std::optional<PropertyId> output() const { return output_; }
   [[nodiscard]] bool empty() const { return code_.empty(); }
