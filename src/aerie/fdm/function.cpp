@@ -824,7 +824,7 @@ double Function::eval_and_store(double* props) const {
   return v;
 }
 
-double Function::sum_and_store(std::span<const Function> functions, double* props) {
+double Function::sum_and_store_list(std::span<const Function> functions, double* props) {
   double total = 0.0;
   for (const Function& f : functions) {
     if (f.code_.empty()) {

@@ -67,7 +67,11 @@ class Function final {
   // as a loop over eval_and_store would add them). One interpreter frame serves the whole list:
   // for the many small aerodynamic functions the call and frame set-up cost as much as the
   // evaluation itself.
-  static double sum_and_store(std::span<const Function> functions, double* props);
+  static double sum_and_store(std::span<const Function> functions, double* props) {
+    // Inline so that the empty lists (most aircraft have no pre-functions and no apply_at_cg
+    // forces) cost no call.
+    return functions.empty() ? 0.0 : sum_and_store_list(functions, props);
+  }
 
   [[nodiscard]] std::optional<PropertyId> output() const { return output_; }
   [[nodiscard]] bool empty() const { return code_.empty(); }
@@ -93,6 +97,7 @@ class Function final {
   friend class FunctionCompiler;
   // Runs the tape from instruction `pc`; named tables inside store to `store` when not null.
   double run_range(std::size_t pc, const double* props, double* store) const;
+  static double sum_and_store_list(std::span<const Function> functions, double* props);
   // Load-time peephole: runs of unsigned property factors become one instruction.
   void fuse_products();
 

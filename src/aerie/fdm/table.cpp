@@ -371,7 +371,7 @@ double Table::eval(const double* props) const {
   }
   switch (dims_) {
     case 1:
-      return lookup(k[0]);
+      return lookup_rows(k[0]);
     case 2:
       return lookup2(k[0], k[1]);
     default:
