@@ -101,12 +101,10 @@ Kinematics compute_kinematics(const EomState& s) {
                s.pos_eci_ft.z};
   k.gravity_ecef = earth::gravity_j2(k.ecef_ft);
   k.tl2ec = earth::local_to_ecef(k.ecef_ft, k.gravity_ecef);
-  k.tec2l = k.tl2ec.transposed();
   k.ti2b = s.q_eci_to_body.to_matrix();
   k.tb2i = k.ti2b.transposed();
   // Tec2b = Ti2b * Tec2i; Tl2b = Tec2b * Tl2ec (= Ti2b * Tl2i).
   k.tec2b = times_z_rotation(k.ti2b, c, sn);
-  k.tb2ec = k.tec2b.transposed();
   k.tl2b = k.tec2b * k.tl2ec;
   k.tb2l = k.tl2b.transposed();
   const double w = kEarthOmega.z;

@@ -36,10 +36,10 @@ struct EomState {
 struct Kinematics {
   Vec3 ecef_ft;
   Mat3 ti2ec, tec2i;  // ECI <-> ECEF
-  Mat3 tl2ec, tec2l;  // local NED <-> ECEF
+  Mat3 tl2ec;         // local NED -> ECEF
   Mat3 ti2b, tb2i;
   Mat3 tl2b, tb2l;
-  Mat3 tec2b, tb2ec;
+  Mat3 tec2b;         // (ECEF->local and body->ECEF are not needed by a step: not computed)
   Vec3 uvw_fps;       // velocity relative to ECEF, body axes
   Vec3 pqr_rad_s;     // body rates relative to ECEF
   Vec3 vned_fps;      // velocity relative to ECEF in the local frame
