@@ -70,6 +70,9 @@ enum class Function::Op : std::uint8_t {
   // order. arg indexes runs_: the count, then the slots.
   kPushProduct,  // push props[s1] * props[s2] * ... (left to right)
   kMulProduct,   // top = ((top * props[s1]) * props[s2]) ...
+  // The same with the constant factor that usually ends a coefficient: (... * props[sn]) * value.
+  kPushProductConst,
+  kMulProductConst,
 };
 
 namespace {
@@ -174,7 +177,28 @@ const std::unordered_map<std::string_view, OpInfo>& fixed_ops() {
 bool reads_state(Op op) {
   return op == Op::kProp || op == Op::kTable || op == Op::kStore || op == Op::kAddProp ||
          op == Op::kSubProp || op == Op::kMulProp || op == Op::kAddTable || op == Op::kMulTable ||
-         op == Op::kPushProduct || op == Op::kMulProduct;
+         op == Op::kPushProduct || op == Op::kMulProduct || op == Op::kPushProductConst ||
+         op == Op::kMulProductConst;
+}
+
+bool is_product(Op op) {
+  return op == Op::kPushProduct || op == Op::kMulProduct || op == Op::kPushProductConst ||
+         op == Op::kMulProductConst;
+}
+
+// A product run (its count, then the slots): props[s1] * props[s2] * ..., left to right.
+inline double run_product(const std::uint32_t* run, const double* props) {
+  const std::uint32_t* const last = run + *run;
+  double v = props[*++run];
+  while (run != last) v *= props[*++run];
+  return v;
+}
+
+// ((v * props[s1]) * props[s2]) ... over a product run.
+inline double times_run(double v, const std::uint32_t* run, const double* props) {
+  const std::uint32_t* const last = run + *run;
+  while (run != last) v *= props[*++run];
+  return v;
 }
 
 bool is_jump(Op op) {
@@ -262,20 +286,20 @@ bool is_jump(Op op) {
       case Op::kMulTable:
         top *= tables[in.arg].eval(props);
         break;
-      case Op::kPushProduct: {
+      case Op::kPushProduct:
         *sp++ = top;
-        const std::uint32_t* slot = runs + in.arg;
-        const std::uint32_t* const last = slot + *slot;
-        top = props[*++slot];
-        while (slot != last) top *= props[*++slot];
+        top = run_product(runs + in.arg, props);
         break;
-      }
-      case Op::kMulProduct: {
-        const std::uint32_t* slot = runs + in.arg;
-        const std::uint32_t* const last = slot + *slot;
-        while (slot != last) top *= props[*++slot];
+      case Op::kMulProduct:
+        top = times_run(top, runs + in.arg, props);
         break;
-      }
+      case Op::kPushProductConst:
+        *sp++ = top;
+        top = run_product(runs + in.arg, props) * in.value;
+        break;
+      case Op::kMulProductConst:
+        top = times_run(top, runs + in.arg, props) * in.value;
+        break;
       case Op::kDivConst:
         top /= in.value;
         break;
@@ -763,7 +787,7 @@ std::vector<PropertyId> Function::inputs() const {
     if (i.op == Op::kTable || i.op == Op::kAddTable || i.op == Op::kMulTable) {
       tables_[i.arg].append_inputs(out);
     }
-    if (i.op == Op::kPushProduct || i.op == Op::kMulProduct) {
+    if (is_product(i.op)) {
       const auto first = runs_.begin() + i.arg + 1;
       out.insert(out.end(), first, first + runs_[i.arg]);
     }
@@ -798,7 +822,13 @@ void Function::fuse_products() {
         runs_.push_back(code_[k].arg);
         new_index[k] = static_cast<std::uint32_t>(out.size());
       }
-      out.push_back({push ? Op::kPushProduct : Op::kMulProduct, run, 0.0});
+      if (j < code_.size() && !target[j] && code_[j].op == Op::kMulConst) {
+        out.push_back({push ? Op::kPushProductConst : Op::kMulProductConst, run, code_[j].value});
+        new_index[j] = static_cast<std::uint32_t>(out.size() - 1);
+        ++j;
+      } else {
+        out.push_back({push ? Op::kPushProduct : Op::kMulProduct, run, 0.0});
+      }
       i = j;
     } else {
       out.push_back(code_[i]);

@@ -167,10 +167,10 @@ TEST(Function, ConstantSubtreesAreFolded) {
 }
 
 TEST(Function, PropertyProductRunsAreOneInstructionAndKeepJumps) {
-  // p(a) * p(b) * p(c) * 0.5 is fused to "push a*b*c; times 0.5"; a negated factor ends a run.
+  // p(a) * p(b) * p(c) * 0.5 is fused to one "push a*b*c*0.5"; a negated factor ends a run.
   Compiled c(R"(<function><product><p>a</p><p>b</p><p>c</p><v>0.5</v></product></function>)");
   ASSERT_FALSE(c.report.has_errors());
-  EXPECT_EQ(c.f.program_size(), 2U);
+  EXPECT_EQ(c.f.program_size(), 1U);
   c.p("a") = 3.0;
   c.p("b") = -2.0;
   c.p("c") = 5.0;
