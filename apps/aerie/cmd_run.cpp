@@ -147,16 +147,7 @@ CommandRun add_run(CLI::App& sub) {
     std::signal(SIGTERM, SIG_DFL);
 
     const core::StatsSummary summary = stats.summarize();
-    core::RunInfo info;
-    info.scenario = a->scenario.file;
-    info.players = sim.players().size();
-    info.tc_threads = tc;
-    info.bg_threads = bg;
-    info.realtime = opt.realtime;
-    info.seed = a->seed;
-    info.sim_duration_s = sim.time_s();
-    info.wall_duration_s = res.wall_s;
-    info.interrupted = res.interrupted;
+    const core::RunInfo info = run_info(a->scenario.file, sim, opt, a->seed, res);
     if (stats_out.is_open()) stats_out << core::stats_json(summary, info);
     if (csv_out.is_open()) core::write_frames_csv(csv_out, stats.records());
     if (!a->quiet) {

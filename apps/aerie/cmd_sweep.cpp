@@ -163,14 +163,9 @@ CommandRun add_sweep(CLI::App& sub) {
       const auto s = load_scenario_or_report(o);
       if (!s) return kExitBadInput;
       core::Simulation& sim = *s->station->simulation();
-      const unsigned tc = a->threads > 0 ? a->threads : sim.tc_threads();
-      const unsigned bg =
-          a->bg_threads >= 0 ? static_cast<unsigned>(a->bg_threads) : sim.bg_threads();
-      sim.set_threads(tc, bg);
-      try {
-        sim.initialize(a->seed);
-      } catch (const std::invalid_argument& e) {  // e.g. a swarm that cannot be placed
-        std::cerr << "aerie sweep: size " << n << ": " << e.what() << '\n';
+      const std::string refused = initialize_simulation(sim, a->threads, a->bg_threads, a->seed);
+      if (!refused.empty()) {  // e.g. a swarm that cannot be placed
+        std::cerr << "aerie sweep: size " << n << ": " << refused << '\n';
         return kExitBadInput;
       }
       flight::SwarmOutputOptions so;
@@ -194,16 +189,7 @@ CommandRun add_sweep(CLI::App& sub) {
       r.players = sim.players().size();
       r.wall_s = res.wall_s;
       r.json = fs::path(a->out) / ("stats_" + std::to_string(n) + ".json");
-      core::RunInfo info;
-      info.scenario = a->scenario.file;
-      info.players = r.players;
-      info.tc_threads = tc;
-      info.bg_threads = bg;
-      info.realtime = opt.realtime;
-      info.seed = a->seed;
-      info.sim_duration_s = sim.time_s();
-      info.wall_duration_s = res.wall_s;
-      info.interrupted = res.interrupted;
+      const core::RunInfo info = run_info(a->scenario.file, sim, opt, a->seed, res);
       std::ofstream(r.json) << core::stats_json(r.stats, info);
       char row[160];
       std::snprintf(row, sizeof row, "%lld %.2f%% %.3g %.3g %.3g\n", n, r.stats.p_rt_percent,

@@ -109,4 +109,21 @@ inline std::string initialize_simulation(core::Simulation& sim, unsigned threads
   return {};
 }
 
+// What a run's statistics file records about the run itself.
+inline core::RunInfo run_info(const std::string& scenario, const core::Simulation& sim,
+                              const core::RunOptions& opt, std::uint64_t seed,
+                              const core::RunResult& res) {
+  core::RunInfo info;
+  info.scenario = scenario;
+  info.players = sim.players().size();
+  info.tc_threads = sim.tc_threads();
+  info.bg_threads = sim.bg_threads();
+  info.realtime = opt.realtime;
+  info.seed = seed;
+  info.sim_duration_s = sim.time_s();
+  info.wall_duration_s = res.wall_s;
+  info.interrupted = res.interrupted;
+  return info;
+}
+
 }  // namespace aerie::app
