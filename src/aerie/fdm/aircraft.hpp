@@ -155,6 +155,10 @@ class AircraftModel final {
   std::vector<Function> aero_pre_;
   std::vector<Function> aero_[6];
   std::vector<Function> aero_at_cg_[3];
+  // The same lists concatenated into one program each (Function::concatenate): what a step runs.
+  Function aero_pre_list_;
+  Function aero_list_[6];
+  Function aero_at_cg_list_[3];
   // propulsion
   std::vector<Engine> engines_;
   // ground reactions

@@ -654,6 +654,11 @@ void AircraftLoader::aerodynamics(pugi::xml_node el) {
         m_.aero_[idx].push_back(std::move(fn));
     }
   }
+  m_.aero_pre_list_ = Function::concatenate(m_.aero_pre_);
+  for (std::size_t i = 0; i < 6; ++i) m_.aero_list_[i] = Function::concatenate(m_.aero_[i]);
+  for (std::size_t i = 0; i < 3; ++i) {
+    m_.aero_at_cg_list_[i] = Function::concatenate(m_.aero_at_cg_[i]);
+  }
 }
 
 void AircraftLoader::load() {

@@ -19,8 +19,9 @@ bool finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-double sum_functions(const std::vector<Function>& fs, double* p) {
-  return Function::sum_and_store(fs, p);
+// A concatenated list of functions (Function::concatenate): stores each output, returns the sum.
+double sum_functions(const Function& list, double* p) {
+  return list.eval_and_store(p);
 }
 
 }  // namespace
@@ -204,16 +205,17 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
     const double cl = s.lift_lbf / (wing_area_ * qbar);
     p[sl.cl_squared] = cl * cl;
   }
-  Function::sum_and_store(aero_pre_, p);
+  aero_pre_list_.eval_and_store(p);
   if (vt != 0.0) {
     p[sl.bi2vel] = wing_span_ / (2.0 * vt);
     p[sl.ci2vel] = chord_ / (2.0 * vt);
   }
   p[sl.alpha_wing] = alpha + wing_incidence_;
   p[sl.qbar_area] = wing_area_ * qbar;
-  Vec3 native{sum_functions(aero_[0], p), sum_functions(aero_[1], p), sum_functions(aero_[2], p)};
-  Vec3 native_cg{sum_functions(aero_at_cg_[0], p), sum_functions(aero_at_cg_[1], p),
-                 sum_functions(aero_at_cg_[2], p)};
+  Vec3 native{sum_functions(aero_list_[0], p), sum_functions(aero_list_[1], p),
+              sum_functions(aero_list_[2], p)};
+  Vec3 native_cg{sum_functions(aero_at_cg_list_[0], p), sum_functions(aero_at_cg_list_[1], p),
+                 sum_functions(aero_at_cg_list_[2], p)};
   Mat3 ts2b;
   ts2b.m[0][0] = ca;
   ts2b.m[0][2] = -sa;
@@ -239,8 +241,8 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
       aero_force_cg = ts2b * Vec3{-native_cg.x, native_cg.y, -native_cg.z};
       break;
   }
-  const Vec3 m_mrc{sum_functions(aero_[3], p), sum_functions(aero_[4], p),
-                   sum_functions(aero_[5], p)};
+  const Vec3 m_mrc{sum_functions(aero_list_[3], p), sum_functions(aero_list_[4], p),
+                   sum_functions(aero_list_[5], p)};
   Vec3 m_body = m_mrc;
   if (moment_axes_ == MomentAxes::kStability) m_body = ts2b * m_mrc;
   if (moment_axes_ == MomentAxes::kWind) m_body = tw2b * m_mrc;

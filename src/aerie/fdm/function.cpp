@@ -73,6 +73,9 @@ enum class Function::Op : std::uint8_t {
   // The same with the constant factor that usually ends a coefficient: (... * props[sn]) * value.
   kPushProductConst,
   kMulProductConst,
+  // concatenate(): a function's value is stored to its output (props[arg]) and added to the sum
+  // below it, in one dispatch.
+  kStoreAdd,
 };
 
 namespace {
@@ -175,10 +178,10 @@ const std::unordered_map<std::string_view, OpInfo>& fixed_ops() {
 }
 
 bool reads_state(Op op) {
-  return op == Op::kProp || op == Op::kTable || op == Op::kStore || op == Op::kAddProp ||
-         op == Op::kSubProp || op == Op::kMulProp || op == Op::kAddTable || op == Op::kMulTable ||
-         op == Op::kPushProduct || op == Op::kMulProduct || op == Op::kPushProductConst ||
-         op == Op::kMulProductConst;
+  return op == Op::kProp || op == Op::kTable || op == Op::kStore || op == Op::kStoreAdd ||
+         op == Op::kAddProp || op == Op::kSubProp || op == Op::kMulProp || op == Op::kAddTable ||
+         op == Op::kMulTable || op == Op::kPushProduct || op == Op::kMulProduct ||
+         op == Op::kPushProductConst || op == Op::kMulProductConst;
 }
 
 bool is_product(Op op) {
@@ -201,13 +204,17 @@ inline double times_run(double v, const std::uint32_t* run, const double* props)
   return v;
 }
 
+bool is_table(Op op) {
+  return op == Op::kTable || op == Op::kAddTable || op == Op::kMulTable;
+}
+
 bool is_jump(Op op) {
   return op == Op::kJump || op == Op::kJumpIfFalse || op == Op::kJumpIfTrue;
 }
 
 }  // namespace
 
-// Inlined into its callers so that sum_and_store sets up the frame once for many functions.
+// Inlined into eval() and eval_and_store(): the call would cost as much as a small function.
 [[gnu::always_inline]] inline double Function::run_range(std::size_t pc, const double* props,
                                                          double* store) const {
   // The top of the stack lives in `top` (a register) and only the values below it in memory:
@@ -216,7 +223,7 @@ bool is_jump(Op op) {
   // alias the property array) do not force them to be reloaded. Values below the top are
   // stack[1 .. depth-1]; stack[0] receives the meaningless top of the empty stack on the first
   // push, and one extra slot lets kInterp1d spill the top next to its arguments.
-  double stack[kMaxStack + 1];
+  double stack[kMaxConcatenatedStack + 1];
   double* sp = stack;  // depth = sp - stack
   double top = 0.0;
   const Instr* const begin = code_.data();
@@ -243,6 +250,10 @@ bool is_jump(Op op) {
         if (store != nullptr) store[in.arg] = top;
         break;
       case Op::kAdd:
+        top = *--sp + top;
+        break;
+      case Op::kStoreAdd:
+        if (store != nullptr) store[in.arg] = top;
         top = *--sp + top;
         break;
       case Op::kSub:
@@ -797,6 +808,38 @@ std::vector<PropertyId> Function::inputs() const {
   return out;
 }
 
+Function Function::concatenate(std::span<const Function> functions) {
+  Function list;
+  if (functions.empty()) return list;          // evaluates to 0 at once
+  list.code_.push_back({Op::kConst, 0, 0.0});  // the sum
+  list.max_depth_ = 1;
+  for (const Function& f : functions) {
+    if (f.code_.empty()) {
+      list.code_.push_back({Op::kAddConst, 0, 0.0});  // eval_and_store's 0
+      continue;
+    }
+    // Relocate the function's jumps, tables and product runs into the list's arrays.
+    const auto code_base = static_cast<std::uint32_t>(list.code_.size());
+    const auto table_base = static_cast<std::uint32_t>(list.tables_.size());
+    const auto run_base = static_cast<std::uint32_t>(list.runs_.size());
+    for (Instr in : f.code_) {
+      if (is_jump(in.op)) in.arg += code_base;
+      if (is_table(in.op)) in.arg += table_base;
+      if (is_product(in.op)) in.arg += run_base;
+      list.code_.push_back(in);
+    }
+    list.tables_.insert(list.tables_.end(), f.tables_.begin(), f.tables_.end());
+    list.runs_.insert(list.runs_.end(), f.runs_.begin(), f.runs_.end());
+    if (f.output_) {
+      list.code_.push_back({Op::kStoreAdd, *f.output_, 0.0});
+    } else {
+      list.code_.push_back({Op::kAdd, 0, 0.0});
+    }
+    list.max_depth_ = std::max(list.max_depth_, 1 + f.max_depth_);
+  }
+  return list;
+}
+
 void Function::fuse_products() {
   // An instruction may join the run before it only if no jump lands on it.
   std::vector<bool> target(code_.size() + 1, false);
@@ -852,20 +895,6 @@ double Function::eval_and_store(double* props) const {
   const double v = run_range(0, props, props);
   if (output_) props[*output_] = v;
   return v;
-}
-
-double Function::sum_and_store_list(std::span<const Function> functions, double* props) {
-  double total = 0.0;
-  for (const Function& f : functions) {
-    if (f.code_.empty()) {
-      total += 0.0;  // as eval_and_store's 0 would be added
-      continue;
-    }
-    const double v = f.run_range(0, props, props);
-    if (f.output_) props[*f.output_] = v;
-    total += v;
-  }
-  return total;
 }
 
 }  // namespace aerie::fdm

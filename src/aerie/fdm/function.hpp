@@ -31,6 +31,8 @@ class Function final {
  public:
   // The deepest evaluation stack a compiled function may need; deeper trees are a load error.
   static constexpr int kMaxStack = 128;
+  // concatenate() keeps its running sum below the functions' values: one more slot.
+  static constexpr int kMaxConcatenatedStack = kMaxStack + 1;
 
   // An empty function: evaluates to 0 and has no output.
   Function() = default;
@@ -54,6 +56,12 @@ class Function final {
                                      PropertyCatalog& catalog, LoadReport& report,
                                      std::string_view prefix = {});
 
+  // One program that does what a loop of eval_and_store over `functions` does: each function
+  // evaluated in order, its output stored, and the values summed (0 plus each value, in order).
+  // eval_and_store() of the result returns the sum; it has no output() of its own. A step evaluates
+  // its aerodynamic axes this way: one run of the interpreter instead of one per (small) function.
+  static Function concatenate(std::span<const Function> functions);
+
   // Small programs built directly, without XML.
   static Function constant(double value);
   static Function property(PropertyId id, bool negate = false);
@@ -62,16 +70,6 @@ class Function final {
   [[nodiscard]] double eval(const double* props) const;
   // eval(), and the value written to output() if there is one. Returns the value.
   double eval_and_store(double* props) const;
-
-  // eval_and_store() of each function in order, and the sum of the values (0 plus each value,
-  // as a loop over eval_and_store would add them). One interpreter frame serves the whole list:
-  // for the many small aerodynamic functions the call and frame set-up cost as much as the
-  // evaluation itself.
-  static double sum_and_store(std::span<const Function> functions, double* props) {
-    // Inline so that the empty lists (most aircraft have no pre-functions and no apply_at_cg
-    // forces) cost no call.
-    return functions.empty() ? 0.0 : sum_and_store_list(functions, props);
-  }
 
   [[nodiscard]] std::optional<PropertyId> output() const { return output_; }
   [[nodiscard]] bool empty() const { return code_.empty(); }
@@ -97,7 +95,6 @@ class Function final {
   friend class FunctionCompiler;
   // Runs the tape from instruction `pc`; named tables inside store to `store` when not null.
   double run_range(std::size_t pc, const double* props, double* store) const;
-  static double sum_and_store_list(std::span<const Function> functions, double* props);
   // Load-time peephole: runs of unsigned property factors become one instruction.
   void fuse_products();
 

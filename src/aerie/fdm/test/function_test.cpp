@@ -191,6 +191,46 @@ TEST(Function, PropertyProductRunsAreOneInstructionAndKeepJumps) {
   EXPECT_EQ(j.eval(), 5.0 * 5.0 * 3.0 * 3.0);
 }
 
+TEST(Function, ConcatenatedFunctionsStoreEachOutputAndSum) {
+  // Three functions sharing one catalog: a product with a table, an ifthen (jumps) whose
+  // branches hold product runs, and one that reads the first one's output. Concatenated, they
+  // must give the same outputs and the sum of a loop of eval_and_store.
+  LoadReport report;
+  PropertyCatalog catalog;
+  const XmlDocument doc = XmlDocument::load_string(R"(<fs>
+      <function name="out/a"><product><p>q</p><p>s</p><table><independentVar>x</independentVar>
+        <tableData>
+          0 1
+          1 3
+        </tableData></table><v>0.5</v></product></function>
+      <function name="out/b"><ifthen><p>k</p><product><p>q</p><p>s</p></product>
+        <product><p>s</p><p>s</p><v>4</v></product></ifthen></function>
+      <function><sum><p>out/a</p><p>x</p></sum></function></fs>)",
+                                                   "f.xml", report);
+  std::vector<Function> fs;
+  for (pugi::xml_node n : doc.root().children("function")) {
+    fs.push_back(Function::compile(n, doc, catalog, report));
+  }
+  ASSERT_FALSE(report.has_errors()) << report.format();
+  const Function list = Function::concatenate(fs);
+  EXPECT_FALSE(list.output().has_value());
+  for (const double k : {0.0, 1.0}) {
+    std::vector<double> one = catalog.initial_values();
+    one[*catalog.find("q")] = 3.0;
+    one[*catalog.find("s")] = 1.5;
+    one[*catalog.find("x")] = 0.25;
+    one[*catalog.find("k")] = k;
+    std::vector<double> all = one;
+    double sum = 0.0;
+    for (const Function& f : fs) sum += f.eval_and_store(one.data());
+    EXPECT_EQ(list.eval_and_store(all.data()), sum);
+    EXPECT_EQ(all, one);
+    EXPECT_EQ(all[*catalog.find("out/a")], 3.0 * 1.5 * 1.5 * 0.5);
+    EXPECT_EQ(all[*catalog.find("out/b")], k != 0.0 ? 4.5 : 9.0);
+  }
+  EXPECT_EQ(Function::concatenate({}).eval_and_store(nullptr), 0.0);
+}
+
 TEST(Function, TablesInsideFunctions) {
   Compiled c(R"(<function><product><p>q</p><table>
       <independentVar>aero/alpha-rad</independentVar>
