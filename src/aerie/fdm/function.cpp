@@ -76,6 +76,10 @@ enum class Function::Op : std::uint8_t {
   // concatenate(): a function's value is stored to its output (props[arg]) and added to the sum
   // below it, in one dispatch.
   kStoreAdd,
+  // concatenate(): a function that is one kPushProductConst (most aerodynamic coefficients):
+  // v = run * value, props[output] = v, top += v. arg indexes runs_ as for kPushProduct; the
+  // output slot is kept just before the run (runs_[arg - 1]).
+  kAddStoredProductConst,
 };
 
 namespace {
@@ -177,16 +181,15 @@ const std::unordered_map<std::string_view, OpInfo>& fixed_ops() {
   return ops;
 }
 
+bool is_product(Op op) {
+  return op == Op::kPushProduct || op == Op::kMulProduct || op == Op::kPushProductConst ||
+         op == Op::kMulProductConst || op == Op::kAddStoredProductConst;
+}
+
 bool reads_state(Op op) {
   return op == Op::kProp || op == Op::kTable || op == Op::kStore || op == Op::kStoreAdd ||
          op == Op::kAddProp || op == Op::kSubProp || op == Op::kMulProp || op == Op::kAddTable ||
-         op == Op::kMulTable || op == Op::kPushProduct || op == Op::kMulProduct ||
-         op == Op::kPushProductConst || op == Op::kMulProductConst;
-}
-
-bool is_product(Op op) {
-  return op == Op::kPushProduct || op == Op::kMulProduct || op == Op::kPushProductConst ||
-         op == Op::kMulProductConst;
+         op == Op::kMulTable || is_product(op);
 }
 
 // A product run (its count, then the slots): props[s1] * props[s2] * ..., left to right.
@@ -311,6 +314,12 @@ bool is_jump(Op op) {
       case Op::kMulProductConst:
         top = times_run(top, runs + in.arg, props) * in.value;
         break;
+      case Op::kAddStoredProductConst: {
+        const double v = run_product(runs + in.arg, props) * in.value;
+        if (store != nullptr) store[runs[in.arg - 1]] = v;
+        top = top + v;
+        break;
+      }
       case Op::kDivConst:
         top /= in.value;
         break;
@@ -816,6 +825,15 @@ Function Function::concatenate(std::span<const Function> functions) {
   for (const Function& f : functions) {
     if (f.code_.empty()) {
       list.code_.push_back({Op::kAddConst, 0, 0.0});  // eval_and_store's 0
+      continue;
+    }
+    if (f.output_ && f.code_.size() == 1 && f.code_[0].op == Op::kPushProductConst) {
+      const std::uint32_t* run = f.runs_.data() + f.code_[0].arg;
+      list.runs_.push_back(*f.output_);
+      const auto at = static_cast<std::uint32_t>(list.runs_.size());
+      list.runs_.insert(list.runs_.end(), run, run + 1 + *run);
+      list.code_.push_back({Op::kAddStoredProductConst, at, f.code_[0].value});
+      list.max_depth_ = std::max(list.max_depth_, 2);
       continue;
     }
     // Relocate the function's jumps, tables and product runs into the list's arrays.

@@ -192,8 +192,9 @@ TEST(Function, PropertyProductRunsAreOneInstructionAndKeepJumps) {
 }
 
 TEST(Function, ConcatenatedFunctionsStoreEachOutputAndSum) {
-  // Three functions sharing one catalog: a product with a table, an ifthen (jumps) whose
-  // branches hold product runs, and one that reads the first one's output. Concatenated, they
+  // Functions sharing one catalog: a product with a table, an ifthen (jumps) whose branches
+  // hold product runs, a lone product run with a constant (one fused instruction in the list)
+  // and one that reads the others' outputs. Concatenated, they
   // must give the same outputs and the sum of a loop of eval_and_store.
   LoadReport report;
   PropertyCatalog catalog;
@@ -205,7 +206,8 @@ TEST(Function, ConcatenatedFunctionsStoreEachOutputAndSum) {
         </tableData></table><v>0.5</v></product></function>
       <function name="out/b"><ifthen><p>k</p><product><p>q</p><p>s</p></product>
         <product><p>s</p><p>s</p><v>4</v></product></ifthen></function>
-      <function><sum><p>out/a</p><p>x</p></sum></function></fs>)",
+      <function name="out/c"><product><p>q</p><p>s</p><v>0.5</v></product></function>
+      <function><sum><p>out/a</p><p>out/c</p><p>x</p></sum></function></fs>)",
                                                    "f.xml", report);
   std::vector<Function> fs;
   for (pugi::xml_node n : doc.root().children("function")) {
@@ -227,6 +229,7 @@ TEST(Function, ConcatenatedFunctionsStoreEachOutputAndSum) {
     EXPECT_EQ(all, one);
     EXPECT_EQ(all[*catalog.find("out/a")], 3.0 * 1.5 * 1.5 * 0.5);
     EXPECT_EQ(all[*catalog.find("out/b")], k != 0.0 ? 4.5 : 9.0);
+    EXPECT_EQ(all[*catalog.find("out/c")], 2.25);
   }
   EXPECT_EQ(Function::concatenate({}).eval_and_store(nullptr), 0.0);
 }
