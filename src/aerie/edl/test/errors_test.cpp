@@ -430,7 +430,7 @@ TEST(Errors, HostileInputsEndInDiagnostics) {
       "#include \"",
       "#include <",
       "#include <>",
-      std::string("( A \0 b: \"\0\" )", 15),
+      std::string("( A \0 b: \"\0\" )", 14),  // two NUL bytes inside the text
       "\"\\",
       "/*",
       "( A b: [ ( ( ( ] ) )",
