@@ -17,21 +17,13 @@ namespace {
 
 using namespace aerie;
 
-struct Scenario {
-  edl::SourceManager sources;
-  edl::Diagnostics diags;
-  std::unique_ptr<core::Station> station;
-};
-
-std::unique_ptr<Scenario> load_demo2(long long size, unsigned threads) {
-  auto s = std::make_unique<Scenario>();
+std::unique_ptr<core::LoadedScenario> load_demo2(long long size, unsigned threads) {
   edl::ReadOptions opt;
   opt.defines = {{"SWARM_SIZE", std::to_string(size)}};
   // 10,000 UAVs 100 m apart need a wider disc than 2 nm (see demo2.epp).
   if (size > 6000) opt.defines.emplace_back("SWARM_RADIUS_NM", "3");
-  s->station = core::load_scenario(AERIE_SOURCE_DIR "/scenarios/thesis/demo2.epp", opt, s->sources,
-                                   s->diags);
-  if (!s->station) return nullptr;
+  auto s = core::load_scenario(AERIE_SOURCE_DIR "/scenarios/thesis/demo2.epp", opt);
+  if (!s->ok()) return nullptr;
   s->station->simulation()->set_threads(threads, 0);
   s->station->simulation()->initialize(1);
   return s;

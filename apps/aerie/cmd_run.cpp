@@ -1,14 +1,15 @@
 // `aerie run FILE`: run a scenario and report its frame statistics (thesis eq. 1).
 #include <atomic>
+#include <cmath>
 #include <csignal>
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
-#include "aerie/flight/swarm_outputs.hpp"
 #include "command.hpp"
+#include "run_outputs.hpp"
 #include "scenario_options.hpp"
 
 namespace aerie::app {
@@ -32,11 +33,22 @@ struct RunArgs {
   unsigned threads = 0;
   int bg_threads = -1;
   std::uint64_t seed = 1;
-  std::string stats;
-  std::string frames_csv;
   bool quiet = false;
-  flight::SwarmOutputOptions swarm;  // --summary, --trajectories (swarm layer)
+  OutputFlags outputs;
 };
+
+// The closing lines say in words what P_rt and the late frames mean when they disagree.
+std::string explain_timing(const core::StatsSummary& s, bool realtime) {
+  const auto over = static_cast<std::uint64_t>(
+      std::llround(static_cast<double>(s.frames) * (100.0 - s.p_rt_percent) / 100.0));
+  if (!realtime || over == s.late_frames) return {};
+  return "note: " + std::to_string(over) +
+         " frame(s) took longer than the frame period (what P_rt counts) and " +
+         std::to_string(s.late_frames) +
+         " ended after their real-time deadline (late frames): a frame is late without being "
+         "slow when it started late (an earlier frame overran, or the process was not "
+         "scheduled in time), and a slow frame ends on time when it started early enough.\n";
+}
 
 CommandRun add_run(CLI::App& sub) {
   auto a = std::make_shared<RunArgs>();
@@ -60,102 +72,65 @@ CommandRun add_run(CLI::App& sub) {
       ->type_name("N");
   sub.add_option("--seed", a->seed, "Seed of every random stream in the run (default 1)")
       ->type_name("N");
-  sub.add_option("--stats", a->stats, "Write the frame statistics as JSON to FILE")
-      ->type_name("FILE");
-  sub.add_option("--frames-csv", a->frames_csv,
-                 "Write one row per frame (frame,sim_time_s,update_ms,lag_ms,late) to FILE")
-      ->type_name("FILE");
+  add_output_options(sub, a->outputs);
   sub.add_flag("--quiet", a->quiet, "Do not print the end-of-run report");
-  sub.add_option("--summary", a->swarm.summary_json,
-                 "Write the swarm summary (separation, near misses, radius, groups, losses) as "
-                 "JSON to FILE; the summary is printed whenever the scenario has UAVs")
-      ->type_name("FILE");
-  sub.add_option("--trajectories", a->swarm.trajectories_csv,
-                 "Write every UAV's position and attitude to FILE (CSV)")
-      ->type_name("FILE");
-  sub.add_option("--trajectory-rate", a->swarm.trajectory_rate_hz,
-                 "Rows per UAV per simulated second in --trajectories (default 1)")
-      ->check(CLI::PositiveNumber)
-      ->type_name("HZ");
   sub.footer(
       "Statistics (thesis eq. 1): the update duration of a frame is all its time-critical "
       "work (every player and its systems, and publishing the snapshot); P_rt is the share "
       "of frames whose update took at most the frame period. A late frame is never skipped: "
-      "the next starts at once. Ctrl-C ends the run at the next frame boundary and still "
-      "writes the statistics. Results are identical for any --threads/--bg-threads.");
+      "the next starts at once. Every output file is checked before the first frame; a write "
+      "that fails later is reported with its reason and the exit code is 1. Ctrl-C ends the "
+      "run at the next frame boundary and still writes every output. Results are identical "
+      "for any --threads/--bg-threads.");
   return [a]() -> int {
     const auto s = load_scenario_or_report(a->scenario);
     if (!s) return kExitBadInput;
-    core::Simulation& sim = *s->station->simulation();
-    const std::string refused = initialize_simulation(sim, a->threads, a->bg_threads, a->seed);
-    if (!refused.empty()) {
-      std::cerr << "aerie: " << refused << '\n';
+    if (!initialize_or_report(*s, a->scenario.file, a->threads, a->bg_threads, a->seed)) {
       return kExitBadInput;
     }
-    const unsigned tc = sim.tc_threads();
-    const unsigned bg = sim.bg_threads();
-
-    // Open outputs before running, so a bad path fails at once rather than after the run.
-    std::ofstream stats_out;
-    std::ofstream csv_out;
-    if (!a->stats.empty()) {
-      stats_out.open(a->stats);
-      if (!stats_out) {
-        std::cerr << "aerie: cannot write " << a->stats << '\n';
-        return kExitBadInput;
-      }
-    }
-    if (!a->frames_csv.empty()) {
-      csv_out.open(a->frames_csv);
-      if (!csv_out) {
-        std::cerr << "aerie: cannot write " << a->frames_csv << '\n';
-        return kExitBadInput;
-      }
-    }
-
-    a->swarm.print_summary = !a->quiet;
-    std::unique_ptr<flight::SwarmOutputs> swarm;
+    core::Simulation& sim = s->sim();
+    add_output_handlers(*s->station, a->outputs, !a->quiet);
     try {
-      swarm = std::make_unique<flight::SwarmOutputs>(sim, a->swarm);
-    } catch (const std::exception& e) {
+      start_handlers(*s);
+    } catch (const core::BadInput& e) {
       std::cerr << "aerie: " << e.what() << '\n';
       return kExitBadInput;
     }
 
-    g_stop_requested.store(false);
-    std::signal(SIGINT, on_stop_signal);
-    std::signal(SIGTERM, on_stop_signal);
     core::RunOptions opt;
     opt.duration_s = a->duration_s;
     opt.realtime = !a->fast;
     opt.stop = &g_stop_requested;
-    core::SteadyClock clock;
-    core::FrameStats stats(sim.frame_period_s());
     if (!a->quiet) {
       std::cout << "running " << a->scenario.file << ": " << sim.players().size() << " players at "
                 << sim.frame_rate_hz() << " Hz, "
-                << (opt.realtime ? "real time" : "as fast as possible") << ", " << tc << " TC + "
-                << bg << " BG threads";
+                << (opt.realtime ? "real time" : "as fast as possible") << ", " << sim.tc_threads()
+                << " TC + " << sim.bg_threads() << " BG threads";
       if (opt.duration_s > 0) {
         std::cout << ", " << opt.duration_s << " s\n";
       } else {
         std::cout << ", until Ctrl-C\n";
       }
     }
-    const core::RunResult res = sim.run(opt, clock, stats);
+    g_stop_requested.store(false);
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
+    const RunOutcome out = run_with_handlers(*s, a->scenario.file, opt, a->seed);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
 
-    const core::StatsSummary summary = stats.summarize();
-    const core::RunInfo info = run_info(a->scenario.file, sim, opt, a->seed, res);
-    if (stats_out.is_open()) stats_out << core::stats_json(summary, info);
-    if (csv_out.is_open()) core::write_frames_csv(csv_out, stats.records());
     if (!a->quiet) {
-      if (res.interrupted) std::cout << "interrupted at t = " << sim.time_s() << " s\n";
-      std::cout << core::stats_report(summary);
+      if (out.result.interrupted) std::cout << "interrupted at t = " << sim.time_s() << " s\n";
+      std::cout << core::stats_report(out.stats) << explain_timing(out.stats, opt.realtime);
     }
-    std::cout << swarm->finish();
-    return kExitOk;
+    std::cout << out.console << std::flush;
+    int rc = out.errors.empty() ? kExitOk : kExitInternal;
+    for (const std::string& e : out.errors) std::cerr << "aerie: " << e << '\n';
+    if (!std::cout) {
+      std::cerr << "aerie: cannot write the report to standard output\n";
+      rc = kExitInternal;
+    }
+    return rc;
   };
 }
 

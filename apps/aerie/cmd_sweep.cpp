@@ -19,8 +19,8 @@
 
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
-#include "aerie/flight/swarm_outputs.hpp"
 #include "command.hpp"
+#include "run_outputs.hpp"
 #include "scenario_options.hpp"
 
 namespace aerie::app {
@@ -162,35 +162,37 @@ CommandRun add_sweep(CLI::App& sub) {
       o.defines.push_back(a->macro + "=" + std::to_string(n));
       const auto s = load_scenario_or_report(o);
       if (!s) return kExitBadInput;
-      core::Simulation& sim = *s->station->simulation();
-      const std::string refused = initialize_simulation(sim, a->threads, a->bg_threads, a->seed);
-      if (!refused.empty()) {  // e.g. a swarm that cannot be placed
-        std::cerr << "aerie sweep: size " << n << ": " << refused << '\n';
+      if (!initialize_or_report(*s, a->scenario.file, a->threads, a->bg_threads, a->seed)) {
+        std::cerr << "aerie sweep: size " << n << " refused\n";
         return kExitBadInput;
       }
-      flight::SwarmOutputOptions so;
-      so.print_summary = false;
+      core::Simulation& sim = s->sim();
+      OutputFlags flags;
+      flags.stats = (fs::path(a->out) / ("stats_" + std::to_string(n) + ".json")).string();
       if (a->summaries) {
-        so.summary_json = (fs::path(a->out) / ("summary_" + std::to_string(n) + ".json")).string();
+        flags.summary = (fs::path(a->out) / ("summary_" + std::to_string(n) + ".json")).string();
       }
-      const auto outputs = a->summaries ? std::make_unique<flight::SwarmOutputs>(sim, so) : nullptr;
+      add_output_handlers(*s->station, flags, false);
       core::RunOptions opt;
       opt.duration_s = a->duration_s;
       opt.realtime = !a->fast;
       opt.stop = &g_sweep_stop;
-      core::SteadyClock clock;
-      core::FrameStats stats(sim.frame_period_s());
-      const core::RunResult res = sim.run(opt, clock, stats);
-      if (outputs) outputs->finish();
+      try {
+        start_handlers(*s);
+      } catch (const core::BadInput& e) {
+        std::cerr << "aerie sweep: " << e.what() << '\n';
+        return kExitBadInput;
+      }
+      const RunOutcome out = run_with_handlers(*s, a->scenario.file, opt, a->seed);
+      for (const std::string& e : out.errors) std::cerr << "aerie sweep: " << e << '\n';
+      if (!out.errors.empty()) return kExitInternal;
 
       SizeResult r;
       r.size = n;
-      r.stats = stats.summarize();
+      r.stats = out.stats;
       r.players = sim.players().size();
-      r.wall_s = res.wall_s;
-      r.json = fs::path(a->out) / ("stats_" + std::to_string(n) + ".json");
-      const core::RunInfo info = run_info(a->scenario.file, sim, opt, a->seed, res);
-      std::ofstream(r.json) << core::stats_json(r.stats, info);
+      r.wall_s = out.result.wall_s;
+      r.json = flags.stats;
       char row[160];
       std::snprintf(row, sizeof row, "%lld %.2f%% %.3g %.3g %.3g\n", n, r.stats.p_rt_percent,
                     r.stats.p50_ms, r.stats.p99_ms, r.stats.max_ms);

@@ -15,6 +15,7 @@
 #include "aerie/core/plugin.hpp"
 #include "aerie/core/scenario.hpp"
 #include "aerie/core/simulation.hpp"
+#include "aerie/core/station.hpp"
 #include "aerie/edl/reader.hpp"
 #include "command.hpp"
 
@@ -71,22 +72,14 @@ inline edl::ReadOptions read_options(const ScenarioOptions& o) {
   return r;
 }
 
-// A scenario read and built, with the files and messages that came with it.
-struct LoadedScenario {
-  edl::SourceManager sources;
-  edl::Diagnostics diags;
-  std::unique_ptr<core::Station> station;
-};
-
 // Loads plugins, reads and builds the scenario, and prints all problems to stderr. Returns
 // null (exit code 2 for the caller) when anything was wrong.
-inline std::unique_ptr<LoadedScenario> load_scenario_or_report(const ScenarioOptions& o) {
+inline std::unique_ptr<core::LoadedScenario> load_scenario_or_report(const ScenarioOptions& o) {
   if (!load_plugins(o)) return nullptr;
-  auto s = std::make_unique<LoadedScenario>();
-  s->station = core::load_scenario(o.file, read_options(o), s->sources, s->diags);
-  const std::string messages = s->diags.format(s->sources);
+  auto s = core::load_scenario(o.file, read_options(o));
+  const std::string messages = s->messages();
   if (!messages.empty()) std::cerr << messages;
-  if (!s->station || s->diags.has_errors()) {
+  if (!s->ok()) {
     std::cerr << o.file << ": " << s->diags.error_count() << " error(s)\n";
     return nullptr;
   }
@@ -94,19 +87,21 @@ inline std::unique_ptr<LoadedScenario> load_scenario_or_report(const ScenarioOpt
 }
 
 // Applies the --threads / --bg-threads overrides (0 and -1 keep the scenario's numTcThreads
-// and numBgThreads) and initialises the simulation with `seed`. Returns an empty string, or
-// why the scenario refused (e.g. a generator that cannot place its swarm): bad input.
-inline std::string initialize_simulation(core::Simulation& sim, unsigned threads, int bg_threads,
-                                         std::uint64_t seed) {
+// and numBgThreads) and initialises the simulation with `seed`: the build step that `check`
+// and `run` share (generators expanded, aircraft found, loaded and trimmed, owners checked).
+// Prints the refusals as file:line:col: error: ... and returns false (bad input) on any.
+inline bool initialize_or_report(core::LoadedScenario& s, const std::string& file, unsigned threads,
+                                 int bg_threads, std::uint64_t seed) {
+  core::Simulation& sim = s.sim();
   const unsigned tc = threads > 0 ? threads : sim.tc_threads();
   const unsigned bg = bg_threads >= 0 ? static_cast<unsigned>(bg_threads) : sim.bg_threads();
   sim.set_threads(tc, bg);
-  try {
-    sim.initialize(seed);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return {};
+  edl::Diagnostics diags;
+  const bool ok = sim.initialize(seed, diags);
+  const std::string messages = diags.format(s.sources);
+  if (!messages.empty()) std::cerr << messages;
+  if (!ok) std::cerr << file << ": " << diags.error_count() << " error(s)\n";
+  return ok;
 }
 
 // What a run's statistics file records about the run itself.

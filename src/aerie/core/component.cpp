@@ -27,11 +27,12 @@ Component* Component::adopt(std::unique_ptr<Component> child, std::string slot_n
   return children_.back().get();
 }
 
-void Component::set_origin(const TypeInfo* type, const edl::Location& location,
-                           std::string origin) {
+void Component::set_origin(const TypeInfo* type, const edl::Location& location, std::string origin,
+                           std::filesystem::path source_dir) {
   type_ = type;
   location_ = location;
   origin_ = std::move(origin);
+  source_dir_ = std::move(source_dir);
 }
 
 void Component::validate(edl::Diagnostics& /*diags*/) const {}

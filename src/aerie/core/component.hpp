@@ -8,6 +8,7 @@
 // plain typed members of the derived class, set through the type's slot table (slot.hpp), so
 // the running simulation never looks anything up by name.
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -52,8 +53,13 @@ class Component {
   // Takes ownership of `child`, recording the slot and label it was given under; returns it.
   Component* adopt(std::unique_ptr<Component> child, std::string slot_name, std::string label = {});
 
+  // The folder of the scenario file this component's form is in (empty when built in code
+  // or read from a string): where its relative file names (an aircraft) are resolved.
+  const std::filesystem::path& source_dir() const { return source_dir_; }
+
   // Called by the Factory when the type and origin are known (or by code building a tree).
-  void set_origin(const TypeInfo* type, const edl::Location& location, std::string origin);
+  void set_origin(const TypeInfo* type, const edl::Location& location, std::string origin,
+                  std::filesystem::path source_dir = {});
   // Names of the slots the scenario gave explicitly (the rest kept their defaults).
   const std::vector<std::string>& slots_given() const { return slots_given_; }
   bool slot_given(std::string_view name) const;
@@ -80,6 +86,7 @@ class Component {
   std::string slot_name_;
   edl::Location location_{};
   std::string origin_;
+  std::filesystem::path source_dir_;
   std::vector<std::string> slots_given_;
 };
 

@@ -244,6 +244,13 @@ std::vector<std::string> Factory::type_names() const {
 // ---------------------------------------------------------------------------------------------
 // Builder
 
+std::filesystem::path Builder::source_dir(const edl::Location& loc) const {
+  if (loc.line == 0 || loc.file_id >= sources_.files().size()) return {};
+  const std::string& name = sources_.file(loc.file_id).name;
+  if (name.empty() || name.front() == '<') return {};  // "<string>", "<command line>"
+  return std::filesystem::path(name).parent_path();
+}
+
 std::string Builder::describe(const edl::Location& loc) const {
   if (loc.line == 0 || loc.file_id >= sources_.files().size()) return "(built in code)";
   std::string out = sources_.format_location(loc);
@@ -308,7 +315,7 @@ std::unique_ptr<Component> Builder::build(const edl::Node& node, const TypeInfo*
     return nullptr;
   }
   std::unique_ptr<Component> c = type->create();
-  c->set_origin(type, node.location, describe(node.location));
+  c->set_origin(type, node.location, describe(node.location), source_dir(node.location));
 
   if (!node.args.empty()) {
     diags_.error(node.args.front()->location,

@@ -82,6 +82,8 @@ class Builder final {
 
   // "file:line:col" of a location plus its include chain: "(included from file:line)".
   std::string describe(const edl::Location& loc) const;
+  // The folder of the file `loc` is in (empty for text that came from no file).
+  std::filesystem::path source_dir(const edl::Location& loc) const;
 
   // For components that build slots themselves (Component::build_slot).
   const Factory& factory() const { return factory_; }

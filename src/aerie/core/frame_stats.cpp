@@ -81,15 +81,21 @@ std::string stats_json(const StatsSummary& s, const RunInfo& info) {
   return j.dump(2) + "\n";
 }
 
-void write_frames_csv(std::ostream& out, const std::vector<FrameRecord>& records) {
-  out << "frame,sim_time_s,update_ms,lag_ms,late\n";
+std::string frames_csv_header() {
+  return "frame,sim_time_s,update_ms,lag_ms,late\n";
+}
+
+std::string frames_csv_row(const FrameRecord& r) {
   std::array<char, 128> line{};
-  for (const auto& r : records) {
-    std::snprintf(line.data(), line.size(), "%llu,%.6f,%.6f,%.6f,%d\n",
-                  static_cast<unsigned long long>(r.frame), r.sim_time_s, ms(r.update_ns),
-                  ms(r.lag_ns), r.late ? 1 : 0);
-    out << line.data();
-  }
+  std::snprintf(line.data(), line.size(), "%llu,%.6f,%.6f,%.6f,%d\n",
+                static_cast<unsigned long long>(r.frame), r.sim_time_s, ms(r.update_ns),
+                ms(r.lag_ns), r.late ? 1 : 0);
+  return line.data();
+}
+
+void write_frames_csv(std::ostream& out, const std::vector<FrameRecord>& records) {
+  out << frames_csv_header();
+  for (const auto& r : records) out << frames_csv_row(r);
 }
 
 std::string stats_report(const StatsSummary& s) {

@@ -75,6 +75,9 @@ std::int64_t histogram_bin_ms(std::int64_t update_ns);
 // update_ms {mean, p50, p99, max}, histogram_ms {"bin": count}, and the run info.
 std::string stats_json(const StatsSummary& s, const RunInfo& info);
 // One row per frame: frame,sim_time_s,update_ms,lag_ms,late
+// The frames CSV, a row at a time (the FrameLogWriter) or whole.
+std::string frames_csv_header();
+std::string frames_csv_row(const FrameRecord& r);
 void write_frames_csv(std::ostream& out, const std::vector<FrameRecord>& records);
 // The short end-of-run report `aerie run` prints.
 std::string stats_report(const StatsSummary& s);

@@ -103,7 +103,8 @@ void Player::reset(Simulation& sim, std::size_t index, std::uint16_t type_index)
   state_.id = id_;
   state_.type_index = type_index;
   state_.side = side_;
-  state_.flags = player_flags::kAlive | (is_uav() ? player_flags::kUav : 0);
+  state_.flags =
+      static_cast<std::uint8_t>(player_flags::kAlive | (tags() & player_flags::kTagMask));
   state_.lat_rad = g.lat_rad;
   state_.lon_rad = g.lon_rad;
   state_.alt_m = g.alt_m;

@@ -31,7 +31,9 @@ class Player : public Component {
   std::uint32_t id() const { return id_; }
   const std::string& player_type() const { return type_; }
   Side side() const { return side_; }
-  virtual bool is_uav() const { return false; }
+  // Tags published in PlayerState::flags (bits of player_flags::kTagMask) that tell players
+  // apart for the layers above; the core gives none.
+  virtual std::uint8_t tags() const { return 0; }
 
   // Initial conditions, SI.
   double init_north_m() const { return init_north_m_; }

@@ -53,4 +53,31 @@ std::unique_ptr<Station> load_scenario(const std::filesystem::path& file,
   return build_scenario(*doc, sources, diags);
 }
 
+Simulation& LoadedScenario::sim() const {
+  return *station->simulation();
+}
+
+std::vector<std::filesystem::path> LoadedScenario::files() const {
+  std::vector<std::filesystem::path> out;
+  for (const auto& f : sources.files()) {
+    if (!f.name.empty() && f.name.front() != '<') out.emplace_back(f.name);
+  }
+  return out;
+}
+
+std::unique_ptr<LoadedScenario> load_scenario(const std::filesystem::path& file,
+                                              const edl::ReadOptions& options) {
+  auto s = std::make_unique<LoadedScenario>();
+  s->station = load_scenario(file, options, s->sources, s->diags);
+  return s;
+}
+
+std::unique_ptr<LoadedScenario> load_scenario_text(std::string_view text, std::string_view name,
+                                                   const edl::ReadOptions& options) {
+  auto s = std::make_unique<LoadedScenario>();
+  std::optional<edl::Document> doc = edl::read_string(text, name, options, s->sources, s->diags);
+  if (doc) s->station = build_scenario(*doc, s->sources, s->diags);
+  return s;
+}
+
 }  // namespace aerie::core

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "aerie/core/io_handler.hpp"
 #include "aerie/core/player.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/core/system.hpp"
@@ -53,6 +54,7 @@ FrameScheduler::FrameScheduler(Simulation& sim, std::vector<Player*> players, un
   std::sort(bg_groups_.begin(), bg_groups_.end(),
             [](const BgGroup& a, const BgGroup& b) { return a.period < b.period; });
 
+  services_ = sim.services();
   tc_pool_ = std::make_unique<WorkerPool>(tc_threads_ - 1, 1);
   if (bg_threads_ > 0) bg_pool_ = std::make_unique<WorkerPool>(bg_threads_, 0);
 }
@@ -96,7 +98,13 @@ FrameScheduler::Timing FrameScheduler::run_frame(Clock& clock) {
     }
     bg_pending_ = false;
   }
+  // 1b. Inputs from the I/O handlers due at this frame.
+  if (IoHub* io = sim_.io()) io->apply_inputs(frame_, sim_);
   const bool bg_due = any_background_due(frame_);
+  // 1c. Services prepare what the background work of frame k reads from snapshot k-1.
+  if (bg_due) {
+    for (Service* s : services_) s->before_background(previous);
+  }
   // 2. Background work of frame k on its own threads, alongside the time-critical pass.
   if (bg_due && bg_pool_) {
     bg_frame_ = frame_;

@@ -4,7 +4,9 @@
 //
 // Frame k:
 //   1. wait until the background work of frame k-1 is done, then (main thread) apply the
-//      outputs it staged: apply_staged() of every system that was due at k-1;
+//      outputs it staged: apply_staged() of every system that was due at k-1; then the inputs
+//      of the I/O handlers due at k (io_handler.hpp); then, when background work is due at
+//      k, every service's before_background(snapshot k-1) (e.g. the neighbour index);
 //   2. with background threads: start the background work of frame k (it reads snapshot k-1);
 //   3. time-critical pass on N workers (the main thread is worker 0): each worker takes a
 //      contiguous chunk of players, runs step_tc(ctx) on each and copies the player's state
@@ -32,6 +34,7 @@ namespace aerie::core {
 
 class Player;
 class System;
+class Service;
 
 class FrameScheduler final {
  public:
@@ -87,6 +90,7 @@ class FrameScheduler final {
   std::vector<std::uint16_t> worker_of_player_;
   std::vector<BgGroup> bg_groups_;
   std::size_t bg_count_ = 0;
+  std::vector<Service*> services_;
 
   // The frame being run (read by the jobs).
   std::uint64_t frame_ = 0;

@@ -7,7 +7,9 @@
 #include <stdexcept>
 
 #include "aerie/base/units.hpp"
+#include "aerie/core/errors.hpp"
 #include "aerie/core/factory.hpp"
+#include "aerie/core/io_handler.hpp"
 #include "aerie/core/player.hpp"
 #include "aerie/core/scheduler.hpp"
 #include "aerie/core/station.hpp"
@@ -21,7 +23,14 @@ const Registration<Simulation, Component> kSimulationType{
     "The simulated world: reference point, players, frame rate and the threads that step it."};
 }  // namespace
 
-FrameObserver::~FrameObserver() = default;
+Service::~Service() = default;
+
+std::vector<Service*> Simulation::services() const {
+  std::vector<Service*> out;
+  out.reserve(services_.size());
+  for (const auto& entry : services_) out.push_back(entry.second.get());
+  return out;
+}
 
 void Simulation::declare_slots(SlotTable<Simulation>& t) {
   t.angle("latitude", &Simulation::ref_lat_rad_,
@@ -57,9 +66,11 @@ void Simulation::set_threads(unsigned tc, unsigned bg) {
   num_bg_threads_ = static_cast<int>(bg);
 }
 
-void Simulation::validate(edl::Diagnostics& diags) const {
+namespace {
+// The one duplicate-id check: before expansion (validate) and after it (initialize).
+void report_duplicate_ids(const std::vector<Player*>& players, edl::Diagnostics& diags) {
   std::map<std::uint32_t, const Player*> seen;
-  for (const Player* p : players_) {
+  for (const Player* p : players) {
     const auto [it, fresh] = seen.emplace(p->id(), p);
     if (!fresh) {
       diags.error(p->location(), "duplicate player id " + std::to_string(p->id()) +
@@ -71,39 +82,68 @@ void Simulation::validate(edl::Diagnostics& diags) const {
   }
 }
 
+// Stop reporting after this many refusals (as the reader and the factory do).
+constexpr std::size_t kMaxInitErrors = 50;
+}  // namespace
+
+void Simulation::validate(edl::Diagnostics& diags) const {
+  report_duplicate_ids(players_, diags);
+}
+
 void Simulation::initialize(std::uint64_t seed) {
+  edl::Diagnostics diags;
+  if (!initialize(seed, diags)) {
+    std::string what;
+    for (const auto& d : diags.all()) {
+      if (d.severity == edl::Severity::Error) {
+        what = d.message;
+        break;
+      }
+    }
+    throw BadInput(what);
+  }
+}
+
+bool Simulation::initialize(std::uint64_t seed, edl::Diagnostics& diags) {
   if (initialized()) throw std::logic_error("Simulation::initialize called twice");
+  const std::size_t errors_before = diags.error_count();
+  auto refused = [&](const ScenarioError& e) { diags.error(e.where().location(), e.what()); };
   seed_ = seed;
   reference_ = geo::LocalFrame({ref_lat_rad_, ref_lon_rad_, 0.0});
-  expand_players(seed);
+
+  // Generators expand (RandomSwarm places its UAVs); then ids must be unique.
+  std::vector<Player*> expanded;
+  expanded.reserve(players_.size());
+  for (Player* p : players_) {
+    try {
+      const std::vector<Player*> some = p->expand(*this, seed);
+      expanded.insert(expanded.end(), some.begin(), some.end());
+    } catch (const ScenarioError& e) {
+      refused(e);
+    }
+  }
+  players_ = std::move(expanded);
+  report_duplicate_ids(players_, diags);
+  if (diags.error_count() > errors_before) return false;
+
+  // Every player and system resets (aircraft found, loaded and trimmed, owners checked).
   player_types_.clear();
   for (std::size_t i = 0; i < players_.size(); ++i) {
     Player* p = players_[i];
     auto it = std::find(player_types_.begin(), player_types_.end(), p->player_type());
     if (it == player_types_.end()) it = player_types_.insert(player_types_.end(), p->player_type());
     const auto type_index = static_cast<std::uint16_t>(it - player_types_.begin());
-    p->reset(*this, i, type_index);
-  }
-  scheduler_ = std::make_unique<FrameScheduler>(*this, players_, tc_threads(), bg_threads());
-  scheduler_->publish_initial();
-}
-
-void Simulation::expand_players(std::uint64_t seed) {
-  std::vector<Player*> expanded;
-  expanded.reserve(players_.size());
-  for (Player* p : players_) {
-    const std::vector<Player*> some = p->expand(*this, seed);
-    expanded.insert(expanded.end(), some.begin(), some.end());
-  }
-  players_ = std::move(expanded);
-  std::map<std::uint32_t, const Player*> seen;
-  for (const Player* p : players_) {
-    const auto [it, fresh] = seen.emplace(p->id(), p);
-    if (!fresh) {
-      throw std::invalid_argument(p->origin() + ": duplicate player id " + std::to_string(p->id()) +
-                                  " (also " + it->second->origin() + ")");
+    try {
+      p->reset(*this, i, type_index);
+    } catch (const ScenarioError& e) {
+      refused(e);
+      if (diags.error_count() - errors_before >= kMaxInitErrors) break;
     }
   }
+  if (diags.error_count() > errors_before) return false;
+  scheduler_ = std::make_unique<FrameScheduler>(*this, players_, tc_threads(), bg_threads());
+  scheduler_->publish_initial();
+  return true;
 }
 
 const Snapshot& Simulation::snapshot() const {
@@ -118,7 +158,7 @@ FrameRecord Simulation::step(Clock& clock) {
   r.sim_time_s = time_s();
   r.update_ns = (t.end - t.start).count();
   r.late = static_cast<double>(r.update_ns) > frame_period_s() * 1e9;
-  for (FrameObserver* o : observers_) o->on_frame(snapshot(), r);
+  if (io_ != nullptr) io_->publish(snapshot(), r);
   return r;
 }
 
@@ -137,7 +177,6 @@ RunResult Simulation::run(const RunOptions& options, Clock& clock, FrameStats& s
   // bounded run (an unbounded one reserves ten minutes and grows after that).
   const auto ten_minutes = static_cast<std::uint64_t>(600.0 * frame_rate_hz_);
   stats.reserve(static_cast<std::size_t>(std::min(frames, ten_minutes)));
-  for (FrameObserver* o : observers_) o->on_start(snapshot());
 
   Pacer pacer(clock, frame_rate_hz_, options.realtime);
   pacer.start();
@@ -156,7 +195,7 @@ RunResult Simulation::run(const RunOptions& options, Clock& clock, FrameStats& s
     r.late = options.realtime ? t.end > pacer.scheduled_end(i)
                               : static_cast<double>(r.update_ns) > frame_period_s() * 1e9;
     stats.record(r);
-    for (FrameObserver* o : observers_) o->on_frame(snapshot(), r);
+    if (io_ != nullptr) io_->publish(snapshot(), r);
     ++result.frames;
   }
   scheduler_->finish_background();

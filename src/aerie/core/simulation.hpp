@@ -12,12 +12,15 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <typeindex>
+#include <utility>
 #include <vector>
 
 #include "aerie/base/geodesy.hpp"
 #include "aerie/core/clock.hpp"
 #include "aerie/core/component.hpp"
 #include "aerie/core/frame_stats.hpp"
+#include "aerie/core/service.hpp"
 #include "aerie/core/slot.hpp"
 #include "aerie/core/snapshot.hpp"
 
@@ -26,18 +29,7 @@ namespace aerie::core {
 class Player;
 class Station;
 class FrameScheduler;
-
-// Called on the main thread after each frame's snapshot is published, outside the timed
-// update (the swarm summary, trajectory writer, DIS and the viewer hook in here).
-class FrameObserver {
- public:
-  FrameObserver() = default;
-  FrameObserver(const FrameObserver&) = delete;
-  FrameObserver& operator=(const FrameObserver&) = delete;
-  virtual ~FrameObserver();
-  virtual void on_start(const Snapshot& /*initial*/) {}
-  virtual void on_frame(const Snapshot& published, const FrameRecord& timing) = 0;
-};
+class IoHub;
 
 struct RunOptions {
   double duration_s = 0.0;                  // simulated time to run; <= 0: until *stop becomes true
@@ -75,8 +67,13 @@ class Simulation final : public Component {
   // Distinct values of the players' `type` slot; PlayerState::type_index points in here.
   const std::vector<std::string>& player_types() const { return player_types_; }
 
-  // Sets up the reference frame, resets every player and system, starts the worker threads
-  // and publishes snapshot 0. Call once.
+  // Sets up the reference frame, expands generators, resets every player and system (an
+  // aircraft is found, loaded and trimmed; owners are checked), starts the worker threads and
+  // publishes snapshot 0. Call once. Refusals of the scenario (ScenarioError, duplicate ids
+  // after expansion) go to `diags` at their components' places, and it returns false (the
+  // simulation is then unusable). `aerie check` runs exactly this.
+  bool initialize(std::uint64_t seed, edl::Diagnostics& diags);
+  // The same for code and tests: throws BadInput with the first refusal.
   void initialize(std::uint64_t seed = 0);
   bool initialized() const { return scheduler_ != nullptr; }
 
@@ -94,14 +91,29 @@ class Simulation final : public Component {
   double time_s() const { return snapshot().time_s(); }
   const FrameScheduler& scheduler() const { return *scheduler_; }
 
-  void add_observer(FrameObserver& observer) { observers_.push_back(&observer); }
+  // The I/O handlers' hub (the Station attaches it around a run): it gets every published
+  // snapshot and its inputs are applied at each frame start. Null detaches.
+  void attach_io(IoHub* hub) { io_ = hub; }
+  IoHub* io() const { return io_; }
+
+  // The service of type T (service.hpp), created on first use. Set-up only (a reset(), on the
+  // main thread); keep the reference.
+  template <class T>
+  T& service() {
+    for (auto& [type, s] : services_) {
+      if (type == std::type_index(typeid(T))) return static_cast<T&>(*s);
+    }
+    auto owned = std::make_unique<T>();
+    T& ref = *owned;
+    services_.emplace_back(std::type_index(typeid(T)), std::move(owned));
+    return ref;
+  }
+  // Every service, in creation order (the scheduler runs their stages).
+  std::vector<Service*> services() const;
 
   void validate(edl::Diagnostics& diags) const override;
 
  private:
-  // Replaces players that stand for others (Player::expand) by what they expand into.
-  void expand_players(std::uint64_t seed);
-
   double ref_lat_rad_ = 0.0;
   double ref_lon_rad_ = 0.0;
   std::vector<Player*> players_;
@@ -113,7 +125,8 @@ class Simulation final : public Component {
   std::uint64_t seed_ = 0;
   std::vector<std::string> player_types_;
   std::unique_ptr<FrameScheduler> scheduler_;
-  std::vector<FrameObserver*> observers_;
+  IoHub* io_ = nullptr;
+  std::vector<std::pair<std::type_index, std::unique_ptr<Service>>> services_;
 };
 
 }  // namespace aerie::core

@@ -23,7 +23,9 @@ enum class Side : std::uint8_t { Blue, Red, Yellow, Cyan, Gray, White };
 
 namespace player_flags {
 inline constexpr std::uint8_t kAlive = 1U << 0U;
-inline constexpr std::uint8_t kUav = 1U << 1U;
+// Bits 1..7 are tags that the layers above define (flight's kUavTag, ...); the core only
+// publishes what Player::tags() returns and never looks at them.
+inline constexpr std::uint8_t kTagMask = 0xFEU;
 }  // namespace player_flags
 
 // One player's state as published. Fixed width and free of padding (checked below), so
@@ -45,7 +47,7 @@ struct PlayerState {
   double tas_mps = 0.0;    // true airspeed
 
   bool alive() const { return (flags & player_flags::kAlive) != 0; }
-  bool is_uav() const { return (flags & player_flags::kUav) != 0; }
+  bool has_tag(std::uint8_t tag) const { return (flags & tag) != 0; }
 };
 static_assert(sizeof(PlayerState) == 8 + 14 * sizeof(double), "PlayerState must have no padding");
 

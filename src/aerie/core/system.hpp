@@ -17,6 +17,8 @@
 //     (e.g. the agent's new waypoint is handed to the autopilot).
 //   * update_data of frame k finishes before frame k+1 starts.
 
+#include <cstdint>
+
 #include "aerie/core/component.hpp"
 #include "aerie/core/slot.hpp"
 #include "aerie/core/snapshot.hpp"
@@ -35,6 +37,12 @@ class System : public Component {
   Player* owner() const { return owner_; }
   Simulation* simulation() const;
   Station* station() const;
+
+  // Where a system of a player's `systems` list runs relative to the player's own model (a
+  // UAV's dynamics): before it (e.g. a wind or a failure injector) or after it (sensors,
+  // links; the default). Players without such a model run their systems in list order.
+  enum class Phase : std::uint8_t { BeforeDynamics, AfterDynamics };
+  virtual Phase tc_phase() const { return Phase::AfterDynamics; }
 
   // Rate of the background work in Hz; 0 (the default) means none.
   virtual double background_rate_hz() const { return 0.0; }

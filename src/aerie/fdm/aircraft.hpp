@@ -68,6 +68,7 @@ struct FlightData {
   Vec3 uvw_fps, pqr_rad_s, vned_fps, ecef_ft;
   double vtrue_kts = 0.0, alpha_deg = 0.0, beta_deg = 0.0, qbar_psf = 0.0;
   double prop_rpm = 0.0, thrust_lbs = 0.0, engine_power_hp = 0.0;
+  Vec3 force_body_lbf;  // total of aerodynamic, propulsive and ground forces (no gravity)
 };
 
 class AircraftModel final {

@@ -367,6 +367,7 @@ FlightData AircraftModel::data(const AircraftState& s) const {
   d.alpha_deg = p[slots_.alpha_deg];
   d.beta_deg = p[slots_.beta_deg];
   d.qbar_psf = p[slots_.qbar];
+  d.force_body_lbf = {p[slots_.fbx_total], p[slots_.fby_total], p[slots_.fbz_total]};
   if (!engines_.empty()) {
     d.prop_rpm = p[engines_[0].rpm];
     d.thrust_lbs = p[engines_[0].thrust];

@@ -1,17 +1,16 @@
 #include "aerie/flight/flight_model.hpp"
 
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 #include <system_error>
 
 #include "aerie/base/units.hpp"
+#include "aerie/core/errors.hpp"
 #include "aerie/core/factory.hpp"
 #include "aerie/core/player.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/flight/swarm_world.hpp"
-#include "aerie/flight/uav.hpp"
 
 #ifndef AERIE_FLIGHT_SOURCE_DATA_DIR
 #define AERIE_FLIGHT_SOURCE_DATA_DIR ""
@@ -23,13 +22,21 @@
 namespace aerie::flight {
 
 namespace {
-const core::Registration<FlightModel, core::System> kFlightModelType{
+const core::Registration<VehicleDynamics, core::System> kVehicleDynamicsType{
+    "VehicleDynamics",
+    "Base of a vehicle's dynamics (the vehicle interface an autopilot sees); abstract in use: "
+    "give a FlightModel."};
+const core::Registration<FlightModel, VehicleDynamics> kFlightModelType{
     "FlightModel",
     "The UAV's flight dynamics: a JSBSim-format aircraft stepped at `rate` (120 Hz), starting "
     "trimmed in level flight at the player's initial altitude, heading and speed."};
 
 constexpr double kFtToM = units::kFootToMeter;
+constexpr double kPsfToPa = 47.880258980335840;      // lbf/ft^2 -> Pa
+constexpr double kSlugFt3ToKgM3 = 515.378818393197;  // slug/ft^3 -> kg/m^3
 }  // namespace
+
+void VehicleDynamics::declare_slots(core::SlotTable<VehicleDynamics>& /*t*/) {}
 
 void FlightModel::declare_slots(core::SlotTable<FlightModel>& t) {
   t.string("aircraft", &FlightModel::aircraft_,
@@ -38,17 +45,6 @@ void FlightModel::declare_slots(core::SlotTable<FlightModel>& t) {
       .range(10, 10000);
   t.speed("cruise", &FlightModel::cruise_mps_, "Trim airspeed when the player's initVelocity is 0")
       .range(1, 300);
-}
-
-std::filesystem::path FlightModel::scenario_file_of(const core::Component& c) {
-  // origin() is "file:line:col ..." for the innermost file; cut at the first ":<digit>".
-  const std::string& o = c.origin();
-  for (std::size_t i = 0; i + 1 < o.size(); ++i) {
-    if (o[i] == ':' && std::isdigit(static_cast<unsigned char>(o[i + 1])) != 0) {
-      return std::filesystem::path(o.substr(0, i));
-    }
-  }
-  return {};
 }
 
 std::filesystem::path FlightModel::resolve_aircraft(const std::string& name,
@@ -73,42 +69,50 @@ std::filesystem::path FlightModel::resolve_aircraft(const std::string& name,
   throw std::runtime_error("aircraft '" + name + "' not found (looked in " + looked + ")");
 }
 
-void FlightModel::reset(core::Simulation& /*sim*/) {
+void FlightModel::reset(core::Simulation& sim) {
   core::Player* p = owner();
-  auto* uav = dynamic_cast<UAV*>(p);
-  if (uav == nullptr) throw std::runtime_error(origin() + ": FlightModel needs a UAV owner");
-  SwarmWorld& world = uav->world();
-  resolved_ = resolve_aircraft(aircraft_, scenario_file_of(*this).parent_path());
-  std::filesystem::path file = resolved_;
-  if (!std::filesystem::exists(file) && std::filesystem::exists(file.string() + ".xml")) {
-    file = file.string() + ".xml";
+  SwarmWorld& world = sim.service<SwarmWorld>();
+  try {
+    resolved_ = resolve_aircraft(aircraft_, source_dir());
+    std::filesystem::path file = resolved_;
+    if (!std::filesystem::exists(file) && std::filesystem::exists(file.string() + ".xml")) {
+      file = file.string() + ".xml";
+    }
+    model_ = world.model(file);
+  } catch (const std::runtime_error& e) {
+    throw core::ScenarioError(*this, e.what());
   }
-  model_ = world.model(file);
 
   const core::PlayerState& init = p->state();
   const double speed_mps = p->init_velocity_mps() > 0.0 ? p->init_velocity_mps() : cruise_mps_;
   const double lat_deg = units::rad_to_deg(init.lat_rad);
   const double lon_deg = units::rad_to_deg(init.lon_rad);
-  const fdm::TrimResult& trim = world.trim(*model_, units::mps_to_kt(speed_mps),
-                                           units::m_to_ft(init.alt_m), lat_deg, lon_deg);
-  fdm::InitialState ic = trim.state;
+  const fdm::TrimResult* trim = nullptr;
+  try {
+    trim = &world.trim(*model_, units::mps_to_kt(speed_mps), units::m_to_ft(init.alt_m), lat_deg,
+                       lon_deg);
+  } catch (const std::runtime_error& e) {
+    // The player's initial state is what cannot be flown: say so where the player is.
+    throw core::ScenarioError(*p, std::string(e.what()) + " (the initial state of player " +
+                                      std::to_string(p->id()) + ": initAlt, initVelocity)");
+  }
+  fdm::InitialState ic = trim->state;
   ic.lat_deg = lat_deg;
   ic.lon_deg = lon_deg;
   ic.alt_msl_ft = units::m_to_ft(init.alt_m);
   ic.psi_rad = init.psi_rad;
   state_ = model_->make_state();
   model_->initialize(state_, ic);
-  trim_controls_ = {ic.controls.aileron, ic.controls.elevator, ic.controls.rudder,
-                    ic.controls.throttle};
+  trim_commands_ = ic.controls;
   trim_pitch_rad_ = ic.theta_rad;
-  controls_ = trim_controls_;
+  commands_ = trim_commands_;
   steps_ = 0;
   publish();
 }
 
-void FlightModel::set_controls(const ControlCommands& c) {
-  controls_ = c;
-  model_->set_controls(state_, {c.aileron, c.elevator, c.rudder, c.throttle});
+void FlightModel::command(const ActuatorCommands& c) {
+  commands_ = c;
+  model_->set_controls(state_, c);
 }
 
 void FlightModel::update_tc(const core::FrameContext& ctx) {
@@ -126,21 +130,44 @@ void FlightModel::update_tc(const core::FrameContext& ctx) {
 void FlightModel::publish() {
   core::PlayerState& s = owner()->state();
   if (state_.failed) {
+    vehicle_.failed = true;
     s.flags = static_cast<std::uint8_t>(s.flags & ~core::player_flags::kAlive);
     return;
   }
-  data_ = model_->data(state_);
-  const geo::Geodetic g{units::deg_to_rad(data_.lat_deg), units::deg_to_rad(data_.lon_deg),
-                        data_.alt_geod_ft * kFtToM};
-  s.lat_rad = g.lat_rad;
-  s.lon_rad = g.lon_rad;
-  s.alt_m = g.alt_m;
-  s.pos_ned_m = owner()->simulation()->reference().to_ned(g);
-  s.vel_ned_mps = data_.vned_fps * kFtToM;
-  s.phi_rad = units::deg_to_rad(data_.phi_deg);
-  s.theta_rad = units::deg_to_rad(data_.theta_deg);
-  s.psi_rad = units::deg_to_rad(data_.psi_deg);
-  s.tas_mps = units::kt_to_mps(data_.vtrue_kts);
+  const fdm::FlightData d = model_->data(state_);
+  VehicleState& v = vehicle_;
+  v.time_s = d.time_s;
+  v.position = {units::deg_to_rad(d.lat_deg), units::deg_to_rad(d.lon_deg), d.alt_geod_ft * kFtToM};
+  v.altitude_msl_m = d.alt_msl_ft * kFtToM;
+  v.position_ned_m = owner()->simulation()->reference().to_ned(v.position);
+  v.velocity_ned_mps = d.vned_fps * kFtToM;
+  v.phi_rad = units::deg_to_rad(d.phi_deg);
+  v.theta_rad = units::deg_to_rad(d.theta_deg);
+  v.psi_rad = units::deg_to_rad(d.psi_deg);
+  v.body_rates_rad_s = d.pqr_rad_s;
+  v.specific_force_body_mps2 = d.force_body_lbf * (kFtToM / model_->mass_slug());
+  v.true_airspeed_mps = units::kt_to_mps(d.vtrue_kts);
+  v.alpha_rad = units::deg_to_rad(d.alpha_deg);
+  v.beta_rad = units::deg_to_rad(d.beta_deg);
+  v.dynamic_pressure_pa = d.qbar_psf * kPsfToPa;
+  const fdm::AtmosphereSample air = model_->atmosphere().at(d.alt_msl_ft);
+  v.static_pressure_pa = air.pressure_psf * kPsfToPa;
+  v.air_temperature_k = air.temperature_R / 1.8;
+  v.air_density_kg_m3 = air.density_slug_ft3 * kSlugFt3ToKgM3;
+  // EAS from the dynamic pressure and sea-level density: sqrt(2 q / rho0).
+  v.equivalent_airspeed_mps = std::sqrt(
+      2.0 * v.dynamic_pressure_pa / (model_->atmosphere().sea_level_density() * kSlugFt3ToKgM3));
+  v.failed = false;
+
+  s.lat_rad = v.position.lat_rad;
+  s.lon_rad = v.position.lon_rad;
+  s.alt_m = v.position.alt_m;
+  s.pos_ned_m = v.position_ned_m;
+  s.vel_ned_mps = v.velocity_ned_mps;
+  s.phi_rad = v.phi_rad;
+  s.theta_rad = v.theta_rad;
+  s.psi_rad = v.psi_rad;
+  s.tas_mps = v.true_airspeed_mps;
 }
 
 }  // namespace aerie::flight

@@ -1,61 +1,55 @@
 #pragma once
 // FlightModel: the UAV's dynamics system (the thesis's JSBSimModel), a thin adapter from the
-// flight dynamics engine (aerie/fdm) to the simulation tree.
+// flight dynamics engine (aerie/fdm) to the vehicle interface (vehicle.hpp).
 //
 //  - `aircraft` names a JSBSim-format aircraft (file X.xml or folder X/), resolved relative
-//    to the scenario file that names it, then to the aerie data directories (the source
-//    tree and the install prefix's share/aerie). Each aircraft is loaded once per
-//    simulation and shared, immutable, by every UAV that flies it.
+//    to the folder of the scenario file that names it, then to the aerie data directories
+//    ($AERIE_DATA_DIR, the install prefix's share/aerie, the source tree). Each aircraft is
+//    loaded once per simulation and shared, immutable, by every UAV that flies it (the
+//    simulation's SwarmWorld service).
 //  - At reset the aircraft starts trimmed for level flight at its player's initial
-//    altitude, heading and speed (initVelocity; when 0, the `cruise` slot).
+//    altitude, heading and speed (initVelocity; when 0, the `cruise` slot). An aircraft that
+//    cannot be found, loaded or trimmed there is a scenario error at this component.
 //  - It steps at `rate` (120 Hz by default, as the reference): frame k steps until the
 //    engine's time reaches k / frameRate, i.e. 2 or 3 steps a frame at 50 Hz.
-//  - After stepping it writes its owner's published state (position, velocity, attitude,
-//    airspeed). A non-finite state marks the aircraft failed and the player not alive; the
-//    others fly on.
+//  - After stepping it fills the vehicle state (SI) and its owner's published state. A
+//    failed aircraft (non-finite, or out of the engine's envelope) marks the player not
+//    alive; the others fly on.
 
 #include <filesystem>
 #include <memory>
 #include <string>
 
 #include "aerie/core/slot.hpp"
-#include "aerie/core/system.hpp"
 #include "aerie/fdm/aircraft.hpp"
-#include "aerie/flight/simap_law.hpp"
+#include "aerie/flight/vehicle.hpp"
 
 namespace aerie::flight {
 
-class SwarmWorld;
-
-class FlightModel final : public core::System {
+class FlightModel final : public VehicleDynamics {
  public:
   static void declare_slots(core::SlotTable<FlightModel>& t);
 
   void reset(core::Simulation& sim) override;
   void update_tc(const core::FrameContext& ctx) override;
 
-  // Pilot commands for the next steps (aileron, elevator, rudder -1..1; throttle 0..1).
-  void set_controls(const ControlCommands& c);
-  const ControlCommands& controls() const { return controls_; }
-  const ControlCommands& trim_controls() const { return trim_controls_; }
-  double trim_pitch_rad() const { return trim_pitch_rad_; }
+  // The vehicle interface.
+  const VehicleState& vehicle_state() const override { return vehicle_; }
+  void command(const ActuatorCommands& c) override;
+  const ActuatorCommands& commands() const override { return commands_; }
+  const ActuatorCommands& trim_commands() const override { return trim_commands_; }
+  double trim_pitch_rad() const override { return trim_pitch_rad_; }
 
-  bool failed() const { return state_.failed; }
-  // Body rates relative to the Earth (p, q, r), rad/s.
-  Vec3 body_rates_rad_s() const { return data_.pqr_rad_s; }
+  // The engine behind it, for tools and tests that compare with the reference (its units).
   const fdm::AircraftModel& model() const { return *model_; }
   const fdm::AircraftState& aircraft_state() const { return state_; }
-  // The engine's report after the last frame (reference units: ft, deg, kt).
-  const fdm::FlightData& flight_data() const { return data_; }
   std::uint64_t steps() const { return steps_; }
   double step_rate_hz() const { return rate_hz_; }
-
   // Where `aircraft` was found (after reset).
   const std::filesystem::path& aircraft_path() const { return resolved_; }
 
-  // The file a component's form came from (the first "file:line:col" of its origin).
-  static std::filesystem::path scenario_file_of(const core::Component& c);
-  // Resolves an aircraft name against `scenario_dir` and the data directories.
+  // Resolves an aircraft name against `scenario_dir` and the data directories; throws
+  // std::runtime_error naming the places it looked.
   static std::filesystem::path resolve_aircraft(const std::string& name,
                                                 const std::filesystem::path& scenario_dir);
 
@@ -69,9 +63,9 @@ class FlightModel final : public core::System {
   std::filesystem::path resolved_;
   std::shared_ptr<const fdm::AircraftModel> model_;
   fdm::AircraftState state_;
-  fdm::FlightData data_;
-  ControlCommands controls_;
-  ControlCommands trim_controls_;
+  VehicleState vehicle_;
+  ActuatorCommands commands_;
+  ActuatorCommands trim_commands_;
   double trim_pitch_rad_ = 0.0;
   std::uint64_t steps_ = 0;
 };

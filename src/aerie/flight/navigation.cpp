@@ -72,7 +72,7 @@ void Navigation::steer(const core::PlayerState& own, SwarmAutopilot& pilot) {
   }
   if (!handed_ || !pilot.waypoint().valid) {
     const DynamicWaypoint& next = resolved_[leg_];
-    pilot.setWaypoint(next.geodetic.lat_rad, next.geodetic.lon_rad, next.geodetic.alt_m);
+    pilot.set_waypoint(next.geodetic.lat_rad, next.geodetic.lon_rad, next.geodetic.alt_m);
     handed_ = true;
   }
 }

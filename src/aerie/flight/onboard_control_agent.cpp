@@ -2,7 +2,9 @@
 
 #include <stdexcept>
 
+#include "aerie/core/errors.hpp"
 #include "aerie/core/factory.hpp"
+#include "aerie/core/simulation.hpp"
 #include "aerie/flight/swarm_autopilot.hpp"
 #include "aerie/flight/swarm_world.hpp"
 #include "aerie/flight/uav.hpp"
@@ -25,18 +27,26 @@ void OnboardControlAgent::declare_slots(core::SlotTable<OnboardControlAgent>& t)
       .range(0.2, 50.0);
 }
 
-void OnboardControlAgent::reset(core::Simulation& /*sim*/) {
+void OnboardControlAgent::reset(core::Simulation& sim) {
   uav_ = dynamic_cast<UAV*>(owner());
-  if (uav_ == nullptr) throw std::runtime_error(origin() + ": an agent needs a UAV owner");
-  uav_->world().request_cell_size(preferred_cell_m());
+  if (uav_ == nullptr) {
+    throw core::ScenarioError(*this, std::string(type_name()) +
+                                         " is an onboard control agent: it needs a UAV owner "
+                                         "(the `oca` slot of a UAV), not a " +
+                                         std::string(owner()->type_name()));
+  }
+  world_ = &sim.service<SwarmWorld>();
+  world_->use_neighbours(preferred_cell_m());
   staged_valid_ = false;
   applied_ = false;
   decisions_ = 0;
 }
 
 void OnboardControlAgent::update_data(const core::FrameContext& ctx) {
-  SwarmWorld& world = uav_->world();
-  const NeighbourIndex& index = world.neighbours(ctx.previous);
+  const SwarmWorld& world = *world_;
+  // Built in this frame's stage (SwarmWorld::before_background) from the same snapshot.
+  if (world.neighbours_frame() != ctx.previous.frame()) return;
+  const NeighbourIndex& index = world.neighbours();
   const std::uint32_t self = world.slot_of(owner()->index());
   if (self == kNoNeighbour) return;  // not alive in the snapshot
   const AgentView view{ctx.previous[owner()->index()], ctx.previous, index, self, world,

@@ -74,6 +74,7 @@ class OnboardControlAgent : public core::System {
  private:
   double rate_hz_ = 0.2;
   UAV* uav_ = nullptr;
+  SwarmWorld* world_ = nullptr;
   Vec3 staged_;
   bool staged_valid_ = false;
   bool applied_ = false;

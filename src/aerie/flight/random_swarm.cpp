@@ -7,6 +7,7 @@
 
 #include "aerie/base/random.hpp"
 #include "aerie/base/units.hpp"
+#include "aerie/core/errors.hpp"
 #include "aerie/core/factory.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/edl/source.hpp"
@@ -168,9 +169,10 @@ std::vector<core::Player*> RandomSwarm::expand(core::Simulation& /*sim*/, std::u
       }
     }
     if (!placed) {
-      throw std::invalid_argument(origin() + ": cannot place " + std::to_string(count_) + " UAVs " +
-                                  std::to_string(min_separation_m_) +
-                                  " m apart in the given volume");
+      throw core::ScenarioError(*this, "cannot place " + std::to_string(count_) + " UAVs " +
+                                           std::to_string(min_separation_m_) +
+                                           " m apart in the given volume (radius, minAltitude, "
+                                           "maxAltitude, minSeparation)");
     }
     grid[key(p)].push_back(p);
     set_slot(*m, "initXPos", p.x);

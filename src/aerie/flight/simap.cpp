@@ -5,7 +5,6 @@
 #include "aerie/base/units.hpp"
 #include "aerie/core/factory.hpp"
 #include "aerie/core/player.hpp"
-#include "aerie/flight/flight_model.hpp"
 
 namespace aerie::flight {
 
@@ -60,21 +59,21 @@ void SimAP::declare_slots(core::SlotTable<SimAP>& t) {
       .range(1, 200);
 }
 
-void SimAP::engage(FlightModel& dynamics, const ControlCommands& trim, double trim_pitch_rad) {
-  SwarmAutopilot::engage(dynamics, trim, trim_pitch_rad);
-  memory_.reset(trim, trim_pitch_rad);
-  commands_ = trim;
+void SimAP::engage(VehicleDynamics& vehicle) {
+  SwarmAutopilot::engage(vehicle);
+  memory_.reset(vehicle.trim_commands(), vehicle.trim_pitch_rad());
+  commands_ = vehicle.trim_commands();
 }
 
-PilotTarget SimAP::steer_point(const core::PlayerState& own) {
+PilotTarget SimAP::steer_point(const VehicleState& own) {
   const DynamicWaypoint& wp = waypoint();
   if (!wp.valid) {
     // Nothing to fly to yet: straight ahead at the current altitude.
-    return {own.pos_ned_m.x + 1000.0 * std::cos(own.psi_rad),
-            own.pos_ned_m.y + 1000.0 * std::sin(own.psi_rad), own.alt_m};
+    return {own.position_ned_m.x + 1000.0 * std::cos(own.psi_rad),
+            own.position_ned_m.y + 1000.0 * std::sin(own.psi_rad), own.position.alt_m};
   }
-  const double dn = own.pos_ned_m.x - wp.ned_m.x;
-  const double de = own.pos_ned_m.y - wp.ned_m.y;
+  const double dn = own.position_ned_m.x - wp.ned_m.x;
+  const double de = own.position_ned_m.y - wp.ned_m.y;
   const double d = std::hypot(dn, de);
   const double r = loiter_radius_m();
   // Circle a loiter point, or a chased waypoint once reached, until the waypoint moves.
@@ -94,25 +93,24 @@ PilotTarget SimAP::steer_point(const core::PlayerState& own) {
 }
 
 void SimAP::update_tc(const core::FrameContext& ctx) {
-  FlightModel* fm = dynamics();
-  if (fm == nullptr || fm->failed()) return;
-  const core::PlayerState& own = owner()->state();
+  VehicleDynamics* v = vehicle();
+  if (v == nullptr || v->failed()) return;
+  const VehicleState& own = v->vehicle_state();
   target_ = steer_point(own);
   PilotInput in;
-  in.north_m = own.pos_ned_m.x;
-  in.east_m = own.pos_ned_m.y;
-  in.altitude_m = own.alt_m;
+  in.north_m = own.position_ned_m.x;
+  in.east_m = own.position_ned_m.y;
+  in.altitude_m = own.position.alt_m;
   in.phi_rad = own.phi_rad;
   in.theta_rad = own.theta_rad;
   in.psi_rad = own.psi_rad;
-  const Vec3 pqr = fm->body_rates_rad_s();
-  in.p_rad_s = pqr.x;
-  in.q_rad_s = pqr.y;
-  in.r_rad_s = pqr.z;
-  in.airspeed_mps = own.tas_mps;
-  in.velocity_ned_mps = own.vel_ned_mps;
+  in.p_rad_s = own.body_rates_rad_s.x;
+  in.q_rad_s = own.body_rates_rad_s.y;
+  in.r_rad_s = own.body_rates_rad_s.z;
+  in.airspeed_mps = own.true_airspeed_mps;
+  in.velocity_ned_mps = own.velocity_ned_mps;
   commands_ = simap_step(gains(), memory_, in, target_, ctx.dt_s);
-  fm->set_controls(commands_);
+  v->command(commands_);
 }
 
 }  // namespace aerie::flight

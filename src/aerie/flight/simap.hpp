@@ -17,7 +17,7 @@ class SimAP final : public SwarmAutopilot, private SimAPGains {
  public:
   static void declare_slots(core::SlotTable<SimAP>& t);
 
-  void engage(FlightModel& dynamics, const ControlCommands& trim, double trim_pitch_rad) override;
+  void engage(VehicleDynamics& vehicle) override;
   void update_tc(const core::FrameContext& ctx) override;
 
   const SimAPGains& gains() const { return *this; }
@@ -28,7 +28,7 @@ class SimAP final : public SwarmAutopilot, private SimAPGains {
   bool loitering() const { return loitering_; }
 
  private:
-  PilotTarget steer_point(const core::PlayerState& own);
+  PilotTarget steer_point(const VehicleState& own);
 
   SimAPMemory memory_;
   ControlCommands commands_;

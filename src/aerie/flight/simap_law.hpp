@@ -16,6 +16,7 @@
 // yaws the nose left.
 
 #include "aerie/base/vec3.hpp"
+#include "aerie/fdm/aircraft.hpp"
 
 namespace aerie::flight {
 
@@ -34,13 +35,9 @@ struct PilotInput {
   Vec3 velocity_ned_mps;
 };
 
-// Normalised commands: aileron, elevator, rudder in [-1, 1]; throttle in [0, 1].
-struct ControlCommands {
-  double aileron = 0.0;
-  double elevator = 0.0;
-  double rudder = 0.0;
-  double throttle = 0.0;
-};
+// Normalised commands: aileron, elevator, rudder in [-1, 1]; throttle in [0, 1] (the engine's
+// own struct, as the vehicle interface has it).
+using ControlCommands = fdm::Controls;
 
 struct SimAPGains {
   // Lateral

@@ -9,7 +9,7 @@ namespace aerie::flight {
 namespace {
 const core::Registration<SwarmAutopilot, core::System> kSwarmAutopilotType{
     "SwarmAutopilot",
-    "Base of every UAV autopilot: dynamic waypoint following (setWaypoint) in a mode (waypoint, "
+    "Base of every UAV autopilot: dynamic waypoint following (set_waypoint) in a mode (waypoint, "
     "route, loiter). Abstract in use: give a SimAP (or another autopilot)."};
 }  // namespace
 
@@ -24,7 +24,7 @@ void SwarmAutopilot::declare_slots(core::SlotTable<SwarmAutopilot>& t) {
       .range(20.0, 1e5);
 }
 
-void SwarmAutopilot::setWaypoint(double lat_rad, double lon_rad, double alt_m) {
+void SwarmAutopilot::set_waypoint(double lat_rad, double lon_rad, double alt_m) {
   waypoint_.geodetic = {lat_rad, lon_rad, alt_m};
   waypoint_.ned_m =
       simulation() != nullptr ? simulation()->reference().to_ned(waypoint_.geodetic) : Vec3{};
@@ -37,9 +37,8 @@ void SwarmAutopilot::set_waypoint_ned(const Vec3& ned_m) {
   waypoint_.valid = true;
 }
 
-void SwarmAutopilot::engage(FlightModel& dynamics, const ControlCommands& /*trim*/,
-                            double /*trim_pitch_rad*/) {
-  dynamics_ = &dynamics;
+void SwarmAutopilot::engage(VehicleDynamics& vehicle) {
+  vehicle_ = &vehicle;
 }
 
 }  // namespace aerie::flight

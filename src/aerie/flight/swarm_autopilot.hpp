@@ -9,16 +9,15 @@
 //              radius of a waypoint that stopped moving, circle it;
 //   route    - the same, the waypoints coming from the UAV's Navigation route;
 //   loiter   - circle the waypoint at the loiter radius.
-// The autopilot reads its own player's state and commands its flight model; its
-// time-critical work runs inside the UAV's update, after navigation, before the dynamics.
+// The autopilot sees its vehicle only through the vehicle interface (vehicle.hpp): the
+// vehicle state in, actuator commands out. Its time-critical work runs inside the UAV's
+// update, after navigation, before the dynamics.
 
 #include "aerie/base/geodesy.hpp"
 #include "aerie/core/system.hpp"
-#include "aerie/flight/simap_law.hpp"
+#include "aerie/flight/vehicle.hpp"
 
 namespace aerie::flight {
-
-class FlightModel;
 
 enum class AutopilotMode : std::uint8_t { Waypoint, Route, Loiter };
 
@@ -34,7 +33,11 @@ class SwarmAutopilot : public core::System {
   static void declare_slots(core::SlotTable<SwarmAutopilot>& t);
 
   // DWF: the next place to fly to. Radians and metres (altitude above mean sea level).
-  void setWaypoint(double lat_rad, double lon_rad, double alt_m);
+  void set_waypoint(double lat_rad, double lon_rad, double alt_m);
+  // The thesis's name for set_waypoint.
+  void setWaypoint(double lat_rad, double lon_rad, double alt_m) {
+    set_waypoint(lat_rad, lon_rad, alt_m);
+  }
   // The same from an offset in the simulation's NED frame (z down from the reference point
   // at 0 m): the form agents compute in. Needs the owner to be initialised.
   void set_waypoint_ned(const Vec3& ned_m);
@@ -44,18 +47,18 @@ class SwarmAutopilot : public core::System {
   void set_mode(AutopilotMode m) { mode_ = m; }
   double loiter_radius_m() const { return loiter_radius_m_; }
 
-  // Called by the UAV once its flight model is trimmed: start from these controls so the
-  // trimmed aircraft is not disturbed.
-  virtual void engage(FlightModel& dynamics, const ControlCommands& trim, double trim_pitch_rad);
+  // Called by the UAV once its dynamics are reset (trimmed): overrides start from the
+  // vehicle's trim commands so the trimmed aircraft is not disturbed, and call the base.
+  virtual void engage(VehicleDynamics& vehicle);
 
  protected:
-  FlightModel* dynamics() const { return dynamics_; }
+  VehicleDynamics* vehicle() const { return vehicle_; }
 
  private:
   AutopilotMode mode_ = AutopilotMode::Waypoint;
   double loiter_radius_m_ = 150.0;
   DynamicWaypoint waypoint_;
-  FlightModel* dynamics_ = nullptr;
+  VehicleDynamics* vehicle_ = nullptr;
 };
 
 }  // namespace aerie::flight

@@ -1,31 +1,66 @@
 #include "aerie/flight/swarm_outputs.hpp"
 
+#include <array>
+#include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
 #include "aerie/base/units.hpp"
+#include "aerie/core/factory.hpp"
 #include "aerie/core/player.hpp"
+#include "aerie/core/simulation.hpp"
+#include "aerie/flight/tags.hpp"
 #include "aerie/flight/uav.hpp"
 
 namespace aerie::flight {
 
-SummaryObserver::SummaryObserver(const core::Simulation& sim, SummarySettings settings)
-    : summary_(settings) {
-  for (const core::Player* p : sim.players()) {
-    const auto* uav = dynamic_cast<const UAV*>(p);
-    swarming_.push_back(uav != nullptr && uav->agent() != nullptr ? 1 : 0);
-  }
+namespace {
+const core::Registration<SummaryWriter, core::IoHandler> kSummaryWriterType{
+    "SummaryWriter",
+    "The swarm summary (minimum separation, near misses, radius, groups, losses) from every "
+    "frame: printed at the end and written as JSON to `file`."};
+const core::Registration<TrajectoryWriter, core::FileHandler> kTrajectoryWriterType{
+    "TrajectoryWriter",
+    "Writes every UAV's position and attitude as CSV every 1/rate seconds of simulated time."};
+}  // namespace
+
+// ---- SummaryWriter -----------------------------------------------------------------------------
+
+void SummaryWriter::declare_slots(core::SlotTable<SummaryWriter>& t) {
+  t.string("file", &SummaryWriter::file_, "JSON file for the summary (none: printed only)");
+  t.boolean("print", &SummaryWriter::print_, "Print the summary at the end of the run");
+  t.distance("nearMiss", &SummaryWriter::near_miss_m_,
+             "Separation below which two UAVs count as a near miss")
+      .range(0.1, 1e4);
 }
 
-void SummaryObserver::on_frame(const core::Snapshot& snap, const core::FrameRecord& /*timing*/) {
+std::vector<std::filesystem::path> SummaryWriter::output_paths() const {
+  if (file_.empty()) return {};
+  return {std::filesystem::path(file_)};
+}
+
+void SummaryWriter::open(const core::Simulation& sim) {
+  settings_.near_miss_m = near_miss_m_;
+  summary_ = SwarmSummary(settings_);
+  swarming_.clear();
+  any_uav_ = false;
+  for (const core::Player* p : sim.players()) {
+    const auto* uav = dynamic_cast<const UAV*>(p);
+    any_uav_ = any_uav_ || uav != nullptr;
+    swarming_.push_back(uav != nullptr && uav->agent() != nullptr ? 1 : 0);
+  }
+  if (!file_.empty()) out_.open(file_);
+}
+
+void SummaryWriter::on_snapshot(const core::Snapshot& snap, const core::FrameRecord& /*t*/) {
+  if (!any_uav_) return;
   frame_.time_s = snap.time_s();
   std::size_t n = 0;
-  for (std::size_t i = 0; i < snap.size(); ++i) n += snap[i].is_uav() ? 1 : 0;
+  for (const core::PlayerState& p : snap.players()) n += is_uav(p) ? 1 : 0;
   frame_.resize(n);
   std::size_t k = 0;
   for (std::size_t i = 0; i < snap.size(); ++i) {
     const core::PlayerState& p = snap[i];
-    if (!p.is_uav()) continue;
+    if (!is_uav(p)) continue;
     frame_.ids[k] = p.id;
     frame_.positions_ned_m[k] = p.pos_ned_m;
     frame_.velocities_ned_mps[k] = p.vel_ned_mps;
@@ -37,108 +72,53 @@ void SummaryObserver::on_frame(const core::Snapshot& snap, const core::FrameReco
   summary_.observe(frame_);
 }
 
-TrajectoryWriter::TrajectoryWriter(const std::string& path, double rate_hz)
-    : out_(path), period_s_(rate_hz > 0.0 ? 1.0 / rate_hz : 0.0) {
-  if (!out_) throw std::runtime_error("cannot write " + path);
-  out_ << "time_s,id,lat_deg,lon_deg,alt_m,north_m,east_m,down_m,phi_deg,theta_deg,psi_deg,"
-          "tas_mps\n";
-  thread_ = std::thread([this] { run(); });
+void SummaryWriter::on_finish(const core::RunReport& /*report*/) {
+  if (!out_.is_open()) return;
+  out_.write(summary_.to_json().dump(2) + "\n");
+  const std::string e = out_.close();
+  if (!e.empty()) fail(e);
 }
 
-TrajectoryWriter::~TrajectoryWriter() {
-  finish();
+std::string SummaryWriter::console_report() const {
+  return print_ && any_uav_ ? summary_.to_text() : std::string();
 }
 
-void TrajectoryWriter::on_frame(const core::Snapshot& snap, const core::FrameRecord& /*t*/) {
-  if (snap.time_s() + 1e-9 < next_s_) return;
-  next_s_ += period_s_;
-  if (next_s_ <= snap.time_s()) next_s_ = snap.time_s() + period_s_;
-  std::vector<Row> rows;
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (!free_.empty()) {
-      rows = std::move(free_.back());
-      free_.pop_back();
-    }
-  }
-  rows.clear();
+// ---- TrajectoryWriter --------------------------------------------------------------------------
+
+void TrajectoryWriter::declare_slots(core::SlotTable<TrajectoryWriter>& t) {
+  t.frequency("rate", &TrajectoryWriter::rate_hz_, "Rows per UAV per simulated second")
+      .range(1e-3, 1e4);
+}
+
+void TrajectoryWriter::open(const core::Simulation& sim) {
+  // Every stride-th frame: at 50 Hz and 1 Hz, frames 0, 50, 100... (t = 0, 1, 2 s).
+  stride_ = static_cast<std::uint64_t>(
+      std::max(1.0, std::round(sim.frame_rate_hz() / std::max(rate_hz_, 1e-9))));
+  rows_ = 0;
+  out_.open(file_);
+  out_.write(
+      "time_s,id,lat_deg,lon_deg,alt_m,north_m,east_m,down_m,phi_deg,theta_deg,psi_deg,"
+      "tas_mps\n");
+}
+
+void TrajectoryWriter::on_snapshot(const core::Snapshot& snap, const core::FrameRecord& /*t*/) {
   using units::rad_to_deg;
+  std::array<char, 320> line{};
   for (const core::PlayerState& p : snap.players()) {
-    if (!p.is_uav()) continue;
-    rows.push_back({snap.time_s(), p.id, rad_to_deg(p.lat_rad), rad_to_deg(p.lon_rad), p.alt_m,
-                    p.pos_ned_m.x, p.pos_ned_m.y, p.pos_ned_m.z, rad_to_deg(p.phi_rad),
-                    rad_to_deg(p.theta_rad), rad_to_deg(p.psi_rad), p.tas_mps});
-  }
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    queue_.push_back(std::move(rows));
-  }
-  cv_.notify_one();
-}
-
-void TrajectoryWriter::run() {
-  char line[320];
-  for (;;) {
-    std::vector<Row> rows;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      cv_.wait(lock, [&] { return done_ || !queue_.empty(); });
-      if (queue_.empty()) return;
-      rows = std::move(queue_.front());
-      queue_.pop_front();
-    }
-    for (const Row& r : rows) {
-      const int len = std::snprintf(
-          line, sizeof line, "%.3f,%u,%.9f,%.9f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.3f\n",
-          r.time_s, r.id, r.lat_deg, r.lon_deg, r.alt_m, r.north_m, r.east_m, r.down_m, r.phi_deg,
-          r.theta_deg, r.psi_deg, r.tas_mps);
-      out_.write(line, len);
-    }
-    const std::lock_guard<std::mutex> lock(mutex_);
-    rows_ += rows.size();
-    free_.push_back(std::move(rows));
+    if (!is_uav(p)) continue;
+    const int len = std::snprintf(
+        line.data(), line.size(), "%.3f,%u,%.9f,%.9f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.3f\n",
+        snap.time_s(), p.id, rad_to_deg(p.lat_rad), rad_to_deg(p.lon_rad), p.alt_m, p.pos_ned_m.x,
+        p.pos_ned_m.y, p.pos_ned_m.z, rad_to_deg(p.phi_rad), rad_to_deg(p.theta_rad),
+        rad_to_deg(p.psi_rad), p.tas_mps);
+    out_.write(std::string_view(line.data(), static_cast<std::size_t>(len)));
+    ++rows_;
   }
 }
 
-void TrajectoryWriter::finish() {
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    done_ = true;
-  }
-  cv_.notify_one();
-  if (thread_.joinable()) thread_.join();
-  out_.flush();
-  out_.close();
-}
-
-std::uint64_t TrajectoryWriter::rows_written() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  return rows_;
-}
-
-SwarmOutputs::SwarmOutputs(core::Simulation& sim, const SwarmOutputOptions& options)
-    : options_(options) {
-  for (const core::Player* p : sim.players()) any_uav_ = any_uav_ || p->is_uav();
-  if (any_uav_ && (options.print_summary || !options.summary_json.empty())) {
-    summary_ = std::make_unique<SummaryObserver>(sim, options.summary);
-    sim.add_observer(*summary_);
-  }
-  if (!options.trajectories_csv.empty()) {
-    trajectories_ =
-        std::make_unique<TrajectoryWriter>(options.trajectories_csv, options.trajectory_rate_hz);
-    sim.add_observer(*trajectories_);
-  }
-}
-
-std::string SwarmOutputs::finish() {
-  if (trajectories_) trajectories_->finish();
-  if (!summary_) return {};
-  if (!options_.summary_json.empty()) {
-    std::ofstream out(options_.summary_json);
-    if (!out) throw std::runtime_error("cannot write " + options_.summary_json);
-    out << summary_->summary().to_json().dump(2) << '\n';
-  }
-  return options_.print_summary ? summary_->summary().to_text() : std::string();
+void TrajectoryWriter::on_finish(const core::RunReport& /*report*/) {
+  const std::string e = out_.close();
+  if (!e.empty()) fail(e);
 }
 
 }  // namespace aerie::flight

@@ -1,97 +1,80 @@
 #pragma once
-// The swarm layer's run outputs, as frame observers of a simulation (they run on the main
-// thread after each published frame, outside the timed update):
-//  - SummaryObserver feeds a SwarmSummary (see swarm_summary.hpp) from every snapshot;
-//  - TrajectoryWriter writes every UAV's position and attitude at a chosen rate to CSV.
-//    Formatting and file I/O run on a writer thread fed by a queue, off the frame path; the
-//    frame only copies the UAVs' rows into a recycled buffer.
-// SwarmOutputs bundles both for `aerie run --summary FILE --trajectories FILE`.
+// The swarm layer's run outputs, as I/O handlers (core/io_handler.hpp): each runs on its own
+// thread and gets every snapshot it asks for, in order, so the files are complete and the same
+// for any number of threads. A scenario lists them in its Station's `ioHandlers`; the command
+// line's --summary and --trajectories add the same handlers.
+//
+//   ioHandlers: { ( TrajectoryWriter file: "tracks.csv" rate: ( Hertz 1 ) )
+//                 ( SummaryWriter file: "summary.json" ) }
+//
+//  - SummaryWriter feeds a SwarmSummary (swarm_summary.hpp) from every snapshot, writes it as
+//    JSON to `file` (if given) when the run ends and prints it (unless print: false).
+//  - TrajectoryWriter writes every UAV's position and attitude as CSV every 1/rate seconds of
+//    simulated time, as the run goes (an interrupted run keeps what was published).
 
-#include <condition_variable>
 #include <cstdint>
-#include <deque>
-#include <fstream>
-#include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include "aerie/core/simulation.hpp"
+#include "aerie/core/io_handler.hpp"
+#include "aerie/core/output_file.hpp"
 #include "aerie/flight/swarm_summary.hpp"
 
 namespace aerie::flight {
 
-class SummaryObserver final : public core::FrameObserver {
+class SummaryWriter final : public core::IoHandler {
  public:
-  // `sim` must be initialised (its players are final).
-  SummaryObserver(const core::Simulation& sim, SummarySettings settings = {});
-  void on_start(const core::Snapshot& initial) override { on_frame(initial, {}); }
-  void on_frame(const core::Snapshot& published, const core::FrameRecord& timing) override;
+  static void declare_slots(core::SlotTable<SummaryWriter>& t);
+
+  Delivery delivery() const override { return Delivery::Every; }
+  std::vector<std::filesystem::path> output_paths() const override;
+  void open(const core::Simulation& sim) override;
+  void on_start(const core::Snapshot& initial) override { on_snapshot(initial, {}); }
+  void on_snapshot(const core::Snapshot& published, const core::FrameRecord& timing) override;
+  void on_finish(const core::RunReport& report) override;
+  std::string console_report() const override;
+
+  void set_file(std::string file) { file_ = std::move(file); }
+  void set_print(bool print) { print_ = print; }
+  void set_settings(const SummarySettings& s) {
+    settings_ = s;
+    near_miss_m_ = s.near_miss_m;
+  }
+  // After the run (the handler's thread has ended).
   const SwarmSummary& summary() const { return summary_; }
+  bool has_uavs() const { return any_uav_; }
 
  private:
+  std::string file_;
+  bool print_ = true;
+  double near_miss_m_ = SummarySettings{}.near_miss_m;
+  SummarySettings settings_;
   SwarmSummary summary_;
   std::vector<std::uint8_t> swarming_;  // by snapshot index
   SummaryFrame frame_;
-};
-
-class TrajectoryWriter final : public core::FrameObserver {
- public:
-  struct Row {
-    double time_s;
-    std::uint32_t id;
-    double lat_deg, lon_deg, alt_m, north_m, east_m, down_m, phi_deg, theta_deg, psi_deg, tas_mps;
-  };
-  // Opens `path` (throws std::runtime_error if it cannot) and writes a row per UAV every
-  // 1/rate_hz of simulated time (every frame if the rate is at least the frame rate).
-  TrajectoryWriter(const std::string& path, double rate_hz);
-  ~TrajectoryWriter() override;
-  TrajectoryWriter(const TrajectoryWriter&) = delete;
-  TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
-
-  void on_start(const core::Snapshot& initial) override { on_frame(initial, {}); }
-  void on_frame(const core::Snapshot& published, const core::FrameRecord& timing) override;
-  // Writes what is queued and closes the file.
-  void finish();
-  std::uint64_t rows_written() const;
-
- private:
-  void run();
-
-  std::ofstream out_;
-  double period_s_;
-  double next_s_ = 0.0;
-  mutable std::mutex mutex_;
-  std::condition_variable cv_;
-  std::deque<std::vector<Row>> queue_;
-  std::vector<std::vector<Row>> free_;
-  bool done_ = false;
-  std::uint64_t rows_ = 0;
-  std::thread thread_;
-};
-
-struct SwarmOutputOptions {
-  std::string summary_json;   // empty: no file
-  bool print_summary = true;  // print the summary text at the end
-  std::string trajectories_csv;
-  double trajectory_rate_hz = 1.0;
-  SummarySettings summary;
-};
-
-// Attaches the observers to an initialised simulation; finish() writes the files and
-// returns the summary text (empty if there are no UAVs).
-class SwarmOutputs final {
- public:
-  SwarmOutputs(core::Simulation& sim, const SwarmOutputOptions& options);
-  std::string finish();
-  const SummaryObserver* summary() const { return summary_.get(); }
-
- private:
-  SwarmOutputOptions options_;
-  std::unique_ptr<SummaryObserver> summary_;
-  std::unique_ptr<TrajectoryWriter> trajectories_;
   bool any_uav_ = false;
+  core::OutputFile out_;
+};
+
+class TrajectoryWriter final : public core::FileHandler {
+ public:
+  static void declare_slots(core::SlotTable<TrajectoryWriter>& t);
+
+  Delivery delivery() const override { return Delivery::Every; }
+  std::uint64_t stride() const override { return stride_; }
+  void open(const core::Simulation& sim) override;
+  void on_start(const core::Snapshot& initial) override { on_snapshot(initial, {}); }
+  void on_snapshot(const core::Snapshot& published, const core::FrameRecord& timing) override;
+  void on_finish(const core::RunReport& report) override;
+
+  void set_rate_hz(double rate_hz) { rate_hz_ = rate_hz; }
+  std::uint64_t rows_written() const { return rows_; }  // after the run
+
+ private:
+  double rate_hz_ = 1.0;
+  std::uint64_t stride_ = 1;
+  std::uint64_t rows_ = 0;
+  core::OutputFile out_;
 };
 
 }  // namespace aerie::flight

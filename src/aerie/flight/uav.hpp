@@ -5,10 +5,12 @@
 // agents can ask for UAVs only.
 //
 // Each frame, in this order: the route feeds the autopilot (when there is no agent, or the
-// agent has not produced a waypoint yet), the autopilot computes the controls from the
-// UAV's own state, the flight model steps and publishes the new state; then any systems of
-// the `systems` list run. The agent works in the background pass (see
-// onboard_control_agent.hpp). Without a flight model the UAV moves at constant velocity.
+// agent has not produced a waypoint yet); the systems of the `systems` list that run before
+// the dynamics (System::tc_phase() == Phase::BeforeDynamics, e.g. a wind or a failure
+// injector); the autopilot computes the commands from the vehicle state; the dynamics step
+// and publish the new state; then the other systems of the `systems` list (sensors, links).
+// The agent works in the background pass (see onboard_control_agent.hpp). Without a
+// dynamics model the UAV moves at constant velocity.
 
 #include <memory>
 #include <vector>
@@ -17,36 +19,33 @@
 
 namespace aerie::flight {
 
-class FlightModel;
+class VehicleDynamics;
 class SwarmAutopilot;
 class OnboardControlAgent;
 class Navigation;
-class SwarmWorld;
 
 class UAV final : public core::Player {
  public:
   static void declare_slots(core::SlotTable<UAV>& t);
 
-  bool is_uav() const override { return true; }
+  std::uint8_t tags() const override;
   void reset(core::Simulation& sim, std::size_t index, std::uint16_t type_index) override;
 
-  FlightModel* dynamics() const { return dynamics_; }
+  VehicleDynamics* dynamics() const { return dynamics_; }
   SwarmAutopilot* pilot() const { return pilot_; }
   OnboardControlAgent* agent() const { return oca_; }
   Navigation* navigation() const { return nav_; }
-  // What the simulation's UAVs share (created by the first UAV to reset).
-  SwarmWorld& world() const { return *world_; }
 
  protected:
   void update_tc(const core::FrameContext& ctx) override;
 
  private:
-  FlightModel* dynamics_ = nullptr;
+  VehicleDynamics* dynamics_ = nullptr;
   SwarmAutopilot* pilot_ = nullptr;
   OnboardControlAgent* oca_ = nullptr;
   Navigation* nav_ = nullptr;
-  std::vector<core::System*> extra_;
-  std::shared_ptr<SwarmWorld> world_;
+  std::vector<core::System*> before_dynamics_;  // of the `systems` list, in order
+  std::vector<core::System*> after_dynamics_;
 };
 
 }  // namespace aerie::flight

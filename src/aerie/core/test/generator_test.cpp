@@ -82,12 +82,12 @@ TEST(Generator, DuplicateIdsAfterExpansionAreRefused) {
       "  swarm: ( TestCopies id: 10 count: 3 template: ( Player id: 1 ) )\n"
       "} )");
   ASSERT_TRUE(l->station) << l->messages();
-  try {
-    l->sim().initialize(1);
-    FAIL() << "expected a duplicate id";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("duplicate player id 11"), std::string::npos) << e.what();
-  }
+  // Refused at the place of the generated player, with a note at the first user of the id.
+  EXPECT_FALSE(l->sim().initialize(1, l->diags));
+  const std::string m = l->messages();
+  EXPECT_NE(m.find("test.edl:3:49: error: duplicate player id 11"), std::string::npos) << m;
+  EXPECT_NE(m.find("test.edl:2:6: note: first used by 'a'"), std::string::npos) << m;
+  EXPECT_FALSE(l->sim().initialized());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "aerie/core/factory.hpp"
+#include "aerie/core/io_handler.hpp"
 #include "aerie/core/player.hpp"
 #include "aerie/core/test/test_util.hpp"
 
@@ -123,14 +124,19 @@ TEST(RunLoop, StopFlagEndsAtAFrameBoundary) {
   Simulation& sim = l->sim();
   sim.initialize(0);
   std::atomic<bool> stop{false};
-  struct StopAt final : FrameObserver {
-    std::atomic<bool>* flag;
-    void on_frame(const Snapshot& s, const FrameRecord& /*r*/) override {
-      if (s.frame() == 7) flag->store(true);
+  // An I/O handler's input stamped for frame 7 raises the flag at the start of frame 7.
+  struct StopAt final : IoHandler {
+    std::atomic<bool>* flag = nullptr;
+    Delivery delivery() const override { return Delivery::Every; }
+    void open(const Simulation& /*sim*/) override {
+      post({7, [f = flag](Simulation& /*s*/) { f->store(true); }});
     }
-  } observer;
-  observer.flag = &stop;
-  sim.add_observer(observer);
+    void on_snapshot(const Snapshot& /*s*/, const FrameRecord& /*r*/) override {}
+  } handler;
+  handler.flag = &stop;
+  IoHub hub({&handler}, {});
+  hub.start(sim);
+  sim.attach_io(&hub);
   FrameStats stats(sim.frame_period_s());
   RunOptions opt;
   opt.duration_s = 0;  // until stopped
@@ -141,6 +147,9 @@ TEST(RunLoop, StopFlagEndsAtAFrameBoundary) {
   EXPECT_EQ(res.frames, 7U);
   EXPECT_EQ(stats.records().size(), 7U);
   EXPECT_EQ(sim.frame(), 7U);
+  sim.attach_io(nullptr);
+  EXPECT_TRUE(hub.finish({}).empty());
+  EXPECT_EQ(handler.delivered(), 7U);
 }
 
 }  // namespace

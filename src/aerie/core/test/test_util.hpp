@@ -12,22 +12,11 @@
 
 namespace aerie::core::testing {
 
-struct Loaded {
-  edl::SourceManager sources;
-  edl::Diagnostics diags;
-  std::unique_ptr<Station> station;
-
-  std::string messages() const { return diags.format(sources); }
-  Simulation& sim() const { return *station->simulation(); }
-};
+using Loaded = LoadedScenario;
 
 inline std::unique_ptr<Loaded> load_text(std::string_view text,
                                          std::string_view name = "test.edl") {
-  auto out = std::make_unique<Loaded>();
-  edl::ReadOptions options;
-  auto doc = edl::read_string(text, name, options, out->sources, out->diags);
-  if (doc) out->station = build_scenario(*doc, out->sources, out->diags);
-  return out;
+  return load_scenario_text(text, name);
 }
 
 }  // namespace aerie::core::testing

@@ -20,6 +20,7 @@
 #include "aerie/flight/random_swarm.hpp"
 #include "aerie/flight/swarm_autopilot.hpp"
 #include "aerie/flight/swarm_outputs.hpp"
+#include "aerie/flight/tags.hpp"
 #include "aerie/flight/uav.hpp"
 
 namespace aerie::flight {
@@ -28,19 +29,13 @@ namespace {
 const std::string kDemo2 = AERIE_SOURCE_DIR "/scenarios/thesis/demo2.epp";
 const std::string kDemo1 = AERIE_SOURCE_DIR "/scenarios/thesis/demo1.epp";
 
-struct Loaded {
-  edl::SourceManager sources;
-  edl::Diagnostics diags;
-  std::unique_ptr<core::Station> station;
-  core::Simulation& sim() const { return *station->simulation(); }
-};
+using Loaded = core::LoadedScenario;
 
 std::unique_ptr<Loaded> load(const std::string& file,
                              std::vector<std::pair<std::string, std::string>> defines = {}) {
-  auto l = std::make_unique<Loaded>();
   edl::ReadOptions opt;
   opt.defines = std::move(defines);
-  l->station = core::load_scenario(file, opt, l->sources, l->diags);
+  auto l = core::load_scenario(file, opt);
   EXPECT_TRUE(l->station) << l->diags.format(l->sources);
   EXPECT_FALSE(l->diags.has_errors()) << l->diags.format(l->sources);
   return l;
@@ -61,7 +56,7 @@ TEST(SwarmScenario, RandomSwarmPlacesAsAskedAndFollowsTheSeed) {
   for (std::size_t i = 3; i < players.size(); ++i) {
     const core::PlayerState& s = players[i]->state();
     EXPECT_EQ(s.id, 100 + (i - 3));
-    EXPECT_TRUE(s.is_uav());
+    EXPECT_TRUE(is_uav(s));
     EXPECT_LE(std::hypot(players[i]->init_north_m(), players[i]->init_east_m()), 3704.0 + 1e-6);
     EXPECT_GE(players[i]->init_alt_m(), 13700 * 0.3048 - 1e-6);
     EXPECT_LE(players[i]->init_alt_m(), 14300 * 0.3048 + 1e-6);
@@ -186,18 +181,19 @@ TEST(SwarmScenario, Demo2FlocksForTenMinutesWithoutLossOrCollision) {
   auto l = load(kDemo2);
   l->sim().set_threads(2, 0);
   l->sim().initialize(1);
-  SwarmOutputOptions opt;
-  opt.print_summary = false;
-  opt.summary_json = testing::TempDir() + "/demo2_summary.json";
-  SwarmOutputs outputs(l->sim(), opt);
+  auto& writer =
+      static_cast<SummaryWriter&>(l->station->add_io_handler(std::make_unique<SummaryWriter>()));
+  writer.set_file(testing::TempDir() + "/demo2_summary.json");
+  writer.set_print(false);
+  l->station->start_io({});
   core::ManualClock clock;
   core::RunOptions run;
   run.duration_s = 600.0;
   run.realtime = false;
   core::FrameStats stats(l->sim().frame_period_s());
   l->sim().run(run, clock, stats);
-  outputs.finish();
-  const SwarmSummary& s = outputs.summary()->summary();
+  EXPECT_TRUE(l->station->finish_io({}).empty());
+  const SwarmSummary& s = writer.summary();
   EXPECT_EQ(s.frames(), 30001U);
   EXPECT_EQ(s.lost(), 0U);
   EXPECT_GT(s.min_separation_m(), 10.0);
@@ -220,19 +216,21 @@ namespace {
 TEST(SwarmScenario, TrajectoriesHaveARowPerUavPerSample) {
   auto l = load(kDemo2, {{"SWARM_SIZE", "5"}});
   l->sim().initialize(1);
-  SwarmOutputOptions opt;
-  opt.print_summary = false;
-  opt.trajectories_csv = testing::TempDir() + "/trajectories.csv";
-  opt.trajectory_rate_hz = 10.0;
-  SwarmOutputs outputs(l->sim(), opt);
+  const std::string file = testing::TempDir() + "/trajectories.csv";
+  auto& writer = static_cast<TrajectoryWriter&>(
+      l->station->add_io_handler(std::make_unique<TrajectoryWriter>()));
+  writer.set_file(file);
+  writer.set_rate_hz(10.0);
+  l->station->start_io({});
   core::ManualClock clock;
   core::RunOptions run;
   run.duration_s = 2.0;
   run.realtime = false;
   core::FrameStats stats(l->sim().frame_period_s());
   l->sim().run(run, clock, stats);
-  outputs.finish();
-  std::ifstream in(opt.trajectories_csv);
+  EXPECT_TRUE(l->station->finish_io({}).empty());
+  EXPECT_EQ(writer.rows_written(), 21U * 8U);
+  std::ifstream in(file);
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
   EXPECT_EQ(line.rfind("time_s,id,lat_deg,lon_deg,alt_m", 0), 0U);

@@ -1,0 +1,111 @@
+#pragma once
+// The outputs of `run` and `sweep` and the run itself with its I/O handlers. The flags
+// (--stats, --frames-csv, --summary, --trajectories) are shortcuts that add the same handlers
+// a scenario can list in its Station's `ioHandlers`. Header-only, as scenario_options.hpp.
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aerie/core/errors.hpp"
+#include "aerie/core/output_handlers.hpp"
+#include "aerie/core/scenario.hpp"
+#include "aerie/core/simulation.hpp"
+#include "aerie/core/station.hpp"
+#include "aerie/flight/swarm_outputs.hpp"
+#include "scenario_options.hpp"
+
+namespace aerie::app {
+
+struct OutputFlags {
+  std::string stats;         // StatsWriter
+  std::string frames_csv;    // FrameLogWriter
+  std::string summary;       // SummaryWriter file
+  std::string trajectories;  // TrajectoryWriter
+  double trajectory_rate_hz = 1.0;
+};
+
+inline void add_output_options(CLI::App& sub, OutputFlags& f) {
+  sub.add_option("--stats", f.stats, "Write the frame statistics as JSON to FILE (StatsWriter)")
+      ->type_name("FILE");
+  sub.add_option("--frames-csv", f.frames_csv,
+                 "Write one row per frame (frame,sim_time_s,update_ms,lag_ms,late) to FILE "
+                 "(FrameLogWriter)")
+      ->type_name("FILE");
+  sub.add_option("--summary", f.summary,
+                 "Write the swarm summary (separation, near misses, radius, groups, losses) as "
+                 "JSON to FILE (SummaryWriter); the summary is printed whenever the scenario has "
+                 "UAVs")
+      ->type_name("FILE");
+  sub.add_option("--trajectories", f.trajectories,
+                 "Write every UAV's position and attitude to FILE as CSV (TrajectoryWriter)")
+      ->type_name("FILE");
+  sub.add_option("--trajectory-rate", f.trajectory_rate_hz,
+                 "Rows per UAV per simulated second in --trajectories (default 1)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("HZ");
+}
+
+// Adds the handlers the flags ask for; with `print_summary`, a SummaryWriter prints the swarm
+// summary at the end even without --summary.
+inline void add_output_handlers(core::Station& station, const OutputFlags& f, bool print_summary) {
+  if (!f.stats.empty()) {
+    auto h = std::make_unique<core::StatsWriter>();
+    h->set_file(f.stats);
+    station.add_io_handler(std::move(h), "--stats");
+  }
+  if (!f.frames_csv.empty()) {
+    auto h = std::make_unique<core::FrameLogWriter>();
+    h->set_file(f.frames_csv);
+    station.add_io_handler(std::move(h), "--frames-csv");
+  }
+  if (print_summary || !f.summary.empty()) {
+    auto h = std::make_unique<flight::SummaryWriter>();
+    h->set_file(f.summary);
+    h->set_print(print_summary);
+    station.add_io_handler(std::move(h), "--summary");
+  }
+  if (!f.trajectories.empty()) {
+    auto h = std::make_unique<flight::TrajectoryWriter>();
+    h->set_file(f.trajectories);
+    h->set_rate_hz(f.trajectory_rate_hz);
+    station.add_io_handler(std::move(h), "--trajectories");
+  }
+}
+
+// What a run with its handlers gave.
+struct RunOutcome {
+  core::RunResult result;
+  core::StatsSummary stats;
+  std::vector<std::string> errors;  // failed writes: exit code 1 after reporting them
+  std::string console;              // the handlers' closing text (the swarm summary)
+};
+
+// Starts the Station's handlers: throws BadInput before the first frame when one refuses (an
+// unwritable file, two outputs naming one file, an output naming the scenario).
+inline void start_handlers(core::LoadedScenario& s) {
+  s.station->start_io(s.files());
+}
+
+// Runs the initialised simulation with its started handlers, and lets every handler finish.
+inline RunOutcome run_with_handlers(core::LoadedScenario& s, const std::string& scenario_name,
+                                    const core::RunOptions& opt, std::uint64_t seed) {
+  core::Station& station = *s.station;
+  core::Simulation& sim = s.sim();
+  RunOutcome out;
+  core::SteadyClock clock;
+  core::FrameStats stats(sim.frame_period_s());
+  out.result = sim.run(opt, clock, stats);
+  out.stats = stats.summarize();
+  core::RunReport report;
+  report.stats = out.stats;
+  report.info = run_info(scenario_name, sim, opt, seed, out.result);
+  out.errors = station.finish_io(report);
+  out.console = station.io_console_reports();
+  return out;
+}
+
+}  // namespace aerie::app

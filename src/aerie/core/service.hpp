@@ -1,0 +1,28 @@
+#pragma once
+// Service: state that the systems of one simulation share (an aircraft model cache, the
+// neighbour index of the published snapshot), owned by the Simulation and found by type:
+//
+//   SwarmWorld& world = sim.service<SwarmWorld>();   // in a reset(): created on first use
+//
+// Services are created during set-up (Simulation::initialize, on the main thread) and live as
+// long as the simulation; systems keep the reference they got. Nothing is found by scanning
+// players or built lazily under a lock during a frame: a service that prepares data for the
+// background pass does it in before_background(), an explicit stage of the frame.
+
+#include "aerie/core/snapshot.hpp"
+
+namespace aerie::core {
+
+class Service {
+ public:
+  Service() = default;
+  Service(const Service&) = delete;
+  Service& operator=(const Service&) = delete;
+  virtual ~Service();
+
+  // Main thread, at the start of frame k when background work is due at k, before it starts:
+  // prepare what it will read from `previous` (snapshot k-1). Inside the timed update.
+  virtual void before_background(const Snapshot& /*previous*/) {}
+};
+
+}  // namespace aerie::core

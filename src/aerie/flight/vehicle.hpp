@@ -1,0 +1,63 @@
+#pragma once
+// The vehicle interface: what a vehicle's dynamics give an autopilot, and what they take from
+// it (compare ArduPilot SITL's fill_fdm() / update(sitl_input)). Every autopilot, simulated
+// (SimAP) or a bridge to hardware (PixhawkAP), stands on this and never on a concrete flight
+// model, so a new dynamics model or a new autopilot plugs in without touching the other.
+//
+// Units are SI and carried in the names; frames are the simulation's local NED (from its
+// reference point) and the body axes (x forward, y right, z down).
+
+#include "aerie/base/geodesy.hpp"
+#include "aerie/base/vec3.hpp"
+#include "aerie/core/system.hpp"
+#include "aerie/fdm/aircraft.hpp"
+
+namespace aerie::flight {
+
+// Normalised actuator commands, the flight dynamics engine's own struct: aileron, elevator,
+// rudder in [-1, 1] (positive: roll right, nose down, nose left), throttle in [0, 1].
+using ActuatorCommands = fdm::Controls;
+
+// What the vehicle gives an autopilot after each step.
+struct VehicleState {
+  double time_s = 0.0;
+  geo::Geodetic position;       // latitude, longitude (rad), altitude above the ellipsoid (m)
+  double altitude_msl_m = 0.0;  // above mean sea level
+  Vec3 position_ned_m;          // from the simulation's reference point
+  Vec3 velocity_ned_mps;        // relative to the Earth
+  double phi_rad = 0.0;         // roll, pitch, heading (true) of the body in the NED frame
+  double theta_rad = 0.0;
+  double psi_rad = 0.0;
+  Vec3 body_rates_rad_s;          // p, q, r relative to the Earth, body axes (gyroscope)
+  Vec3 specific_force_body_mps2;  // non-gravitational force per mass, body axes (accelerometer)
+  // Air data (still air: airspeed is ground speed relative to the air mass at rest).
+  double true_airspeed_mps = 0.0;
+  double equivalent_airspeed_mps = 0.0;
+  double alpha_rad = 0.0;  // angle of attack
+  double beta_rad = 0.0;   // sideslip
+  double dynamic_pressure_pa = 0.0;
+  double static_pressure_pa = 0.0;
+  double air_temperature_k = 0.0;
+  double air_density_kg_m3 = 0.0;
+  bool failed = false;  // the vehicle no longer flies (crashed, or left its envelope)
+};
+
+// A vehicle's dynamics system (the UAV's `dynamicsModel`). FlightModel is one.
+class VehicleDynamics : public core::System {
+ public:
+  static void declare_slots(core::SlotTable<VehicleDynamics>& t);  // none of its own
+
+  // The state after the last step (valid after reset).
+  virtual const VehicleState& vehicle_state() const = 0;
+  // Commands for the following steps.
+  virtual void command(const ActuatorCommands& commands) = 0;
+  virtual const ActuatorCommands& commands() const = 0;
+  // The commands and pitch the vehicle started trimmed with, so that an autopilot engaging at
+  // the start does not kick it.
+  virtual const ActuatorCommands& trim_commands() const = 0;
+  virtual double trim_pitch_rad() const = 0;
+
+  bool failed() const { return vehicle_state().failed; }
+};
+
+}  // namespace aerie::flight
