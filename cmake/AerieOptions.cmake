@@ -39,3 +39,13 @@ function(aerie_add_test name)
     AERIE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AERIE_SHARED_DIR="${AERIE_SHARED_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# aerie_expect(NAME CODE PATTERN COMMAND...): a ctest entry that passes when COMMAND exits
+# with CODE and its output matches the extended regex PATTERN (cmake/expect.sh).
+function(aerie_expect name code pattern)
+  if(NOT AERIE_BUILD_TESTS)
+    return()
+  endif()
+  add_test(NAME ${name} COMMAND sh ${CMAKE_SOURCE_DIR}/cmake/expect.sh ${code} ${pattern} ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()

@@ -6,7 +6,7 @@ aerie_add_library(core SOURCES
 
 aerie_add_test(aerie_core_tests SOURCES
   test/component_test.cpp test/factory_test.cpp test/scheduler_test.cpp test/pacing_test.cpp
-  test/frame_stats_test.cpp test/describe_test.cpp test/generator_test.cpp
+  test/frame_stats_test.cpp test/describe_test.cpp test/generator_test.cpp test/io_handler_test.cpp
   DEPS aerie_core)
 
 # docs/reference/types.md is generated from the factory of the full `aerie` program; this test

@@ -1,6 +1,7 @@
 #include "aerie/core/scenario.hpp"
 
 #include "aerie/core/factory.hpp"
+#include "aerie/core/output_handlers.hpp"
 #include "aerie/core/player.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/core/system.hpp"
@@ -16,10 +17,12 @@ struct CoreTypeAnchors {
   void (*simulation)(SlotTable<Simulation>&);
   void (*station)(SlotTable<Station>&);
   void (*system)(SlotTable<System>&);
+  void (*frame_log)(SlotTable<FrameLogWriter>&);
+  void (*stats)(SlotTable<StatsWriter>&);
 };
 [[gnu::used]] const CoreTypeAnchors kCoreTypeAnchors{
-    &Player::declare_slots, &Simulation::declare_slots, &Station::declare_slots,
-    &System::declare_slots};
+    &Player::declare_slots, &Simulation::declare_slots,     &Station::declare_slots,
+    &System::declare_slots, &FrameLogWriter::declare_slots, &StatsWriter::declare_slots};
 }  // namespace
 
 std::unique_ptr<Station> build_scenario(const edl::Document& doc, const edl::SourceManager& sources,

@@ -24,7 +24,8 @@ target_compile_definitions(aerie_flight PRIVATE AERIE_FLIGHT_SOURCE_DATA_DIR="${
 set(AERIE_FLIGHT_TESTS test/neighbour_index_test.cpp test/reynolds_test.cpp
   test/swarm_summary_test.cpp)
 if(TARGET aerie_core AND TARGET aerie_fdm)
-  list(APPEND AERIE_FLIGHT_TESTS test/simap_flight_test.cpp test/swarm_scenario_test.cpp)
+  list(APPEND AERIE_FLIGHT_TESTS test/simap_flight_test.cpp test/swarm_scenario_test.cpp
+    test/swarm_io_test.cpp)
 endif()
 aerie_add_test(aerie_flight_tests SOURCES ${AERIE_FLIGHT_TESTS} DEPS aerie_flight)
 
@@ -36,4 +37,45 @@ if(AERIE_BUILD_TESTS AND TARGET aerie_core AND TARGET aerie_fdm)
                    ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plugin_example)
   set_tests_properties(flight.plugin_example PROPERTIES TIMEOUT 600
     PASS_REGULAR_EXPRESSION "8 swarming UAVs, 3 navigators.*UAVs lost: 0")
+endif()
+
+# Scenario errors found by `check` (the same build step as `run`): file:line:col and exit 2.
+if(TARGET aerie_core AND TARGET aerie_fdm)
+  set(bad ${CMAKE_CURRENT_SOURCE_DIR}/test/bad)
+  aerie_expect(flight.check_refuses_a_missing_aircraft 2
+    "no_such_aircraft.edl:5:26: error: aircraft 'aircraft/no_such_plane' not found"
+    $<TARGET_FILE:aerie> check ${bad}/no_such_aircraft.edl)
+  aerie_expect(flight.run_refuses_a_missing_aircraft 2
+    "no_such_aircraft.edl:5:26: error: aircraft 'aircraft/no_such_plane' not found"
+    $<TARGET_FILE:aerie> run --fast --duration 1 ${bad}/no_such_aircraft.edl)
+  aerie_expect(flight.check_refuses_an_agent_without_a_uav 2
+    "agent_without_uav.edl:4:62: error: ReynoldsAgent is an onboard control agent: it needs a UAV owner"
+    $<TARGET_FILE:aerie> check ${bad}/agent_without_uav.edl)
+  aerie_expect(flight.check_refuses_untrimmable_initial_states 2
+    "untrimmable.edl:5:13: error: cannot trim.*initAlt is 0.*untrimmable.edl:6:11: error: cannot trim.*98430 ft.*untrimmable.edl:7:11: error: cannot trim.*200.0 kt.*3 error"
+    $<TARGET_FILE:aerie> check ${bad}/untrimmable.edl)
+  aerie_expect(flight.check_refuses_overlapping_swarm_ids 2
+    "overlapping_ids.edl:6:24: error: duplicate player id 102.*overlapping_ids.edl:4:9: note: first used by 'n1'"
+    $<TARGET_FILE:aerie> check ${bad}/overlapping_ids.edl)
+  aerie_expect(flight.check_counts_players_after_expansion 0
+    "demo2.epp: OK \\(67 players\\)"
+    $<TARGET_FILE:aerie> check ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp)
+  # Outputs: checked before the first frame (exit 2), a write that fails later exits 1.
+  set(demo2 ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp)
+  aerie_expect(flight.run_refuses_two_outputs_naming_one_file 2
+    "two outputs name one file: .*same.json \\(--stats and --summary\\)"
+    $<TARGET_FILE:aerie> run --fast --duration 1 ${demo2}
+    --stats ${CMAKE_CURRENT_BINARY_DIR}/same.json --summary ${CMAKE_CURRENT_BINARY_DIR}/same.json)
+  aerie_expect(flight.run_refuses_an_output_naming_the_scenario 2
+    "--trajectories: output .*demo2.epp would overwrite the scenario file"
+    $<TARGET_FILE:aerie> run --fast --duration 1 ${demo2} --trajectories ${demo2})
+  aerie_expect(flight.run_refuses_an_unwritable_output_before_running 2
+    "^aerie: --summary: cannot write /nonexistent-dir/s.json: No such file or directory"
+    $<TARGET_FILE:aerie> run --fast --duration 1 --quiet ${demo2} --summary /nonexistent-dir/s.json)
+  foreach(flag --stats --frames-csv --summary --trajectories)
+    string(REPLACE "-" "" what ${flag})
+    aerie_expect(flight.run_reports_a_failed_write_${what} 1
+      "aerie: cannot write /dev/full: No space left on device"
+      $<TARGET_FILE:aerie> run --fast --duration 2 --quiet ${demo2} ${flag} /dev/full)
+  endforeach()
 endif()

@@ -93,8 +93,10 @@ void FlightModel::reset(core::Simulation& sim) {
                        lon_deg);
   } catch (const std::runtime_error& e) {
     // The player's initial state is what cannot be flown: say so where the player is.
-    throw core::ScenarioError(*p, std::string(e.what()) + " (the initial state of player " +
-                                      std::to_string(p->id()) + ": initAlt, initVelocity)");
+    std::string why = std::string(e.what()) + " (the initial state of player " +
+                      std::to_string(p->id()) + ": initAlt, initVelocity)";
+    if (init.alt_m < 1.0) why += "; initAlt is 0 (the default): a UAV starts in flight";
+    throw core::ScenarioError(*p, why);
   }
   fdm::InitialState ic = trim->state;
   ic.lat_deg = lat_deg;

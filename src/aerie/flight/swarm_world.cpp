@@ -2,7 +2,9 @@
 
 #include "aerie/flight/tags.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace aerie::flight {
@@ -37,9 +39,10 @@ const fdm::TrimResult& SwarmWorld::trim(const fdm::AircraftModel& model, double 
     fdm::TrimResult r = fdm::trim(model, req);
     if (!r.converged) {
       // Kept, so 10,000 UAVs at one untrimmable state cost one trim and say the same.
-      r.message = "cannot trim " + model.name() + " for level flight at " +
-                  std::to_string(req.vtrue_kts) + " kt, " + std::to_string(req.alt_msl_ft) +
-                  " ft: " + r.message;
+      std::array<char, 96> at{};
+      std::snprintf(at.data(), at.size(), " for level flight at %.1f kt, %.0f ft: ", req.vtrue_kts,
+                    req.alt_msl_ft);
+      r.message = "cannot trim " + model.name() + at.data() + r.message;
     }
     it = trims_.emplace(key, std::move(r)).first;
   }

@@ -1,0 +1,221 @@
+#include "aerie/core/io_handler.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <future>
+#include <sstream>
+
+#include "aerie/core/output_handlers.hpp"
+#include "aerie/core/player.hpp"
+#include "aerie/core/test/test_util.hpp"
+
+namespace aerie::core {
+namespace {
+
+// Players of scheduler_test.cpp's TestFlocker type: each steers by what it saw in the
+// previous snapshot, so a change to one player spreads to all in the next frames.
+std::string flock(int players) {
+  std::ostringstream s;
+  s << "( Simulation latitude: 39 longitude: -105 players: {\n";
+  for (int i = 1; i <= players; ++i) {
+    s << "  p" << i << ": ( TestFlocker id: " << i << " initXPos: " << (i * 37) % 1000
+      << " initYPos: " << (i * 53) % 800 << " initAlt: " << 1000 + i
+      << " initHeading: " << (i * 11) % 360 << " initVelocity: 20 )\n";
+  }
+  s << "} )\n";
+  return s.str();
+}
+
+std::string bytes_of(const Snapshot& s) {
+  std::string b(s.size() * sizeof(PlayerState), '\0');
+  std::memcpy(b.data(), s.players().data(), b.size());
+  return b;
+}
+
+// Keeps every snapshot (as bytes), on its own thread.
+class Recorder final : public IoHandler {
+ public:
+  Delivery delivery() const override { return Delivery::Every; }
+  std::uint64_t stride() const override { return stride_; }
+  void on_start(const Snapshot& s) override { frames.push_back(s.frame()); }
+  void on_snapshot(const Snapshot& s, const FrameRecord& /*r*/) override {
+    frames.push_back(s.frame());
+    snapshots.push_back(bytes_of(s));
+  }
+  std::uint64_t stride_ = 1;
+  std::vector<std::uint64_t> frames;
+  std::vector<std::string> snapshots;
+};
+
+// Posts, before the run, inputs stamped for frames 10 and 25 that push player 4.
+class Pusher final : public IoHandler {
+ public:
+  void open(const Simulation& /*sim*/) override {
+    for (std::uint64_t at : {10U, 25U}) {
+      post({at, [this](Simulation& sim) {
+              sim.players()[3]->state().vel_ned_mps.y += 5.0;
+              applied_at.push_back(sim.frame() + 1);  // the frame about to run
+            }});
+    }
+  }
+  void on_snapshot(const Snapshot& /*s*/, const FrameRecord& /*r*/) override {}
+  std::vector<std::uint64_t> applied_at;
+};
+
+std::vector<std::string> run_with_inputs(unsigned tc, bool push, std::vector<std::uint64_t>* at) {
+  auto l = testing::load_text(flock(24));
+  EXPECT_TRUE(l->ok()) << l->messages();
+  l->sim().set_threads(tc, 0);
+  l->sim().initialize(7);
+  Recorder recorder;
+  Pusher pusher;
+  std::vector<IoHandler*> handlers{&recorder};
+  if (push) handlers.push_back(&pusher);
+  IoHub hub(handlers, {});
+  hub.start(l->sim());
+  l->sim().attach_io(&hub);
+  ManualClock clock;
+  for (int k = 0; k < 40; ++k) l->sim().step(clock);
+  l->sim().attach_io(nullptr);
+  EXPECT_TRUE(hub.finish({}).empty());
+  if (at != nullptr) *at = pusher.applied_at;
+  return recorder.snapshots;
+}
+
+TEST(IoHandler, InputsLandAtTheSameFrameForAnyThreadCount) {
+  const auto quiet = run_with_inputs(1, false, nullptr);
+  std::vector<std::uint64_t> at;
+  const auto one = run_with_inputs(1, true, &at);
+  EXPECT_EQ(at, (std::vector<std::uint64_t>{10, 25}));
+  ASSERT_EQ(one.size(), 40U);
+  // Snapshots 1..9 are those of the run without inputs; snapshot 10 is not.
+  for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(one[k], quiet[k]) << "frame " << k + 1;
+  EXPECT_NE(one[9], quiet[9]);
+  for (unsigned tc : {2U, 8U}) {
+    std::vector<std::uint64_t> at_n;
+    const auto n = run_with_inputs(tc, true, &at_n);
+    EXPECT_EQ(at_n, at) << tc << " threads";
+    ASSERT_EQ(n.size(), one.size());
+    for (std::size_t k = 0; k < n.size(); ++k) {
+      EXPECT_EQ(n[k], one[k]) << "frame " << k + 1 << " with " << tc << " threads";
+    }
+  }
+}
+
+TEST(IoHandler, EveryHandlerGetsEveryStrideFrameInOrder) {
+  auto l = testing::load_text(flock(3));
+  l->sim().initialize(1);
+  Recorder r;
+  r.stride_ = 5;
+  IoHub hub({&r}, {});
+  hub.start(l->sim());
+  l->sim().attach_io(&hub);
+  ManualClock clock;
+  for (int k = 0; k < 100; ++k) l->sim().step(clock);
+  l->sim().attach_io(nullptr);
+  hub.finish({});
+  ASSERT_EQ(r.frames.size(), 21U);  // the initial snapshot, then 5, 10, ..., 100
+  for (std::size_t i = 0; i < r.frames.size(); ++i) EXPECT_EQ(r.frames[i], 5 * i);
+  EXPECT_EQ(r.delivered(), 20U);
+  EXPECT_EQ(r.skipped(), 0U);
+}
+
+// A Latest handler stuck in its first snapshot: the frames go on without it, and when it
+// wakes it gets the newest snapshot and the count of those it never saw.
+class Stuck final : public IoHandler {
+ public:
+  void on_snapshot(const Snapshot& s, const FrameRecord& /*r*/) override {
+    if (first) {
+      first = false;
+      release.wait();
+    }
+    last = s.frame();
+  }
+  std::shared_future<void> release;
+  bool first = true;
+  std::uint64_t last = 0;
+};
+
+TEST(IoHandler, ALatestHandlerNeverHoldsTheFrameLoop) {
+  auto l = testing::load_text(flock(3));
+  l->sim().initialize(1);
+  std::promise<void> go;
+  Stuck h;
+  h.release = go.get_future().share();
+  IoHub hub({&h}, {});
+  hub.start(l->sim());
+  l->sim().attach_io(&hub);
+  ManualClock clock;
+  for (int k = 0; k < 300; ++k) l->sim().step(clock);  // would hang if a frame waited
+  l->sim().attach_io(nullptr);
+  go.set_value();
+  hub.finish({});
+  EXPECT_EQ(h.last, 300U);
+  EXPECT_EQ(h.delivered() + h.skipped(), 300U);
+  EXPECT_LE(h.delivered(), 3U);
+}
+
+class Thrower final : public IoHandler {
+ public:
+  void on_snapshot(const Snapshot& /*s*/, const FrameRecord& /*r*/) override {
+    throw std::runtime_error("the link fell over");
+  }
+};
+
+TEST(IoHandler, AnExceptionInAHandlerIsItsErrorNotACrash) {
+  auto l = testing::load_text(flock(2));
+  l->sim().initialize(1);
+  Thrower t;
+  IoHub hub({&t}, {});
+  hub.start(l->sim());
+  l->sim().attach_io(&hub);
+  ManualClock clock;
+  for (int k = 0; k < 5; ++k) l->sim().step(clock);
+  l->sim().attach_io(nullptr);
+  const auto errors = hub.finish({});
+  ASSERT_EQ(errors.size(), 1U);
+  EXPECT_NE(errors[0].find("the link fell over"), std::string::npos) << errors[0];
+}
+
+TEST(IoHandler, OutputsAreCheckedBeforeAnyIsOpened) {
+  const std::string dir = ::testing::TempDir();
+  const std::string scenario = dir + "/io_scenario.edl";
+  std::ofstream(scenario) << flock(2);
+  auto l = load_scenario(scenario, {});
+  ASSERT_TRUE(l->ok()) << l->messages();
+  l->sim().initialize(1);
+
+  const std::string log = dir + "/io_frames.csv";
+  std::ofstream(log) << "keep me";
+  FrameLogWriter a;
+  a.set_file(log);
+  StatsWriter b;
+  b.set_file(dir + "/./io_frames.csv");  // the same file, named differently
+  {
+    IoHub hub({&a, &b}, l->files());
+    EXPECT_THROW(hub.start(l->sim()), BadInput);
+  }
+  std::ifstream in(log);
+  std::string content;
+  std::getline(in, content);
+  EXPECT_EQ(content, "keep me");  // refused before anything was truncated
+
+  StatsWriter over;
+  over.set_file(scenario);
+  {
+    IoHub hub({&over}, l->files());
+    try {
+      hub.start(l->sim());
+      FAIL() << "an output naming the scenario was accepted";
+    } catch (const BadInput& e) {
+      EXPECT_NE(std::string(e.what()).find("would overwrite the scenario file"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_TRUE(load_scenario(scenario, {})->ok());  // the scenario is intact
+}
+
+}  // namespace
+}  // namespace aerie::core

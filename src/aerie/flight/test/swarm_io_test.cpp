@@ -1,0 +1,102 @@
+// The swarm layer's outputs as I/O handlers, and a slow handler beside a real-time run.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "aerie/core/io_handler.hpp"
+#include "aerie/core/scenario.hpp"
+#include "aerie/core/simulation.hpp"
+#include "aerie/core/station.hpp"
+#include "aerie/flight/swarm_outputs.hpp"
+
+namespace aerie::flight {
+namespace {
+
+const std::string kDemo2 = AERIE_SOURCE_DIR "/scenarios/thesis/demo2.epp";
+
+// Sleeps 100 ms on every snapshot it gets: far slower than the 20 ms frames.
+class Sleeper final : public core::IoHandler {
+ public:
+  void on_snapshot(const core::Snapshot& s, const core::FrameRecord& /*r*/) override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    last = s.frame();
+  }
+  std::uint64_t last = 0;
+};
+
+TEST(SwarmIo, ASlowHandlerLeavesARealTimeRunOnTime) {
+  auto l = core::load_scenario(kDemo2, {});
+  ASSERT_TRUE(l->ok()) << l->messages();
+  l->sim().set_threads(1, 0);
+  l->sim().initialize(1);
+  auto& slow =
+      static_cast<Sleeper&>(l->station->add_io_handler(std::make_unique<Sleeper>(), "sleeper"));
+  l->station->start_io({});
+  core::SteadyClock clock;
+  core::FrameStats stats(l->sim().frame_period_s());
+  core::RunOptions opt;
+  opt.duration_s = 3.0;
+  opt.realtime = true;
+  l->sim().run(opt, clock, stats);
+  EXPECT_TRUE(l->station->finish_io({}).empty());
+  const core::StatsSummary s = stats.summarize();
+  EXPECT_EQ(s.frames, 150U);
+  // 64 UAVs take well under a millisecond a frame; a frame that waited for the handler
+  // would take 100 ms.
+  EXPECT_DOUBLE_EQ(s.p_rt_percent, 100.0) << "max update " << s.max_ms << " ms";
+  EXPECT_LT(s.max_ms, 20.0);
+  // It saw about one snapshot in five and says how many it missed.
+  EXPECT_EQ(slow.delivered() + slow.skipped(), 150U);
+  EXPECT_GE(slow.skipped(), 100U);
+  EXPECT_GE(slow.delivered(), 5U);
+  EXPECT_EQ(slow.last, 150U);  // the newest, once the run ended
+  std::cout << "slow handler: " << slow.delivered() << " snapshots seen, " << slow.skipped()
+            << " skipped; P_rt " << s.p_rt_percent << " %, max update " << s.max_ms << " ms\n";
+}
+
+TEST(SwarmIo, AScenarioListsItsOwnOutputs) {
+  const std::string dir = ::testing::TempDir();
+  std::ostringstream text;
+  text << "( Station\n"
+          "  simulation: ( Simulation latitude: 39.0084648 longitude: -104.8887177 players: {\n"
+          "    u1: ( UAV id: 1 initAlt: ( Feet 14000 ) dynamicsModel: ( FlightModel )\n"
+          "          pilot: ( SimAP ) )\n"
+          "    u2: ( UAV id: 2 initAlt: ( Feet 14100 ) initXPos: 500 dynamicsModel: ( FlightModel )"
+          " pilot: ( SimAP ) ) } )\n"
+          "  ioHandlers: {\n"
+          "    ( TrajectoryWriter file: \""
+       << dir << "/listed_tracks.csv\" rate: ( Hertz 5 ) )\n"
+       << "    ( SummaryWriter file: \"" << dir << "/listed_summary.json\" print: false )\n"
+       << "    ( FrameLogWriter file: \"" << dir << "/listed_frames.csv\" ) } )\n";
+  auto l = core::load_scenario_text(text.str(), AERIE_SOURCE_DIR "/scenarios/listed.edl");
+  ASSERT_TRUE(l->ok()) << l->messages();
+  ASSERT_EQ(l->station->io_handlers().size(), 3U);
+  l->sim().initialize(1);
+  l->station->start_io(l->files());
+  core::ManualClock clock;
+  core::FrameStats stats(l->sim().frame_period_s());
+  core::RunOptions opt;
+  opt.duration_s = 2.0;
+  opt.realtime = false;
+  l->sim().run(opt, clock, stats);
+  EXPECT_TRUE(l->station->finish_io({}).empty());
+
+  auto lines = [](const std::string& file) {
+    std::ifstream in(file);
+    std::size_t n = 0;
+    for (std::string line; std::getline(in, line);) ++n;
+    return n;
+  };
+  EXPECT_EQ(lines(dir + "/listed_tracks.csv"), 1U + 11U * 2U);  // t = 0, 0.2, ..., 2 s
+  EXPECT_EQ(lines(dir + "/listed_frames.csv"), 1U + 100U);
+  std::ifstream summary(dir + "/listed_summary.json");
+  std::stringstream json;
+  json << summary.rdbuf();
+  EXPECT_NE(json.str().find("\"frames\": 101"), std::string::npos) << json.str();
+}
+
+}  // namespace
+}  // namespace aerie::flight
