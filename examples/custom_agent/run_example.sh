@@ -9,6 +9,10 @@ work=$2
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work"
 mkdir -p "$work"
+# The code shown in docs/plugins.md is the file built here, word for word.
+sed -n '/^```cpp$/,/^```$/p' "$here/../../docs/plugins.md" | sed '1d;$d' >"$work/doc_snippet.cpp"
+cmp "$work/doc_snippet.cpp" "$here/follow_agent.cpp" || {
+  echo "docs/plugins.md shows other code than examples/custom_agent/follow_agent.cpp"; exit 1; }
 cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
 cmake -S "$here" -B "$work/plugin" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log"
@@ -18,6 +22,8 @@ if "$work/prefix/bin/aerie" check "$here/scenario.epp" >"$work/check.log" 2>&1; 
   echo "scenario accepted without the plugin"; exit 1
 fi
 grep -q "unknown type 'FollowNearestAgent'" "$work/check.log"
-# With it, the installed aerie (and its installed aircraft) fly the followers.
-AERIE_DATA_DIR="$work/prefix/share/aerie" "$work/prefix/bin/aerie" run "$here/scenario.epp" \
-  --plugin "$work/plugin/libfollow_agent.so" --duration 120 --fast --summary "$work/summary.json"
+# With it (found by name in AERIE_PLUGIN_PATH), the installed aerie and its installed aircraft
+# fly the followers.
+AERIE_DATA_DIR="$work/prefix/share/aerie" AERIE_PLUGIN_PATH="$work/plugin" \
+  "$work/prefix/bin/aerie" run "$here/scenario.epp" \
+  --plugin follow_agent --duration 120 --fast --summary "$work/summary.json"

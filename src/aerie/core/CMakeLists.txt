@@ -36,4 +36,26 @@ if(AERIE_BUILD_TESTS)
                    ${plugin_scenario})
   set_tests_properties(core.bad_plugin_path_is_an_error PROPERTIES
                        PASS_REGULAR_EXPRESSION "cannot load plugin .*no-such-plugin.so")
+
+  # Refused plugins: a duplicate type name (both libraries named), another API version, none.
+  foreach(kind 1 2 3)
+    add_library(aerie_core_test_plugin_bad${kind} MODULE test/test_plugin_bad.cpp)
+    target_include_directories(aerie_core_test_plugin_bad${kind} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+    target_compile_definitions(aerie_core_test_plugin_bad${kind} PRIVATE AERIE_TEST_PLUGIN_KIND=${kind})
+    target_link_libraries(aerie_core_test_plugin_bad${kind} PRIVATE aerie_options)
+    add_dependencies(aerie_core_tests aerie_core_test_plugin_bad${kind})
+  endforeach()
+  aerie_expect(core.plugin_duplicate_type_names_both_libraries 2
+    "cannot load plugin .*bad1.so: type 'Player' of /.*libaerie_core_test_plugin_bad1.so is already registered by aerie itself"
+    $<TARGET_FILE:aerie> check --plugin $<TARGET_FILE:aerie_core_test_plugin_bad1> ${plugin_scenario})
+  aerie_expect(core.plugin_of_another_api_version_is_refused 2
+    "built for aerie plugin API 999, this aerie has [0-9]+: rebuild it against this aerie"
+    $<TARGET_FILE:aerie> check --plugin $<TARGET_FILE:aerie_core_test_plugin_bad2> ${plugin_scenario})
+  aerie_expect(core.plugin_without_an_api_version_is_refused 2
+    "not an aerie plugin: it declares no plugin API version"
+    $<TARGET_FILE:aerie> check --plugin $<TARGET_FILE:aerie_core_test_plugin_bad3> ${plugin_scenario})
+  # --plugin NAME is looked up in AERIE_PLUGIN_PATH.
+  aerie_expect(core.plugin_found_in_aerie_plugin_path 0 "b1: PluginBeacon"
+    env AERIE_PLUGIN_PATH=/nonexistent:$<TARGET_FILE_DIR:aerie_core_test_plugin>
+    $<TARGET_FILE:aerie> dump --plugin aerie_core_test_plugin ${plugin_scenario})
 endif()

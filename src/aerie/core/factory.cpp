@@ -175,11 +175,54 @@ Factory& Factory::instance() {
 }
 
 bool Factory::add(TypeInfo info) {
+  if (staging_) {
+    info.library = staging_library_;
+    staged_.push_back(std::move(info));
+    return true;
+  }
   if (by_name_.count(info.name) != 0) return false;
   by_type_.emplace(info.type, info.name);
   std::string name = info.name;
   by_name_.emplace(std::move(name), std::move(info));
   return true;
+}
+
+void Factory::begin_plugin(std::string library) {
+  staging_ = true;
+  staging_library_ = std::move(library);
+  staged_.clear();
+}
+
+void Factory::discard_plugin() {
+  staging_ = false;
+  staged_.clear();
+}
+
+std::string Factory::commit_plugin() {
+  staging_ = false;
+  auto where = [](const std::string& library) {
+    return library.empty() ? std::string("aerie itself") : library;
+  };
+  std::string refused;
+  for (std::size_t i = 0; i < staged_.size(); ++i) {
+    const TypeInfo& t = staged_[i];
+    const TypeInfo* existing = find(t.name);
+    const TypeInfo* earlier = nullptr;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (staged_[j].name == t.name) earlier = &staged_[j];
+    }
+    if (existing != nullptr || earlier != nullptr) {
+      const TypeInfo& other = existing != nullptr ? *existing : *earlier;
+      if (!refused.empty()) refused += "; ";
+      refused += "type '" + t.name + "' of " + where(t.library) + " is already registered by " +
+                 where(other.library);
+    }
+  }
+  if (refused.empty()) {
+    for (TypeInfo& t : staged_) add(std::move(t));
+  }
+  staged_.clear();
+  return refused;
 }
 
 const TypeInfo* Factory::find(std::string_view name) const {

@@ -38,6 +38,7 @@ struct TypeInfo {
   std::optional<std::type_index> base;                 // nullopt: derives directly from Component
   std::function<std::unique_ptr<Component>()> create;  // empty for abstract types
   std::vector<SlotSpec> slots;                         // this type's own slots
+  std::string library;  // where it was registered: empty for aerie itself, else the plugin
 };
 
 class Factory final {
@@ -46,7 +47,16 @@ class Factory final {
   static Factory& instance();
 
   // Adds a type; a second registration of the same name is ignored and returns false.
+  // While a plugin loads (begin_plugin .. commit_plugin), registrations are held back.
   bool add(TypeInfo info);
+
+  // Plugin loading (plugin.cpp): the types a library registers while it is opened are staged,
+  // then committed once its API version is checked. commit_plugin refuses (and registers
+  // nothing) when a staged name is already registered or registered twice, naming both
+  // libraries; it returns the reason, or "" when the types were added.
+  void begin_plugin(std::string library);
+  std::string commit_plugin();
+  void discard_plugin();
 
   const TypeInfo* find(std::string_view name) const;
   const TypeInfo* find(std::type_index type) const;
@@ -66,6 +76,9 @@ class Factory final {
   Factory() = default;
   std::map<std::string, TypeInfo, std::less<>> by_name_;
   std::map<std::type_index, std::string> by_type_;
+  bool staging_ = false;
+  std::string staging_library_;
+  std::vector<TypeInfo> staged_;
 };
 
 // Builds components from syntax trees, reporting problems to `diags`.

@@ -3,6 +3,9 @@
 // does not link aerie_core: it resolves the registry from the aerie executable).
 #include "aerie/core/factory.hpp"
 #include "aerie/core/player.hpp"
+#include "aerie/core/plugin.hpp"
+
+AERIE_DECLARE_PLUGIN()
 
 namespace {
 
