@@ -17,14 +17,51 @@ if(AERIE_SANITIZE)
   target_link_options(aerie_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# aerie_add_library(name SOURCES ... DEPS ...): a module library rooted at src/ for includes.
+# Module boundaries, enforced by the compiler: a module's target sees only its own headers
+# and those of the modules it links (its DEPS). Each module gets an include root of its own,
+# build/modules/<name>/, holding one link aerie/<name> -> src/aerie/<name>; the roots of its
+# DEPS come with them (PUBLIC), so `#include "aerie/core/..."` in fdm, or of flight in core,
+# is "No such file or directory" (the tests boundary.* show it).
+function(aerie_module_includes target name)
+  set(root ${CMAKE_BINARY_DIR}/modules/${name})
+  file(MAKE_DIRECTORY ${root}/aerie)
+  if(NOT EXISTS ${root}/aerie/${name})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/aerie/${name} ${root}/aerie/${name} SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${root}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endfunction()
+
+# aerie_add_library(name SOURCES ... DEPS ...): a module library (see aerie_module_includes).
 function(aerie_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(aerie_${name} ${ARG_SOURCES})
   add_library(aerie::${name} ALIAS aerie_${name})
-  target_include_directories(aerie_${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  aerie_module_includes(aerie_${name} ${name})
   target_link_libraries(aerie_${name} PUBLIC ${ARG_DEPS} PRIVATE aerie_options)
+endfunction()
+
+# aerie_boundary_test(FROM TO CODE): a ctest entry compiling `#include "aerie/TO/<header>"`
+# with the include paths of module FROM; it must fail (CODE 1) when FROM may not use TO, and
+# compile (CODE 0) when it may, so the failing probes cannot fail for another reason.
+function(aerie_boundary_test from to header code)
+  if(NOT AERIE_BUILD_TESTS)
+    return()
+  endif()
+  set(src ${CMAKE_BINARY_DIR}/boundary/${from}_uses_${to}.cpp)
+  file(WRITE ${src} "#include \"aerie/${to}/${header}\"\nint main() { return 0; }\n")
+  set(target aerie_boundary_${from}_uses_${to})
+  add_executable(${target} EXCLUDE_FROM_ALL ${src})
+  target_link_libraries(${target} PRIVATE aerie_${from})
+  if(code EQUAL 0)
+    set(pattern "Linking|no work to do")
+  else()
+    set(pattern "aerie/${to}/${header}: No such file or directory")
+  endif()
+  aerie_expect(boundary.${from}_uses_${to} ${code} "${pattern}"
+    ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${target})
+  # One build tool at a time in a build folder.
+  set_tests_properties(boundary.${from}_uses_${to} PROPERTIES RESOURCE_LOCK aerie_build_dir)
 endfunction()
 
 # aerie_add_test(name SOURCES ... DEPS ...): one GoogleTest binary, each test its own ctest entry.

@@ -13,8 +13,7 @@ endif()
 # would drop at link time. Otherwise the same settings as aerie_add_library.
 add_library(aerie_flight OBJECT ${AERIE_FLIGHT_SOURCES})
 add_library(aerie::flight ALIAS aerie_flight)
-target_include_directories(aerie_flight PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+aerie_module_includes(aerie_flight flight)
 target_link_libraries(aerie_flight PUBLIC ${AERIE_FLIGHT_DEPS} PRIVATE aerie_options)
 # Where FlightModel looks for aircraft after the scenario's folder: the source tree, then
 # the install prefix's data folder.
