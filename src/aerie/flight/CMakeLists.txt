@@ -78,3 +78,9 @@ if(TARGET aerie_core AND TARGET aerie_fdm)
       $<TARGET_FILE:aerie> run --fast --duration 2 --quiet ${demo2} ${flag} /dev/full)
   endforeach()
 endif()
+if(TARGET aerie_core AND TARGET aerie_fdm)
+  # dump shows where each generated UAV was placed (the build step of run, with its seed).
+  aerie_expect(flight.dump_shows_generated_placement 0
+    "uav100: UAV +\\[[^]]*\\] +id = 100 .* initXPos = -?[0-9]+\\.[0-9]+ m +initYPos = -?[0-9]+\\.[0-9]+ m"
+    $<TARGET_FILE:aerie> dump -D SWARM_SIZE=2 ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp)
+endif()
