@@ -27,6 +27,7 @@ std::optional<Document> finish(const std::vector<Token>& tokens, const Preproces
 std::optional<Document> read_file(const std::filesystem::path& path, const ReadOptions& options,
                                   SourceManager& sources, Diagnostics& diags) {
   const std::size_t errors_before = diags.error_count();
+  diags.set_error_limit(options.max_errors);
   Preprocessor pp(options, sources, diags);
   const std::vector<Token> tokens = pp.run_file(path);
   return finish(tokens, pp, options, diags, errors_before);
@@ -36,6 +37,7 @@ std::optional<Document> read_string(std::string_view text, std::string_view name
                                     const ReadOptions& options, SourceManager& sources,
                                     Diagnostics& diags) {
   const std::size_t errors_before = diags.error_count();
+  diags.set_error_limit(options.max_errors);
   Preprocessor pp(options, sources, diags);
   const std::vector<Token> tokens = pp.run_string(text, name);
   return finish(tokens, pp, options, diags, errors_before);

@@ -29,11 +29,14 @@ struct ReadOptions {
   std::size_t max_file_size_bytes = 64u << 20;
   std::size_t max_tokens = 4'000'000;   // after preprocessing, all files together
   std::size_t max_nesting_depth = 256;  // ( { [ nested inside each other
-  std::size_t max_errors = 50;          // stop reading after this many errors
+  // Stop reading after this many errors (0: never). Reading applies it to the Diagnostics
+  // too, so whoever reports to them next (the factory) stops at the same count.
+  std::size_t max_errors = kDefaultMaxErrors;
 };
 
 // Reads and parses a file. On any error returns std::nullopt; the problems are in `diags`,
-// and `sources` holds every file that was read (for formatting the messages).
+// and `sources` holds every file that was read (for formatting the messages). Sets the error
+// limit of `diags` to options.max_errors.
 std::optional<Document> read_file(const std::filesystem::path& path, const ReadOptions& options,
                                   SourceManager& sources, Diagnostics& diags);
 

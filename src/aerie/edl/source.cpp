@@ -35,6 +35,13 @@ const char* severity_name(Severity s) {
 }  // namespace
 
 bool Diagnostics::add(Severity severity, const Location& loc, std::string message) {
+  // Past the error limit nothing more is kept: the notes and warnings that would follow a
+  // left-out error would explain nothing.
+  if (suppressed_errors_ > 0 || (severity == Severity::Error && at_error_limit())) {
+    if (severity == Severity::Error) ++suppressed_errors_;
+    if (severity == Severity::Warning) ++suppressed_warnings_;
+    return severity == Severity::Error;
+  }
   // The same problem reached twice (a file included from two places, a parser retrying) is
   // reported once.
   std::string key = std::to_string(static_cast<int>(severity)) + ':' + std::to_string(loc.file_id) +
@@ -78,6 +85,23 @@ std::string Diagnostics::format(const SourceManager& sources) const {
       id = from.file_id;
     }
   }
+  if (suppressed_errors_ > 0) {
+    out += "note: " + std::to_string(suppressed_errors_) + " more error(s)";
+    if (suppressed_warnings_ > 0) {
+      out += " and " + std::to_string(suppressed_warnings_) + " warning(s)";
+    }
+    out += " not shown (at most " + std::to_string(error_limit_) + " errors are reported)\n";
+  }
+  return out;
+}
+
+std::string clip(std::string_view text, std::size_t max_bytes) {
+  if (text.size() <= max_bytes) return std::string(text);
+  std::size_t cut = max_bytes > 3 ? max_bytes - 3 : 0;
+  // Back up to the start of a UTF-8 sequence (continuation bytes are 10xxxxxx).
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) --cut;
+  std::string out(text.substr(0, cut));
+  out += "...";
   return out;
 }
 
@@ -115,8 +139,15 @@ std::vector<std::string> closest_names(std::string_view name, const std::vector<
   // Names further than about a third of their length away are not offered: a hint that is
   // rarely right is worse than none.
   const std::size_t limit = std::max<std::size_t>(1, (name.size() + 2) / 3);
+  // Nobody mistypes a name this long; comparing such names would only cost time.
+  constexpr std::size_t kLongest = 256;
+  if (name.size() > kLongest) return {};
   std::vector<std::tuple<std::size_t, std::string>> scored;
   for (const std::string& k : known) {
+    // The distance is at least the difference in length: no need to compute it then.
+    const std::size_t gap =
+        name.size() > k.size() ? name.size() - k.size() : k.size() - name.size();
+    if (gap > limit || k.size() > kLongest) continue;
     const std::size_t d = edit_distance(name, k);
     if (d <= limit) scored.emplace_back(d, k);
   }
@@ -128,6 +159,17 @@ std::vector<std::string> closest_names(std::string_view name, const std::vector<
     if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(std::move(k));
   }
   return out;
+}
+
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& known) {
+  const auto close = closest_names(name, known);
+  if (close.empty()) return {};
+  std::string out = "; did you mean ";
+  for (std::size_t i = 0; i < close.size(); ++i) {
+    if (i > 0) out += i + 1 == close.size() ? " or " : ", ";
+    out += "'" + clip(close[i]) + "'";
+  }
+  return out + "?";
 }
 
 }  // namespace aerie::edl

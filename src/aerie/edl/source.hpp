@@ -43,9 +43,17 @@ struct Diagnostic {
   std::string message;
 };
 
+// How many errors a load reports before it stops (ReadOptions::max_errors, the factory).
+inline constexpr std::size_t kDefaultMaxErrors = 50;
+
 // Collects diagnostics; prints them as `file:line:col: error: message` followed by the
 // include chain (`  included from file:line:col`). A diagnostic identical to an earlier one
 // (same severity, place and message) is dropped, so one problem is reported once.
+//
+// Error limit: once `error_limit()` errors are kept (0: no limit), later errors are counted
+// but not kept, and neither are the warnings and notes that follow them; format() ends with
+// one line saying how many were left out. Whoever reports (reader, factory) checks
+// at_error_limit() to stop working on input that can only add more.
 class Diagnostics {
  public:
   void error(const Location& loc, std::string message);
@@ -53,8 +61,16 @@ class Diagnostics {
   void note(const Location& loc, std::string message);
 
   bool has_errors() const { return error_count_ > 0; }
+  // Every error reported, including those past the limit.
   std::size_t error_count() const { return error_count_; }
   const std::vector<Diagnostic>& all() const { return diagnostics_; }
+
+  void set_error_limit(std::size_t max_errors) { error_limit_ = max_errors; }
+  std::size_t error_limit() const { return error_limit_; }
+  bool at_error_limit() const { return error_limit_ != 0 && error_count_ >= error_limit_; }
+  // Errors and warnings reported past the limit, which all() does not hold.
+  std::size_t suppressed_errors() const { return suppressed_errors_; }
+  std::size_t suppressed_warnings() const { return suppressed_warnings_; }
 
   std::string format(const SourceManager& sources) const;
 
@@ -64,10 +80,24 @@ class Diagnostics {
   std::vector<Diagnostic> diagnostics_;
   std::unordered_set<std::string> seen_;  // keys of diagnostics_, for dropping repeats
   std::size_t error_count_ = 0;
+  std::size_t error_limit_ = kDefaultMaxErrors;
+  std::size_t suppressed_errors_ = 0;
+  std::size_t suppressed_warnings_ = 0;
 };
 
+// How much of a user's text a message quotes: a name, string or literal in a message is cut
+// to about this many bytes, so a 50 MB identifier cannot make a 50 MB message.
+inline constexpr std::size_t kMaxQuotedBytes = 80;
+
+// `text` as a message quotes it: unchanged when short, else its first bytes (never half a
+// UTF-8 sequence) followed by "...".
+std::string clip(std::string_view text, std::size_t max_bytes = kMaxQuotedBytes);
+
 // Closest candidates to `name` by edit distance, for "did you mean" hints (at most `max`).
+// Names longer than 256 bytes get no hints, and are offered as none.
 std::vector<std::string> closest_names(std::string_view name, const std::vector<std::string>& known,
                                        std::size_t max = 3);
+// The hint as messages end with it: "; did you mean 'type'?" (the names clipped), or "".
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& known);
 
 }  // namespace aerie::edl
