@@ -78,17 +78,17 @@ std::string describe(const Token& token) {
     case TokenKind::Colon:
       return "':'";
     case TokenKind::Label:
-      return "label '" + token.text + ":'";
+      return "label '" + clip(token.text) + ":'";
     case TokenKind::Identifier:
-      return "identifier '" + token.text + "'";
+      return "identifier '" + clip(token.text) + "'";
     case TokenKind::Number:
-      return "number " + token.text;
+      return "number " + clip(token.text);
     case TokenKind::String:
-      return "string \"" + token.text + "\"";
+      return "string \"" + clip(token.text) + "\"";
     case TokenKind::Hash:
       return "'#'";
     case TokenKind::Punct:
-      return "'" + token.text + "'";
+      return "'" + clip(token.text) + "'";
     case TokenKind::Invalid:
       return "invalid input";
   }

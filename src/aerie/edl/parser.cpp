@@ -99,12 +99,13 @@ class Parser final {
   bool value_follows(const std::string& label, const Location& loc, const char* what) {
     const Token& t = cur();
     if (t.kind == TokenKind::End || is_closer(t.kind)) {
-      error(loc, std::string(what) + " '" + label + ":' has no value (found " + describe(t) + ")");
+      error(loc,
+            std::string(what) + " '" + clip(label) + ":' has no value (found " + describe(t) + ")");
       return false;
     }
     if (t.kind == TokenKind::Label) {
-      error(t.location, std::string("expected a value for ") + what + " '" + label + ":', found " +
-                            describe(t));
+      error(t.location, std::string("expected a value for ") + what + " '" + clip(label) +
+                            ":', found " + describe(t));
       return false;
     }
     return true;
@@ -237,7 +238,8 @@ class Parser final {
       error(type.location, "expected a type name after '(', found " + describe(type));
       if (type.kind == TokenKind::Label) advance();
     }
-    const std::string what = n->text.empty() ? std::string("a form") : "form '" + n->text + "'";
+    const std::string what =
+        n->text.empty() ? std::string("a form") : "form '" + clip(n->text) + "'";
     open_.push_back(Open{TokenKind::RParen, {}});
     while (!stop()) {
       const Token& t = cur();

@@ -266,7 +266,7 @@ class ExpressionEvaluator final {
     std::uint64_t v = 0;
     const auto res = std::from_chars(s.data(), s.data() + s.size(), v, base);
     if (res.ec != std::errc() || res.ptr != s.data() + s.size()) {
-      fail(t.location, "bad #if expression: '" + t.text + "' is not an integer");
+      fail(t.location, "bad #if expression: '" + clip(t.text) + "' is not an integer");
       return 0;
     }
     return wrap(v);
@@ -342,23 +342,23 @@ bool Preprocessor::read_text(const fs::path& path, const Location& from, std::st
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) {
-    diags_.error(from, "cannot open '" + path.string() + "': no such file");
+    diags_.error(from, "cannot open '" + clip(path.string()) + "': no such file");
     return false;
   }
   // Only regular files: a device (/dev/zero) or a FIFO would never end or block forever.
   if (!fs::is_regular_file(st)) {
-    diags_.error(from, "cannot read '" + path.string() + "': not a regular file");
+    diags_.error(from, "cannot read '" + clip(path.string()) + "': not a regular file");
     return false;
   }
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec || size > options_.max_file_size_bytes) {
-    diags_.error(from, "cannot read '" + path.string() + "': larger than the limit of " +
+    diags_.error(from, "cannot read '" + clip(path.string()) + "': larger than the limit of " +
                            std::to_string(options_.max_file_size_bytes) + " bytes");
     return false;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    diags_.error(from, "cannot open '" + path.string() + "'");
+    diags_.error(from, "cannot open '" + clip(path.string()) + "'");
     return false;
   }
   text.resize(static_cast<std::size_t>(size));
@@ -543,14 +543,14 @@ void Preprocessor::directive(FileContext& ctx, const Token& hash) {
   } else if (d == "error" || d == "warning") {
     const std::string text = join_texts(line_tokens(lx, LexMode::Edl));
     if (d == "error") {
-      diags_.error(hash.location, "#error " + text);
+      diags_.error(hash.location, "#error " + clip(text));
     } else {
-      diags_.warning(hash.location, "#warning " + text);
+      diags_.warning(hash.location, "#warning " + clip(text));
     }
   } else if (d == "pragma" || d == "line" || d == "ident") {
     lx.skip_rest_of_line();  // accepted and ignored, as cpp output and MIXR tolerate them
   } else {
-    diags_.error(name.location, "unknown preprocessor directive '#" + d + "'");
+    diags_.error(name.location, "unknown preprocessor directive '#" + clip(d) + "'");
     lx.skip_rest_of_line();
   }
 }
@@ -584,7 +584,7 @@ void Preprocessor::do_include(FileContext& ctx, const Token& hash) {
   }
   if (lx.skip_rest_of_line()) diags_.warning(where, "extra tokens after #include ignored");
   if (!options_.allow_includes) {
-    diags_.error(where, "#include \"" + name + "\": includes are not allowed here");
+    diags_.error(where, "#include \"" + clip(name) + "\": includes are not allowed here");
     return;
   }
   if (name.empty()) {
@@ -611,7 +611,7 @@ void Preprocessor::do_include(FileContext& ctx, const Token& hash) {
     }
   }
   if (!found) {
-    std::string msg = "cannot find include file '" + name + "'";
+    std::string msg = "cannot find include file '" + clip(name) + "'";
     if (!rel.is_absolute()) {
       msg += " (searched";
       for (std::size_t i = 0; i < searched.size(); ++i) {
@@ -696,7 +696,7 @@ void Preprocessor::do_define(FileContext& ctx, const Token& directive_name) {
       }
       if (expect_name && p.kind == TokenKind::Identifier) {
         if (std::find(macro.params.begin(), macro.params.end(), p.text) != macro.params.end()) {
-          diags_.error(p.location, "duplicate macro parameter '" + p.text + "'");
+          diags_.error(p.location, "duplicate macro parameter '" + clip(p.text) + "'");
         }
         macro.params.push_back(p.text);
         expect_name = false;
@@ -706,13 +706,14 @@ void Preprocessor::do_define(FileContext& ctx, const Token& directive_name) {
         expect_name = true;
         continue;
       }
-      diags_.error(p.location,
-                   "bad parameter list of macro '" + macro.name + "': unexpected " + describe(p));
+      diags_.error(p.location, "bad parameter list of macro '" + clip(macro.name) +
+                                   "': unexpected " + describe(p));
       break;
     }
     if (!ok) {
       if (diags_.all().empty() || diags_.all().back().location.line != name.location.line) {
-        diags_.error(name.location, "unterminated parameter list of macro '" + macro.name + "'");
+        diags_.error(name.location,
+                     "unterminated parameter list of macro '" + clip(macro.name) + "'");
       }
       lx.skip_rest_of_line();
       return;
@@ -731,7 +732,7 @@ void Preprocessor::do_define(FileContext& ctx, const Token& directive_name) {
   if (it != macros_.end()) {
     if (it->second.function_like != macro.function_like || it->second.params != macro.params ||
         !same_body(it->second.body, macro.body)) {
-      diags_.warning(name.location, "macro '" + macro.name + "' redefined");
+      diags_.warning(name.location, "macro '" + clip(macro.name) + "' redefined");
       diags_.note(it->second.location, "the previous definition is here");
     }
     it->second = std::move(macro);
@@ -814,8 +815,8 @@ void Preprocessor::expand(Macro& macro, const Token& name, Source& src, std::siz
     const bool call = !macro.function_like || src.next_is_lparen();
     if (call && (active + 1 != active_.end() || macro.function_like)) {
       std::string chain;
-      for (auto it = active; it != active_.end(); ++it) chain += (*it)->name + " -> ";
-      chain += macro.name;
+      for (auto it = active; it != active_.end(); ++it) chain += clip((*it)->name) + " -> ";
+      chain += clip(macro.name);
       diags_.error(name.location, "recursive macro: " + chain + " (a macro cannot use itself)");
       if (macro.function_like) {
         // Drop the call's arguments too, so they are not parsed as stray text.
@@ -851,7 +852,7 @@ void Preprocessor::expand(Macro& macro, const Token& name, Source& src, std::siz
     for (;;) {
       std::optional<Token> t = src.take();
       if (!t) {
-        diags_.error(name.location, "unterminated call of macro '" + macro.name +
+        diags_.error(name.location, "unterminated call of macro '" + clip(macro.name) +
                                         "': no ')' before the end of the file or directive");
         emit_invalid(out, name);
         return;
@@ -869,10 +870,10 @@ void Preprocessor::expand(Macro& macro, const Token& name, Source& src, std::siz
     }
     if (macro.params.empty() && args.size() == 1 && args[0].empty()) args.clear();
     if (args.size() != macro.params.size()) {
-      diags_.error(name.location, "macro '" + macro.name + "' takes " +
+      diags_.error(name.location, "macro '" + clip(macro.name) + "' takes " +
                                       std::to_string(macro.params.size()) + " argument(s), " +
                                       std::to_string(args.size()) + " given");
-      diags_.note(macro.location, "macro '" + macro.name + "' is defined here");
+      diags_.note(macro.location, "macro '" + clip(macro.name) + "' is defined here");
       emit_invalid(out, name);
       return;
     }
