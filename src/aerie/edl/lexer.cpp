@@ -1,7 +1,10 @@
 #include "aerie/edl/lexer.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <limits>
+#include <system_error>
 
 namespace aerie::edl {
 
@@ -393,7 +396,54 @@ std::size_t Lexer::match_word(std::size_t at) const {
   return i - at;
 }
 
-void Lexer::set_number(Token& tok) const {
+namespace {
+
+// For a decimal literal (digits, point, exponent; no sign) that from_chars found out of range:
+// true when it is too large for a double, false when it is too small (closer to 0 than any).
+bool too_large(std::string_view s) {
+  std::size_t i = 0;
+  long long lead = 0;  // significant digits before the point
+  while (i < s.size() && is_digit(s[i])) {
+    if (lead > 0 || s[i] != '0') ++lead;
+    ++i;
+  }
+  long long e10 = lead - 1;  // decimal exponent of the first significant digit
+  if (lead == 0 && i < s.size() && s[i] == '.') {
+    long long zeros = 0;
+    for (++i; i < s.size() && s[i] == '0'; ++i) ++zeros;
+    e10 = -zeros - 1;
+  }
+  while (i < s.size() && s[i] != 'e' && s[i] != 'E') ++i;
+  long long exp = 0;
+  bool negative = false;
+  if (i < s.size()) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) negative = s[i++] == '-';
+    for (; i < s.size() && is_digit(s[i]); ++i) {
+      if (exp < 1'000'000'000) exp = exp * 10 + (s[i] - '0');  // saturates: only the sign matters
+    }
+  }
+  return e10 + (negative ? -exp : exp) > 0;
+}
+
+// An integer literal beyond 64 bits, as the nearest double (inf when beyond that too).
+double wide_integer(std::string_view digits, int base) {
+  if (base == 10) {
+    double v = std::numeric_limits<double>::infinity();
+    const auto res = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+    return res.ec == std::errc() ? v : std::numeric_limits<double>::infinity();
+  }
+  double v = 0.0;
+  for (char c : digits) {
+    const int d = is_digit(c) ? c - '0' : (c | 0x20) - 'a' + 10;
+    v = v * base + d;
+  }
+  return v;
+}
+
+}  // namespace
+
+void Lexer::set_number(Token& tok) {
   std::string_view body = tok.text;
   bool negative = false;
   if (!body.empty() && (body.front() == '+' || body.front() == '-')) {
@@ -414,14 +464,31 @@ void Lexer::set_number(Token& tok) const {
     }
     unsigned long long v = 0;
     const auto res = std::from_chars(body.data(), body.data() + body.size(), v, base);
-    if (res.ec == std::errc()) {
-      tok.number = static_cast<double>(v);
-    } else {
-      // Too large for 64 bits: keep the magnitude as a double.
-      std::from_chars(body.data(), body.data() + body.size(), tok.number);
-    }
+    // Too large for 64 bits: keep the magnitude as a double.
+    tok.number = res.ec == std::errc() ? static_cast<double>(v) : wide_integer(body, base);
   } else {
-    std::from_chars(body.data(), body.data() + body.size(), tok.number);
+    const auto res = std::from_chars(body.data(), body.data() + body.size(), tok.number);
+    if (res.ec == std::errc::result_out_of_range) {
+      if (too_large(body)) {
+        tok.number = std::numeric_limits<double>::infinity();
+      } else {
+        // As C compilers do (with a warning): 0 is the nearest double.
+        tok.number = 0.0;
+        if (!quiet_) {
+          diags_.warning(tok.location,
+                         "number " + clip(tok.text) + " is closer to 0 than any double; read as 0");
+        }
+      }
+    }
+  }
+  if (!std::isfinite(tok.number)) {
+    // Reported here, where the literal is written, for every slot kind alike: the value would
+    // otherwise arrive as 0 or infinity and pass a range check it should fail.
+    error(tok.location, "number out of range: " + clip(tok.text) +
+                            " (the largest magnitude a number may have is about 1.8e308)");
+    tok.kind = TokenKind::Invalid;
+    tok.number = 0.0;
+    return;
   }
   if (negative) tok.number = -tok.number;
 }

@@ -6,7 +6,10 @@
 //  - Edl: the MIXR token set. Identifiers are runs of letters, digits and ~!@#$%^&*-_+=<>?/
 //    (so `F-16A` and `3D` are identifiers), a run directly followed by ':' is a label
 //    (`player1:`, `1:`), numbers win over identifiers of equal length (`14000`, `-3.5`, `1e-3`,
-//    `0x1F`), commas are separators, `"..."` strings resolve C escapes.
+//    `0x1F`), commas are separators, `"..."` strings resolve C escapes. A number a double
+//    cannot hold (`1e309`, 400 digits) is an error at the literal and lexes as Invalid; one
+//    closer to 0 than any double (`1e-400`) reads as 0 with a warning. An integer beyond 64
+//    bits keeps its magnitude as a double.
 //  - C: the token set of C preprocessor expressions (`#if A && B+1 > 2`): identifiers are
 //    [A-Za-z0-9_] runs and operators are punctuators.
 // Backslash-newline is whitespace. A `#` that is the first token of a line is a directive
@@ -103,7 +106,7 @@ class Lexer final {
   Token lex_c(Token tok);
   std::size_t match_number(std::size_t at, bool& is_integer) const;
   std::size_t match_word(std::size_t at) const;
-  void set_number(Token& tok) const;
+  void set_number(Token& tok);
   void error(const Location& loc, std::string message);
 
   std::string_view text_;

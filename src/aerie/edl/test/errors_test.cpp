@@ -387,6 +387,49 @@ TEST(Errors, ErrorFloodStopsAtTheLimit) {
   EXPECT_FALSE(r.doc);
   EXPECT_EQ(r.diags.error_count(), 10u);
   EXPECT_NE(line_with(r.messages, "too many errors"), "");
+  EXPECT_EQ(r.diags.error_limit(), 10u);  // passed on to whoever reports next (the factory)
+}
+
+TEST(Errors, NumberOutOfRangeAtItsPlaceInEveryPosition) {
+  const auto r = read_text(
+      "#define HIGH 1e309\n"
+      "( Player initAlt: 1e309\n"
+      "  initVelocity: ( Knots -1e999 )\n"
+      "  pos: [ 1 1e400 2 ]\n"
+      "  id: 99999999999999999999999999999999999999999999999999999999999999999999999999999999"
+      "9999999999999999999999999999999999999999999999999999999999999999999999999999999999999"
+      "9999999999999999999999999999999999999999999999999999999999999999999999999999999999999"
+      "9999999999999999999999999999999999999999999999999999999999999999999999999999999999999"
+      "99999999999999\n"
+      "  alt: HIGH )\n");
+  EXPECT_FALSE(r.doc);
+  EXPECT_EQ(line_with(r.messages, "test.edl:1:"),
+            "test.edl:1:14: error: number out of range: 1e309 (the largest magnitude a number may "
+            "have is about 1.8e308)");
+  EXPECT_NE(line_with(r.messages, "test.edl:2:19: error: number out of range: 1e309 "), "");
+  EXPECT_NE(line_with(r.messages, "test.edl:3:25: error: number out of range: -1e999 "), "");
+  EXPECT_NE(line_with(r.messages, "test.edl:4:12: error: number out of range: 1e400 "), "");
+  EXPECT_NE(line_with(r.messages, "test.edl:5:7: error: number out of range: 999999999"), "");
+  // Reported once, at the literal: no "has no value" or "vector holds only numbers" after it.
+  EXPECT_EQ(r.diags.error_count(), 5u) << r.messages;
+}
+
+TEST(Errors, MessagesQuoteAtMostEightyBytesOfTheText) {
+  const std::string big(1 << 20, 'Q');
+  const std::string clipped = std::string(77, 'Q') + "...";
+  const auto r = read_text("#" + big + "\n#error " + big + "\n#include \"" + big + "\"\n#define " +
+                           big + " 1\n#define " + big + " 2\n( " + big + "\n  " + big + ": )\n");
+  EXPECT_FALSE(r.doc);
+  EXPECT_EQ(line_with(r.messages, "test.edl:1:"),
+            "test.edl:1:2: error: unknown preprocessor directive '#" + clipped + "'");
+  EXPECT_EQ(line_with(r.messages, "test.edl:2:"), "test.edl:2:1: error: #error " + clipped);
+  EXPECT_EQ(line_with(r.messages, "test.edl:3:"),
+            "test.edl:3:10: error: cannot find include file '" + clipped + "' (searched .)");
+  EXPECT_EQ(line_with(r.messages, "test.edl:5:"),
+            "test.edl:5:9: warning: macro '" + clipped + "' redefined");
+  EXPECT_EQ(line_with(r.messages, "test.edl:7:"),
+            "test.edl:7:3: error: slot '" + clipped + ":' has no value (found ')')");
+  EXPECT_LT(r.messages.size(), 2000u) << r.messages.substr(0, 2000);
 }
 
 TEST(Errors, NestingDepthLimit) {

@@ -66,6 +66,58 @@ TEST(Lexer, Numbers) {
   }
 }
 
+TEST(Lexer, IntegersBeyond64BitsKeepTheirMagnitudeInTheirBase) {
+  const NumberCase cases[] = {
+      {"99999999999999999999", 1e20, true},
+      {"0x10000000000000000", 18446744073709551616.0, true},      // 2^64
+      {"0x1000000000000000001", 4722366482869645213696.0, true},  // 16^18 + 1
+      {"02000000000000000000000", 18446744073709551616.0, true},  // 2^64 in octal
+  };
+  for (const NumberCase& c : cases) {
+    const auto t = lex_ok(c.text);
+    ASSERT_EQ(t.size(), 1u) << c.text;
+    EXPECT_EQ(t[0].kind, TokenKind::Number) << c.text;
+    EXPECT_DOUBLE_EQ(t[0].number, c.value) << c.text;
+  }
+}
+
+TEST(Lexer, NumberBeyondADoubleIsAnErrorAtTheLiteral) {
+  Diagnostics diags;
+  const std::string digits400 = "1" + std::string(400, '0');
+  const std::string hex300 = "0x" + std::string(300, 'F');
+  const auto t =
+      lex("a 1e309 -1e999 " + digits400 + " " + hex300 + " 1.7976931348623157e308", diags);
+  ASSERT_EQ(t.size(), 6u);
+  for (std::size_t i = 1; i <= 4; ++i) EXPECT_EQ(t[i].kind, TokenKind::Invalid) << i;
+  EXPECT_EQ(t[5].kind, TokenKind::Number);  // the largest double is fine
+  EXPECT_DOUBLE_EQ(t[5].number, 1.7976931348623157e308);
+  ASSERT_EQ(diags.all().size(), 4u);
+  EXPECT_EQ(diags.error_count(), 4u);
+  const char* tail = " (the largest magnitude a number may have is about 1.8e308)";
+  EXPECT_EQ(diags.all()[0].message, std::string("number out of range: 1e309") + tail);
+  EXPECT_EQ(diags.all()[0].location.column, 3u);
+  EXPECT_EQ(diags.all()[1].message, std::string("number out of range: -1e999") + tail);
+  EXPECT_EQ(diags.all()[1].location.column, 9u);
+  // A long literal is quoted in part.
+  EXPECT_EQ(diags.all()[2].message,
+            "number out of range: " + digits400.substr(0, 77) + "..." + tail);
+  EXPECT_EQ(diags.all()[3].message, "number out of range: " + hex300.substr(0, 77) + "..." + tail);
+}
+
+TEST(Lexer, NumberCloserToZeroThanAnyDoubleReadsAsZeroWithAWarning) {
+  Diagnostics diags;
+  const auto t = lex("1e-400 -0.0000001e-320 4.9e-324", diags);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].kind, TokenKind::Number);
+  EXPECT_EQ(t[0].number, 0.0);
+  EXPECT_EQ(t[1].number, 0.0);
+  EXPECT_GT(t[2].number, 0.0);  // the smallest subnormal is a number like any other
+  EXPECT_FALSE(diags.has_errors());
+  ASSERT_EQ(diags.all().size(), 2u);
+  EXPECT_EQ(diags.all()[0].severity, Severity::Warning);
+  EXPECT_EQ(diags.all()[0].message, "number 1e-400 is closer to 0 than any double; read as 0");
+}
+
 TEST(Lexer, IdentifiersUseTheMixrAlphabet) {
   // A longer identifier wins over a number prefix, as in MIXR's flex scanner.
   const auto t = lex_ok("blue F-16A 3D f16 a/b <x> -- true");
