@@ -300,7 +300,8 @@ void Preprocessor::define_command_line() {
   // -D NAME=VALUE is read as the line `#define NAME VALUE` of a file named <command line>.
   std::string text;
   for (const auto& [name, value] : options_.defines) {
-    text += "#define " + name + ' ' + (value.empty() ? std::string("1") : value) + '\n';
+    // An empty VALUE defines NAME as empty.
+    text.append("#define ").append(name).append(" ").append(value).append("\n");
   }
   const std::uint32_t id = add_file("<command line>", std::move(text), Location{});
   process(id, fs::path());
@@ -402,6 +403,7 @@ void Preprocessor::process(std::uint32_t file_id, const fs::path& dir) {
     if (t.kind == TokenKind::Identifier) {
       auto it = macros_.find(t.text);
       if (it != macros_.end()) {
+        macros_read_.insert(t.text);
         expand(it->second, t, src, 1, out_, LexMode::Edl);
         continue;
       }
@@ -470,6 +472,7 @@ void Preprocessor::directive(FileContext& ctx, const Token& hash) {
     bool value = false;
     if (c.parent_active) {
       if (auto t = macro_name(d.c_str())) {
+        macros_read_.insert(t->text);
         value = macros_.count(t->text) != 0;
         if (d == "ifndef") value = !value;
         extra(d.c_str());
@@ -786,6 +789,7 @@ void Preprocessor::expand_all(Source& src, std::size_t depth, std::vector<Token>
         out.push_back(bad);  // makes the whole expression fail, without a second message
         return;
       }
+      macros_read_.insert(n->text);
       Token v;
       v.kind = TokenKind::Number;
       v.text = macros_.count(n->text) != 0 ? "1" : "0";
@@ -795,6 +799,8 @@ void Preprocessor::expand_all(Source& src, std::size_t depth, std::vector<Token>
     }
     if (t->kind == TokenKind::Identifier) {
       auto it = macros_.find(t->text);
+      // In #if every identifier asks for a macro (one that is not defined counts as 0).
+      if (it != macros_.end() || mode == LexMode::C) macros_read_.insert(t->text);
       if (it != macros_.end()) {
         expand(it->second, *t, src, depth, out, mode);
         continue;

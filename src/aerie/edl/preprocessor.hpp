@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -37,6 +38,11 @@ class Preprocessor final {
   bool skipped_includes() const { return skipped_includes_; }
   // True when the token limit cut the output short: parsing it would only report the cut.
   bool truncated() const { return token_limit_hit_; }
+  // The macro names the text read: each macro expanded, and each name tested by #ifdef,
+  // #ifndef, defined or an #if expression, defined or not. Lines skipped by #if do not count,
+  // nor does #define or #undef. (For `aerie sweep`: a size macro the scenario never reads
+  // would label runs with sizes they did not have.)
+  const std::set<std::string>& macros_read() const { return macros_read_; }
 
   // A token source for macro arguments and rescanning (defined in the .cpp).
   class Source;
@@ -99,6 +105,7 @@ class Preprocessor final {
   std::vector<const Macro*> active_;        // macros being expanded (innermost last)
   std::vector<std::string> include_stack_;  // canonical paths of the files being read
   std::vector<Token> out_;
+  std::set<std::string> macros_read_;
   Location end_location_;
   std::size_t token_count_ = 0;
   bool token_limit_hit_ = false;

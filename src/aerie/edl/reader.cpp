@@ -19,6 +19,7 @@ std::optional<Document> finish(const std::vector<Token>& tokens, const Preproces
   if (pp.truncated()) return std::nullopt;
   std::optional<Document> doc = parse_tokens(tokens, diags, parse);
   if (preprocess_failed || diags.error_count() != errors_before) return std::nullopt;
+  if (doc) doc->macros_read.assign(pp.macros_read().begin(), pp.macros_read().end());
   return doc;
 }
 

@@ -15,8 +15,9 @@ namespace aerie::edl {
 
 struct ReadOptions {
   std::vector<std::filesystem::path> include_dirs;  // -I, searched after the includer's folder
-  std::vector<std::pair<std::string, std::string>>
-      defines;  // -D NAME[=VALUE] (VALUE defaults to 1)
+  // -D: each (NAME, VALUE) is read as `#define NAME VALUE` before the file, so an empty VALUE
+  // defines NAME as empty. (The command line turns `-D NAME` into (NAME, "1"), as cpp does.)
+  std::vector<std::pair<std::string, std::string>> defines;
   std::size_t max_include_depth = 64;
   std::size_t max_macro_expansion_depth = 256;
 

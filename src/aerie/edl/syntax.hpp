@@ -57,6 +57,9 @@ struct Node {
 // sequence of (labelled) items, e.g. `p01: ( Aircraft ... )`.
 struct Document {
   std::vector<ListItem> items;
+  // Every macro name the text read while it was preprocessed (expanded, or tested by #ifdef,
+  // #ifndef, defined or #if), sorted; see Preprocessor::macros_read.
+  std::vector<std::string> macros_read;
 };
 
 }  // namespace aerie::edl

@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+#include <vector>
+
+#include "aerie/edl/preprocessor.hpp"
 #include "aerie/edl/test/test_util.hpp"
 
 namespace aerie::edl {
@@ -167,10 +172,55 @@ TEST(Preprocessor, SkippedBlocksMayHoldAnything) {
 
 TEST(Preprocessor, CommandLineDefines) {
   ReadOptions options;
-  options.defines = {{"ALT", "1200"}, {"FAST", ""}};
-  const auto r = read_text("( R a: ALT\n#ifdef FAST\n b: FAST\n#endif\n)", options);
+  options.defines = {{"ALT", "1200"}, {"ON", "1"}};
+  const auto r = read_text("( R a: ALT\n#ifdef ON\n b: ON\n#endif\n)", options);
   EXPECT_EQ(slot(root(r), "a")->number, 1200);
-  EXPECT_EQ(slot(root(r), "b")->number, 1);  // VALUE defaults to 1
+  EXPECT_EQ(slot(root(r), "b")->number, 1);
+}
+
+TEST(Preprocessor, CommandLineDefineWithAnEmptyValueIsEmpty) {
+  // `-D FAST=`, as for cpp: FAST is defined, and stands for nothing.
+  ReadOptions options;
+  options.defines = {{"FAST", ""}};
+  const auto r = read_text(
+      "( R FAST a: 1 FAST\n#ifdef FAST\n b: 2\n#endif\n#if FAST + 3 == 3\n c: 3\n#endif\n)",
+      options);
+  const Node& form = root(r);
+  EXPECT_TRUE(form.args.empty());
+  ASSERT_EQ(form.slots.size(), 3u) << r.messages;
+  EXPECT_EQ(slot(form, "b")->number, 2);
+  EXPECT_EQ(slot(form, "c")->number, 3);
+}
+
+TEST(Preprocessor, ReportsTheMacrosTheTextReads) {
+  ReadOptions options;
+  options.defines = {{"SWARM_SIZE", "8"}, {"UNUSED", "1"}};
+  SourceManager sources;
+  Diagnostics diags;
+  Preprocessor pp(options, sources, diags);
+  pp.run_string(
+      "#define COUNT SWARM_SIZE\n"  // a definition reads nothing...
+      "#define NEVER 1\n"
+      "#ifndef RATE\n"  // ...a test reads the name, defined or not
+      "#define RATE 50\n"
+      "#endif\n"
+      "#if defined(FAST) || LEVEL > 2\n"
+      "#endif\n"
+      "#if 0\n"
+      " SKIPPED\n"  // skipped lines read nothing
+      "#endif\n"
+      "#undef NEVER\n"
+      "( R count: COUNT rate: RATE side: blue )\n",  // COUNT reads SWARM_SIZE in turn
+      "test.edl");
+  EXPECT_FALSE(diags.has_errors()) << diags.format(sources);
+  EXPECT_EQ(pp.macros_read(),
+            (std::set<std::string>{"COUNT", "FAST", "LEVEL", "RATE", "SWARM_SIZE"}));
+  // The reader passes them on, sorted, with the document.
+  ReadOptions a_is_1;
+  a_is_1.defines = {{"A", "1"}};
+  const auto r = read_text("#ifdef B\n#endif\n( R x: A )", a_is_1);
+  ASSERT_TRUE(r.doc);
+  EXPECT_EQ(r.doc->macros_read, (std::vector<std::string>{"A", "B"}));
 }
 
 TEST(Preprocessor, IncludeRelativeToTheIncludingFile) {
