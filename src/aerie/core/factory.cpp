@@ -71,30 +71,19 @@ std::string join(const std::vector<std::string>& names, std::string_view sep = "
   return out;
 }
 
-std::string did_you_mean(std::string_view name, const std::vector<std::string>& known) {
-  const auto close = edl::closest_names(name, known);
-  if (close.empty()) return {};
-  std::string out = "; did you mean ";
-  for (std::size_t i = 0; i < close.size(); ++i) {
-    if (i > 0) out += i + 1 == close.size() ? " or " : ", ";
-    out += "'" + close[i] + "'";
-  }
-  return out + "?";
-}
-
 std::string describe_node(const edl::Node& n) {
   switch (n.kind) {
     case edl::NodeKind::Number:
-      return n.is_integer ? "the integer " + n.text : "the number " + n.text;
+      return (n.is_integer ? "the integer " : "the number ") + edl::clip(n.text);
     case edl::NodeKind::String:
-      return "the string \"" + n.text + "\"";
+      return "the string \"" + edl::clip(n.text) + "\"";
     case edl::NodeKind::Identifier:
-      return "the name '" + n.text + "'";
+      return "the name '" + edl::clip(n.text) + "'";
     case edl::NodeKind::Form: {
       if (const UnitDef* u = find_unit(n.text)) {
         return "a " + std::string(kind_name(u->kind)) + " ( " + n.text + " ... )";
       }
-      return "a ( " + n.text + " ... ) form";
+      return "a ( " + edl::clip(n.text) + " ... ) form";
     }
     case edl::NodeKind::List:
       return "a { ... } list";
@@ -282,7 +271,19 @@ std::unique_ptr<Component> Builder::build_document(const edl::Document& doc, con
   return build(*first.value, base);
 }
 
+bool Builder::stop_at_error_limit(const edl::Location& where) {
+  if (!diags_.at_error_limit()) return false;
+  if (!stopped_) {
+    stopped_ = true;
+    diags_.note(where, "too many errors; stopping here");
+  }
+  return true;
+}
+
 std::unique_ptr<Component> Builder::build(const edl::Node& node, const TypeInfo* base) {
+  // Past the error limit the load has failed: building on would only take time (and find
+  // errors nobody is shown).
+  if (stop_at_error_limit(node.location)) return nullptr;
   const std::string wanted = base != nullptr ? base->name : "component";
   if (node.kind != edl::NodeKind::Form) {
     diags_.error(node.location, "expected a " + wanted + " form, got " + describe_node(node));
@@ -290,11 +291,11 @@ std::unique_ptr<Component> Builder::build(const edl::Node& node, const TypeInfo*
   }
   const TypeInfo* type = factory_.find(node.text);
   if (type == nullptr) {
-    std::string msg = "unknown type '" + node.text + "'";
+    std::string msg = "unknown type '" + edl::clip(node.text) + "'";
     if (find_unit(node.text) != nullptr) {
       msg += " (a unit, not a " + wanted + ")";
     } else {
-      msg += did_you_mean(node.text, factory_.type_names());
+      msg += edl::did_you_mean(node.text, factory_.type_names());
     }
     diags_.error(node.location, msg);
     return nullptr;
@@ -332,6 +333,7 @@ std::unique_ptr<Component> Builder::build(const edl::Node& node, const TypeInfo*
   }
   std::vector<const edl::Slot*> given;
   for (const edl::Slot* slot_ptr : order) {
+    if (stop_at_error_limit(slot_ptr->name_location)) return nullptr;
     const edl::Slot& slot = *slot_ptr;
     if (slot.value && c->build_slot(node, slot, *this)) {
       c->note_slot_given(slot.name);
@@ -339,8 +341,8 @@ std::unique_ptr<Component> Builder::build(const edl::Node& node, const TypeInfo*
     }
     const SlotSpec* spec = factory_.find_slot(*type, slot.name);
     if (spec == nullptr) {
-      diags_.error(slot.name_location, "unknown slot '" + slot.name + "' in " + type->name +
-                                           did_you_mean(slot.name, known));
+      diags_.error(slot.name_location, "unknown slot '" + edl::clip(slot.name) + "' in " +
+                                           type->name + edl::did_you_mean(slot.name, known));
       continue;
     }
     const auto dup = std::find_if(given.begin(), given.end(),
@@ -357,8 +359,14 @@ std::unique_ptr<Component> Builder::build(const edl::Node& node, const TypeInfo*
     spec->set(*c, std::move(value));
     c->note_slot_given(slot.name);
   }
+  if (stop_at_error_limit(node.location)) return nullptr;
+  auto written = [&](const std::string& name) {
+    return std::any_of(given.begin(), given.end(),
+                       [&](const edl::Slot* g) { return g->name == name; });
+  };
   for (const SlotSpec* s : factory_.all_slots(*type)) {
-    if (s->is_required && !c->slot_given(s->name)) {
+    // A slot written with a bad value was reported as such; it is not missing too.
+    if (s->is_required && !c->slot_given(s->name) && !written(s->name)) {
       diags_.error(node.location, "missing required slot '" + s->name + "' in " + type->name +
                                       " (" + s->doc + ")");
     }
@@ -408,8 +416,8 @@ bool Builder::convert_real(const SlotSpec& spec, const edl::Node& value, double&
     }
     if (unit == nullptr && factory_.find(value.text) == nullptr) {
       diags_.error(value.location, "wrong value type for slot '" + spec.name + "': expected a " +
-                                       expected + ", got unknown unit '" + value.text + "'" +
-                                       did_you_mean(value.text, units));
+                                       expected + ", got unknown unit '" + edl::clip(value.text) +
+                                       "'" + edl::did_you_mean(value.text, units));
       return false;
     }
   }
@@ -441,6 +449,16 @@ bool Builder::convert(const SlotSpec& spec, const edl::Node& value, std::string_
     case SlotKind::Integer: {
       if (value.kind != edl::NodeKind::Number || !value.is_integer) return wrong("an integer");
       if (!check_range(spec, value, value.number)) return false;
+      // Numbers arrive as doubles, exact for whole numbers up to 2^53; past that a 64-bit
+      // slot would get a rounded value (or, at 2^63, one std::int64_t cannot hold).
+      constexpr double kExact = 9007199254740992.0;  // 2^53
+      if (std::fabs(value.number) > kExact) {
+        diags_.error(value.location, "value out of range for slot '" + spec.name +
+                                         "': " + edl::clip(value.text) +
+                                         " is beyond 2^53 (9007199254740992), the largest "
+                                         "whole number a slot reads exactly");
+        return false;
+      }
       out = static_cast<std::int64_t>(value.number);
       return true;
     }
@@ -461,9 +479,10 @@ bool Builder::convert(const SlotSpec& spec, const edl::Node& value, std::string_
       if (value.kind != edl::NodeKind::Identifier) return wrong("one of " + join(spec.choices));
       if (!spec.choices.empty() &&
           std::find(spec.choices.begin(), spec.choices.end(), value.text) == spec.choices.end()) {
-        diags_.error(value.location, "'" + value.text + "' is not a valid value for slot '" +
-                                         spec.name + "' (one of " + join(spec.choices) + ")" +
-                                         did_you_mean(value.text, spec.choices));
+        diags_.error(value.location, "'" + edl::clip(value.text) +
+                                         "' is not a valid value for slot '" + spec.name +
+                                         "' (one of " + join(spec.choices) + ")" +
+                                         edl::did_you_mean(value.text, spec.choices));
         return false;
       }
       out = value.text;
@@ -507,6 +526,9 @@ bool Builder::convert(const SlotSpec& spec, const edl::Node& value, std::string_
         add({}, value);  // a single item may be written without braces
       } else if (value.kind == edl::NodeKind::List) {
         for (const auto& item : value.items) {
+          if (stop_at_error_limit(item.value ? item.value->location : item.label_location)) {
+            break;
+          }
           if (item.value) add(item.label, *item.value);
         }
       } else {

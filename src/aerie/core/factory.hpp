@@ -13,7 +13,9 @@
 // Building reports every problem of a file in one pass through edl::Diagnostics, each at its
 // file:line:col: unknown type or slot (with "did you mean"), a value of the wrong type or unit,
 // a value out of range, a missing required slot, and whatever the components' validate()
-// finds (e.g. a duplicate player id).
+// finds (e.g. a duplicate player id). Once the Diagnostics reach their error limit the
+// Builder stops (one note says where) and returns null. Messages quote the scenario's text
+// cut to edl::kMaxQuotedBytes.
 
 #include <functional>
 #include <map>
@@ -94,10 +96,13 @@ class Builder final {
   bool convert_real(const SlotSpec& spec, const edl::Node& value, double& out);
   bool check_range(const SlotSpec& spec, const edl::Node& value, double si);
   std::string base_name(const SlotSpec& spec) const;
+  // True once `diags_` holds as many errors as it reports; the first time, notes where.
+  bool stop_at_error_limit(const edl::Location& where);
 
   const Factory& factory_;
   const edl::SourceManager& sources_;
   edl::Diagnostics& diags_;
+  bool stopped_ = false;
 };
 
 namespace detail {

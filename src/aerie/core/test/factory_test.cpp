@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
@@ -30,10 +31,12 @@ class KitchenSink final : public Player {
     t.identifier("mode", &KitchenSink::mode, {{"loiter", 1}, {"route", 2}}, "a name");
     t.vector("weights", &KitchenSink::weights, "three numbers").size(3);
     t.component("sensor", &KitchenSink::sensor, "one system");
+    t.integer("big", &KitchenSink::big, "a 64-bit integer, no range of its own");
     t.angle("tilt", &KitchenSink::tilt_rad, "an angle (bare number SI)");
   }
   double range_m = 0, period_s = 0, cruise_mps = 0, rate_hz = 1, gain = 0, tilt_rad = 0;
   int count = 0;
+  std::int64_t big = 0;
   bool armed = false;
   std::string call;
   int mode = 0;
@@ -207,6 +210,98 @@ TEST(FactoryErrors, WrongKindsOfValues) {
   expect_error(wrap("      sensor: ( Simulation )"),
                "test.edl:4:15: error: type 'Simulation' is not a System");
   expect_error(wrap("      call: alpha"), "expected a string, got the name 'alpha'");
+}
+
+TEST(FactoryErrors, NumberOutOfRangeInEverySlotKind) {
+  const std::string digits400 = "1" + std::string(400, '0');
+  auto l =
+      load_text(wrap("      range: 1e309\n"
+                     "      period: ( Seconds 1e309 )\n"
+                     "      cruise: -1e999\n"
+                     "      rate: ( Hertz 1e400 )\n"
+                     "      gain: 1e309\n"
+                     "      count: " +
+                     digits400 +
+                     "\n"
+                     "      tilt: ( Degrees 1e309 )\n"
+                     "      weights: [ 1 1e309 2 ]\n"
+                     "      big: 0x" +
+                     std::string(300, 'F')));
+  EXPECT_FALSE(l->station);
+  const std::string m = l->messages();
+  for (const char* where : {"test.edl:4:14: error: number out of range: 1e309 ",
+                            "test.edl:5:25: error: number out of range: 1e309 ",
+                            "test.edl:6:15: error: number out of range: -1e999 ",
+                            "test.edl:7:21: error: number out of range: 1e400 ",
+                            "test.edl:8:13: error: number out of range: 1e309 ",
+                            "test.edl:9:14: error: number out of range: 1000000000",
+                            "test.edl:10:23: error: number out of range: 1e309 ",
+                            "test.edl:11:20: error: number out of range: 1e309 ",
+                            "test.edl:12:12: error: number out of range: 0xFFFFFFFF"}) {
+    EXPECT_NE(m.find(where), std::string::npos) << where << "\n" << m;
+  }
+  EXPECT_EQ(l->diags.error_count(), 9U) << m;  // once each, at the literal
+  expect_error("( Simulation frameRate: 1e309 )",
+               "test.edl:1:25: error: number out of range: 1e309 (the largest magnitude a number "
+               "may have is about 1.8e308)");
+}
+
+TEST(FactoryErrors, IntegerSlotsReadWholeNumbersExactlyOrNotAtAll) {
+  auto l = load_text(wrap("      big: -9007199254740992"));
+  ASSERT_TRUE(l->station) << l->messages();
+  EXPECT_EQ(sink(*l).big, -9007199254740992);
+  expect_error(wrap("      big: 9223372036854775807"),
+               "test.edl:4:12: error: value out of range for slot 'big': 9223372036854775807 is "
+               "beyond 2^53 (9007199254740992), the largest whole number a slot reads exactly");
+  expect_error(wrap("      big: 99999999999999999999"),
+               "test.edl:4:12: error: value out of range for slot 'big': 1e+20 is not "
+               "[-9223372036854775808, 9223372036854775808]");
+  expect_error("( Simulation players: { p: ( Player id: 99999999999999999999 ) } )",
+               "test.edl:1:41: error: value out of range for slot 'id': 1e+20 is not [1, 65535]");
+}
+
+TEST(FactoryErrors, ABadValueOfARequiredSlotIsNotAlsoMissing) {
+  auto l = load_text("( Simulation players: { p: ( Player id: 0 ) } )");
+  EXPECT_FALSE(l->station);
+  EXPECT_EQ(l->diags.error_count(), 1U) << l->messages();
+  EXPECT_EQ(l->messages(),
+            "test.edl:1:41: error: value out of range for slot 'id': 0 is not [1, 65535]\n");
+}
+
+TEST(FactoryErrors, ErrorLimitStopsTheBuild) {
+  std::string text = "( Simulation players: {\n";
+  for (int i = 0; i < 2000; ++i) text += "  ( Player id: 1 tyep: 1 )\n";
+  text += "} )\n";
+  auto l = load_text(text);
+  EXPECT_FALSE(l->station);
+  EXPECT_EQ(l->diags.error_count(), 50U);
+  const auto& all = l->diags.all();
+  ASSERT_EQ(all.size(), 51U);
+  EXPECT_EQ(all[49].location.line, 51U);  // the 50th player
+  EXPECT_EQ(all[50].severity, edl::Severity::Note);
+  EXPECT_EQ(all[50].message, "too many errors; stopping here");
+  EXPECT_EQ(l->diags.suppressed_errors(), 0U);  // stopped, so nothing more was found
+}
+
+TEST(FactoryErrors, MessagesQuoteAtMostEightyBytesOfTheText) {
+  const std::string big(1 << 20, 'Z');
+  const std::string clipped = std::string(77, 'Z') + "...";
+  auto l = load_text(wrap("      " + big + ": 1\n      count: \"" + big + "\"\n      mode: " + big +
+                          "\n      range: ( " + big + " 3 )\n      sensor: ( " + big + " )"));
+  EXPECT_FALSE(l->station);
+  const std::string m = l->messages();
+  EXPECT_LT(m.size(), 2000U) << m.substr(0, 2000);
+  for (const std::string& expected : {
+           "test.edl:4:7: error: unknown slot '" + clipped + "' in KitchenSink",
+           "test.edl:5:14: error: wrong value type for slot 'count' of KitchenSink: expected an "
+           "integer, got the string \"" +
+               clipped + "\"",
+           "test.edl:6:13: error: '" + clipped + "' is not a valid value for slot 'mode'",
+           "got unknown unit '" + clipped + "'",
+           "test.edl:8:15: error: unknown type '" + clipped + "'",
+       }) {
+    EXPECT_NE(m.find(expected), std::string::npos) << expected.substr(0, 200) << "\n" << m;
+  }
 }
 
 TEST(FactoryErrors, DuplicatePlayerIdWithBothPlaces) {
