@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "aerie/base/json_text.hpp"
+
 namespace aerie::core {
 
 namespace {
@@ -77,8 +79,8 @@ std::string stats_json(const StatsSummary& s, const RunInfo& info) {
   j["duration_s"] = info.sim_duration_s;
   j["wall_s"] = info.wall_duration_s;
   j["interrupted"] = info.interrupted;
-  j["scenario"] = info.scenario;
-  return j.dump(2) + "\n";
+  j["scenario"] = info.scenario;  // a file name: any bytes
+  return json_text(j) + "\n";
 }
 
 void write_frames_csv(std::ostream& out, const std::vector<FrameRecord>& records) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "aerie/base/json_text.hpp"
 #include "aerie/base/units.hpp"
 #include "aerie/core/player.hpp"
 #include "aerie/flight/uav.hpp"
@@ -136,7 +137,7 @@ std::string SwarmOutputs::finish() {
   if (!options_.summary_json.empty()) {
     std::ofstream out(options_.summary_json);
     if (!out) throw std::runtime_error("cannot write " + options_.summary_json);
-    out << summary_->summary().to_json().dump(2) << '\n';
+    out << json_text(summary_->summary().to_json()) << '\n';
   }
   return options_.print_summary ? summary_->summary().to_text() : std::string();
 }

@@ -94,6 +94,21 @@ TEST(FrameStats, JsonHasTheAgreedKeys) {
   EXPECT_EQ(j.at("seed"), 9);
 }
 
+TEST(FrameStats, JsonSurvivesAScenarioNameThatIsNotUtf8) {
+  // File names are bytes; the JSON text carries U+FFFD where a byte is not UTF-8.
+  FrameStats stats(0.02);
+  stats.record(frame(1, 1'000'000));
+  RunInfo info;
+  info.scenario = "swarm\xff\xfe.epp";
+  std::string text;
+  ASSERT_NO_THROW(text = stats_json(stats.summarize(), info));
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j.at("scenario"), "swarm\xEF\xBF\xBD\xEF\xBF\xBD.epp");
+  info.scenario = "caf\xC3\xA9.epp";  // valid UTF-8 is written as it is
+  EXPECT_EQ(nlohmann::json::parse(stats_json(stats.summarize(), info)).at("scenario"),
+            "caf\xC3\xA9.epp");
+}
+
 TEST(FrameStats, CsvHasOneRowPerFrame) {
   std::ostringstream out;
   write_frames_csv(out, {frame(1, 2'500'000), frame(2, 30'000'000, 10'000'000, true)});
