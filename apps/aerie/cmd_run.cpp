@@ -9,6 +9,7 @@
 #include "aerie/core/simulation.hpp"
 #include "aerie/flight/swarm_outputs.hpp"
 #include "command.hpp"
+#include "number_options.hpp"
 #include "scenario_options.hpp"
 
 namespace aerie::app {
@@ -43,7 +44,7 @@ CommandRun add_run(CLI::App& sub) {
   add_scenario_options(sub, a->scenario);
   sub.add_option("--duration", a->duration_s,
                  "Simulated seconds to run; 0 runs until Ctrl-C (default 10)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_at_least_zero())
       ->type_name("S");
   auto* rt = sub.add_flag("--realtime", a->realtime,
                           "Pace frames to the wall clock with absolute deadlines (default)");
@@ -59,6 +60,7 @@ CommandRun add_run(CLI::App& sub) {
       ->check(CLI::Range(0, 256))
       ->type_name("N");
   sub.add_option("--seed", a->seed, "Seed of every random stream in the run (default 1)")
+      ->check(whole_number_u64())
       ->type_name("N");
   sub.add_option("--stats", a->stats, "Write the frame statistics as JSON to FILE")
       ->type_name("FILE");
@@ -75,7 +77,7 @@ CommandRun add_run(CLI::App& sub) {
       ->type_name("FILE");
   sub.add_option("--trajectory-rate", a->swarm.trajectory_rate_hz,
                  "Rows per UAV per simulated second in --trajectories (default 1)")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_positive())
       ->type_name("HZ");
   sub.footer(
       "Statistics (thesis eq. 1): the update duration of a frame is all its time-critical "

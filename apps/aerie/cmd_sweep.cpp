@@ -21,6 +21,7 @@
 #include "aerie/core/simulation.hpp"
 #include "aerie/flight/swarm_outputs.hpp"
 #include "command.hpp"
+#include "number_options.hpp"
 #include "scenario_options.hpp"
 
 namespace aerie::app {
@@ -62,7 +63,7 @@ std::vector<long long> parse_sizes(const std::string& text) {
       used = 0;
     }
     if (used != item.size() || v < 0) {
-      throw std::invalid_argument("--sizes: '" + item + "' is not a whole number >= 0");
+      throw std::invalid_argument("--sizes: '" + edl::clip(item) + "' is not a whole number >= 0");
     }
     out.push_back(v);
   }
@@ -107,7 +108,7 @@ CommandRun add_sweep(CLI::App& sub) {
   sub.add_option("--sizes", a->sizes, "Comma-separated swarm sizes (default 1,10,...,70)")
       ->type_name("N,N,...");
   sub.add_option("--duration", a->duration_s, "Simulated seconds per size (default 60)")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_positive())
       ->type_name("S");
   sub.add_flag("--fast", a->fast, "As fast as possible instead of real time");
   sub.add_option("--out", a->out, "Folder for the stats, sweep.csv and plots (default sweep)")
@@ -118,7 +119,9 @@ CommandRun add_sweep(CLI::App& sub) {
   sub.add_option("--bg-threads", a->bg_threads, "Background threads (overrides the scenario)")
       ->check(CLI::Range(0, 256))
       ->type_name("N");
-  sub.add_option("--seed", a->seed, "Seed of every run (default 1)")->type_name("N");
+  sub.add_option("--seed", a->seed, "Seed of every run (default 1)")
+      ->check(whole_number_u64())
+      ->type_name("N");
   sub.add_option("--size-macro", a->macro, "Macro that carries the size (default SWARM_SIZE)")
       ->type_name("NAME");
   sub.add_flag("--summaries", a->summaries,

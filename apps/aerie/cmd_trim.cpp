@@ -1,6 +1,5 @@
 // `aerie trim`: steady level flight (or a steady turn) at a given speed and altitude; prints an
 // INIT.json for `aerie fly` and the residual accelerations on stderr.
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -8,6 +7,7 @@
 #include "aerie/fdm/trim.hpp"
 #include "command.hpp"
 #include "fdm_cli.hpp"
+#include "number_options.hpp"
 
 namespace aerie::app {
 namespace {
@@ -20,12 +20,7 @@ struct TrimOptions {
 int run_trim(const TrimOptions& o) {
   auto model = load_aircraft_for_cli(o.aircraft);
   if (!model) return kExitBadInput;
-  const fdm::TrimRequest& r = o.request;
-  if (!(r.vtrue_kts > 0.0) || !std::isfinite(r.alt_msl_ft) || std::fabs(r.lat_deg) > 90.0) {
-    std::cerr << "aerie trim: need --vtrue-kts > 0, a finite --alt-msl-ft and |--lat-deg| <= 90\n";
-    return kExitBadInput;
-  }
-  const fdm::TrimResult t = fdm::trim(*model, r);
+  const fdm::TrimResult t = fdm::trim(*model, o.request);  // the options' checks hold
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "residuals: udot %.3g vdot %.3g wdot %.3g ft/s^2, pdot %.3g qdot %.3g rdot %.3g "
@@ -44,14 +39,22 @@ int run_trim(const TrimOptions& o) {
 CommandRun add_trim(CLI::App& sub) {
   auto o = std::make_shared<TrimOptions>();
   sub.add_option("--aircraft", o->aircraft, "aircraft file X.xml or folder X/")->required();
-  sub.add_option("--vtrue-kts", o->request.vtrue_kts, "true airspeed (kt)")->required();
+  // Every number finite: nan or inf in any of them only sent the trim looking for a solution
+  // it could not find ("no trim found"), which blamed the aircraft.
+  sub.add_option("--vtrue-kts", o->request.vtrue_kts, "true airspeed (kt)")
+      ->required()
+      ->check(finite_positive());
   sub.add_option("--alt-msl-ft", o->request.alt_msl_ft, "altitude above sea level, h-sl (ft)")
-      ->required();
-  sub.add_option("--lat-deg", o->request.lat_deg, "geodetic latitude (deg)");
-  sub.add_option("--lon-deg", o->request.lon_deg, "longitude (deg, east positive)");
-  sub.add_option("--psi-deg", o->request.psi_deg, "heading (deg)");
+      ->required()
+      ->check(finite_number());
+  sub.add_option("--lat-deg", o->request.lat_deg, "geodetic latitude (deg)")
+      ->check(finite_number("in [-90, 90]", [](double v) { return v >= -90.0 && v <= 90.0; }));
+  sub.add_option("--lon-deg", o->request.lon_deg, "longitude (deg, east positive)")
+      ->check(finite_number());
+  sub.add_option("--psi-deg", o->request.psi_deg, "heading (deg)")->check(finite_number());
   sub.add_option("--turn-rate-deg-s", o->request.turn_rate_deg_s,
-                 "steady level turn rate (deg/s, positive to the right; default 0)");
+                 "steady level turn rate (deg/s, positive to the right; default 0)")
+      ->check(finite_number());
   return [o] { return run_trim(*o); };
 }
 
