@@ -2,6 +2,7 @@
 // scale measurement (Table 3, Figures 28 and 29). The scenario is run once per size with
 // -D SWARM_SIZE=n, in real time at its frame rate unless --fast, and the table of P_rt and
 // update durations is printed; each size's stats JSON, a sweep.csv and the plots go to DIR.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -165,6 +166,13 @@ CommandRun add_sweep(CLI::App& sub) {
       o.defines.push_back(a->macro + "=" + std::to_string(n));
       const auto s = load_scenario_or_report(o);
       if (!s) return kExitBadInput;
+      if (!std::binary_search(s->macros_read.begin(), s->macros_read.end(), a->macro)) {
+        // Its runs would all be one scenario, labelled with sizes it never had.
+        std::cerr << "aerie sweep: " << a->scenario.file << " never uses the macro '"
+                  << edl::clip(a->macro) << "' that --size-macro names"
+                  << edl::did_you_mean(a->macro, s->macros_read) << '\n';
+        return kExitBadInput;
+      }
       core::Simulation& sim = *s->station->simulation();
       const std::string refused = initialize_simulation(sim, a->threads, a->bg_threads, a->seed);
       if (!refused.empty()) {  // e.g. a swarm that cannot be placed

@@ -3,11 +3,16 @@
 // -I DIR and --plugin LIB.so, and the steps they all take: load plugins, read, build, and
 // print every problem. Header-only because the aerie target compiles only main.cpp and the
 // cmd_*.cpp files.
+//
+// -D, -I and --plugin take one value per use, so they may come before or after the file
+// (`aerie run -I DIR my.epp`): CLI11 lets a vector option take every following word
+// unless told otherwise, and it took the file.
 
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,16 +36,20 @@ inline void add_plugin_option(CLI::App& sub, ScenarioOptions& o) {
   sub.add_option("--plugin", o.plugins,
                  "Load a shared library that registers more component types (repeatable); "
                  "plugins are loaded before the scenario is read")
+      ->allow_extra_args(false)
       ->type_name("LIB.so");
 }
 
 inline void add_scenario_options(CLI::App& sub, ScenarioOptions& o) {
   sub.add_option("file", o.file, "Scenario file (.edl or .epp)")->required()->type_name("FILE");
   sub.add_option("-D,--define", o.defines,
-                 "Define a preprocessor macro, as for cpp: NAME or NAME=VALUE (repeatable)")
+                 "Define a preprocessor macro, as for cpp: NAME (as 1), NAME=VALUE, or NAME= "
+                 "(as empty) (repeatable)")
+      ->allow_extra_args(false)
       ->type_name("NAME[=VALUE]");
   sub.add_option("-I,--include-dir", o.include_dirs,
                  "Search DIR for #include files after the including file's folder (repeatable)")
+      ->allow_extra_args(false)
       ->type_name("DIR");
   add_plugin_option(sub, o);
 }
@@ -57,6 +66,7 @@ inline bool load_plugins(const ScenarioOptions& o) {
   return true;
 }
 
+// As cpp: `-D NAME` defines NAME as 1, `-D NAME=VALUE` as VALUE, `-D NAME=` as empty.
 inline edl::ReadOptions read_options(const ScenarioOptions& o) {
   edl::ReadOptions r;
   for (const auto& d : o.include_dirs) r.include_dirs.emplace_back(d);
@@ -76,6 +86,7 @@ struct LoadedScenario {
   edl::SourceManager sources;
   edl::Diagnostics diags;
   std::unique_ptr<core::Station> station;
+  std::vector<std::string> macros_read;  // edl::Document::macros_read
 };
 
 // Loads plugins, reads and builds the scenario, and prints all problems to stderr. Returns
@@ -83,7 +94,11 @@ struct LoadedScenario {
 inline std::unique_ptr<LoadedScenario> load_scenario_or_report(const ScenarioOptions& o) {
   if (!load_plugins(o)) return nullptr;
   auto s = std::make_unique<LoadedScenario>();
-  s->station = core::load_scenario(o.file, read_options(o), s->sources, s->diags);
+  if (std::optional<edl::Document> doc =
+          edl::read_file(o.file, read_options(o), s->sources, s->diags)) {
+    s->macros_read = doc->macros_read;
+    s->station = core::build_scenario(*doc, s->sources, s->diags);
+  }
   const std::string messages = s->diags.format(s->sources);
   if (!messages.empty()) std::cerr << messages;
   if (!s->station || s->diags.has_errors()) {
