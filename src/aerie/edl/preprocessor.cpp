@@ -265,6 +265,10 @@ class ExpressionEvaluator final {
     }
     std::uint64_t v = 0;
     const auto res = std::from_chars(s.data(), s.data() + s.size(), v, base);
+    if (res.ec == std::errc::result_out_of_range) {
+      fail(t.location, "bad #if expression: '" + clip(t.text) + "' does not fit in 64 bits");
+      return 0;
+    }
     if (res.ec != std::errc() || res.ptr != s.data() + s.size()) {
       fail(t.location, "bad #if expression: '" + clip(t.text) + "' is not an integer");
       return 0;

@@ -283,7 +283,7 @@ TEST(Errors, BadDefines) {
 TEST(Errors, BadIfExpressions) {
   const auto r = read_text(
       "#if 1 +\n#endif\n#if (1\n#endif\n#if 1 / 0\n#endif\n#if\n#endif\n#if 1.5\n#endif\n"
-      "#if defined\n#endif\n#if 2 3\n#endif\n( R )");
+      "#if defined\n#endif\n#if 2 3\n#endif\n#if 99999999999999999999\n#endif\n( R )");
   EXPECT_FALSE(r.doc);
   EXPECT_EQ(line_with(r.messages, "test.edl:1:"),
             "test.edl:1:2: error: bad #if expression: expected a value at the end of the line");
@@ -298,7 +298,10 @@ TEST(Errors, BadIfExpressions) {
             "test.edl:11:5: error: bad #if expression: 'defined' needs a macro name");
   EXPECT_EQ(line_with(r.messages, "test.edl:13:"),
             "test.edl:13:7: error: bad #if expression: unexpected number 3");
-  EXPECT_EQ(r.diags.error_count(), 7u) << r.messages;
+  EXPECT_EQ(line_with(r.messages, "test.edl:15:"),
+            "test.edl:15:5: error: bad #if expression: '99999999999999999999' does not fit in 64 "
+            "bits");
+  EXPECT_EQ(r.diags.error_count(), 8u) << r.messages;
 }
 
 TEST(Errors, DeeplyNestedIfExpressionIsAnErrorNotACrash) {
