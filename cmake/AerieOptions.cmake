@@ -77,12 +77,15 @@ function(aerie_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# aerie_expect(NAME CODE PATTERN COMMAND...): a ctest entry that passes when COMMAND exits
-# with CODE and its output matches the extended regex PATTERN (cmake/expect.sh).
+# aerie_expect(NAME CODE PATTERN COMMAND...): a ctest entry that passes when COMMAND's output
+# matches PATTERN (a CMake regex, `.` matching newlines too) and it exits with CODE:
+# cmake/exit_code.sh prints "exit code N" after the output, and both are matched at once.
 function(aerie_expect name code pattern)
   if(NOT AERIE_BUILD_TESTS)
     return()
   endif()
-  add_test(NAME ${name} COMMAND sh ${CMAKE_SOURCE_DIR}/cmake/expect.sh ${code} ${pattern} ${ARGN}
+  add_test(NAME ${name} COMMAND sh ${CMAKE_SOURCE_DIR}/cmake/exit_code.sh ${ARGN}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${pattern}.*exit code ${code}\n" TIMEOUT 300)
 endfunction()

@@ -9,6 +9,7 @@
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
 #include "command.hpp"
+#include "number_options.hpp"
 #include "run_outputs.hpp"
 #include "scenario_options.hpp"
 
@@ -55,7 +56,7 @@ CommandRun add_run(CLI::App& sub) {
   add_scenario_options(sub, a->scenario);
   sub.add_option("--duration", a->duration_s,
                  "Simulated seconds to run; 0 runs until Ctrl-C (default 10)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_at_least_zero())
       ->type_name("S");
   auto* rt = sub.add_flag("--realtime", a->realtime,
                           "Pace frames to the wall clock with absolute deadlines (default)");
@@ -71,6 +72,7 @@ CommandRun add_run(CLI::App& sub) {
       ->check(CLI::Range(0, 256))
       ->type_name("N");
   sub.add_option("--seed", a->seed, "Seed of every random stream in the run (default 1)")
+      ->check(whole_number_u64())
       ->type_name("N");
   add_output_options(sub, a->outputs);
   sub.add_flag("--quiet", a->quiet, "Do not print the end-of-run report");

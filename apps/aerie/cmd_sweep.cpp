@@ -2,6 +2,7 @@
 // scale measurement (Table 3, Figures 28 and 29). The scenario is run once per size with
 // -D SWARM_SIZE=n, in real time at its frame rate unless --fast, and the table of P_rt and
 // update durations is printed; each size's stats JSON, a sweep.csv and the plots go to DIR.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -20,6 +21,7 @@
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
 #include "command.hpp"
+#include "number_options.hpp"
 #include "run_outputs.hpp"
 #include "scenario_options.hpp"
 
@@ -62,7 +64,7 @@ std::vector<long long> parse_sizes(const std::string& text) {
       used = 0;
     }
     if (used != item.size() || v < 0) {
-      throw std::invalid_argument("--sizes: '" + item + "' is not a whole number >= 0");
+      throw std::invalid_argument("--sizes: '" + edl::clip(item) + "' is not a whole number >= 0");
     }
     out.push_back(v);
   }
@@ -107,7 +109,7 @@ CommandRun add_sweep(CLI::App& sub) {
   sub.add_option("--sizes", a->sizes, "Comma-separated swarm sizes (default 1,10,...,70)")
       ->type_name("N,N,...");
   sub.add_option("--duration", a->duration_s, "Simulated seconds per size (default 60)")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_positive())
       ->type_name("S");
   sub.add_flag("--fast", a->fast, "As fast as possible instead of real time");
   sub.add_option("--out", a->out, "Folder for the stats, sweep.csv and plots (default sweep)")
@@ -118,7 +120,9 @@ CommandRun add_sweep(CLI::App& sub) {
   sub.add_option("--bg-threads", a->bg_threads, "Background threads (overrides the scenario)")
       ->check(CLI::Range(0, 256))
       ->type_name("N");
-  sub.add_option("--seed", a->seed, "Seed of every run (default 1)")->type_name("N");
+  sub.add_option("--seed", a->seed, "Seed of every run (default 1)")
+      ->check(whole_number_u64())
+      ->type_name("N");
   sub.add_option("--size-macro", a->macro, "Macro that carries the size (default SWARM_SIZE)")
       ->type_name("NAME");
   sub.add_flag("--summaries", a->summaries,
@@ -162,6 +166,13 @@ CommandRun add_sweep(CLI::App& sub) {
       o.defines.push_back(a->macro + "=" + std::to_string(n));
       const auto s = load_scenario_or_report(o);
       if (!s) return kExitBadInput;
+      if (!std::binary_search(s->macros_read.begin(), s->macros_read.end(), a->macro)) {
+        // Its runs would all be one scenario, labelled with sizes it never had.
+        std::cerr << "aerie sweep: " << a->scenario.file << " never uses the macro '"
+                  << edl::clip(a->macro) << "' that --size-macro names"
+                  << edl::did_you_mean(a->macro, s->macros_read) << '\n';
+        return kExitBadInput;
+      }
       if (!initialize_or_report(*s, a->scenario.file, a->threads, a->bg_threads, a->seed)) {
         std::cerr << "aerie sweep: size " << n << " refused\n";
         return kExitBadInput;

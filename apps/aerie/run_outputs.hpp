@@ -16,6 +16,7 @@
 #include "aerie/core/simulation.hpp"
 #include "aerie/core/station.hpp"
 #include "aerie/flight/swarm_outputs.hpp"
+#include "number_options.hpp"
 #include "scenario_options.hpp"
 
 namespace aerie::app {
@@ -45,7 +46,7 @@ inline void add_output_options(CLI::App& sub, OutputFlags& f) {
       ->type_name("FILE");
   sub.add_option("--trajectory-rate", f.trajectory_rate_hz,
                  "Rows per UAV per simulated second in --trajectories (default 1)")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_positive())
       ->type_name("HZ");
 }
 

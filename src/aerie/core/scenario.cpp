@@ -71,7 +71,10 @@ std::vector<std::filesystem::path> LoadedScenario::files() const {
 std::unique_ptr<LoadedScenario> load_scenario(const std::filesystem::path& file,
                                               const edl::ReadOptions& options) {
   auto s = std::make_unique<LoadedScenario>();
-  s->station = load_scenario(file, options, s->sources, s->diags);
+  if (std::optional<edl::Document> doc = edl::read_file(file, options, s->sources, s->diags)) {
+    s->macros_read = doc->macros_read;
+    s->station = build_scenario(*doc, s->sources, s->diags);
+  }
   return s;
 }
 
@@ -79,7 +82,10 @@ std::unique_ptr<LoadedScenario> load_scenario_text(std::string_view text, std::s
                                                    const edl::ReadOptions& options) {
   auto s = std::make_unique<LoadedScenario>();
   std::optional<edl::Document> doc = edl::read_string(text, name, options, s->sources, s->diags);
-  if (doc) s->station = build_scenario(*doc, s->sources, s->diags);
+  if (doc) {
+    s->macros_read = doc->macros_read;
+    s->station = build_scenario(*doc, s->sources, s->diags);
+  }
   return s;
 }
 

@@ -23,7 +23,8 @@ std::unique_ptr<Station> build_scenario(const edl::Document& doc, const edl::Sou
 struct LoadedScenario {
   edl::SourceManager sources;
   edl::Diagnostics diags;
-  std::unique_ptr<Station> station;  // null when it could not be built
+  std::unique_ptr<Station> station;      // null when it could not be built
+  std::vector<std::string> macros_read;  // edl::Document::macros_read (sorted)
 
   bool ok() const { return station != nullptr && !diags.has_errors(); }
   std::string messages() const { return diags.format(sources); }

@@ -19,6 +19,7 @@ std::optional<Document> finish(const std::vector<Token>& tokens, const Preproces
   if (pp.truncated()) return std::nullopt;
   std::optional<Document> doc = parse_tokens(tokens, diags, parse);
   if (preprocess_failed || diags.error_count() != errors_before) return std::nullopt;
+  if (doc) doc->macros_read.assign(pp.macros_read().begin(), pp.macros_read().end());
   return doc;
 }
 
@@ -27,6 +28,7 @@ std::optional<Document> finish(const std::vector<Token>& tokens, const Preproces
 std::optional<Document> read_file(const std::filesystem::path& path, const ReadOptions& options,
                                   SourceManager& sources, Diagnostics& diags) {
   const std::size_t errors_before = diags.error_count();
+  diags.set_error_limit(options.max_errors);
   Preprocessor pp(options, sources, diags);
   const std::vector<Token> tokens = pp.run_file(path);
   return finish(tokens, pp, options, diags, errors_before);
@@ -36,6 +38,7 @@ std::optional<Document> read_string(std::string_view text, std::string_view name
                                     const ReadOptions& options, SourceManager& sources,
                                     Diagnostics& diags) {
   const std::size_t errors_before = diags.error_count();
+  diags.set_error_limit(options.max_errors);
   Preprocessor pp(options, sources, diags);
   const std::vector<Token> tokens = pp.run_string(text, name);
   return finish(tokens, pp, options, diags, errors_before);

@@ -15,8 +15,9 @@ namespace aerie::edl {
 
 struct ReadOptions {
   std::vector<std::filesystem::path> include_dirs;  // -I, searched after the includer's folder
-  std::vector<std::pair<std::string, std::string>>
-      defines;  // -D NAME[=VALUE] (VALUE defaults to 1)
+  // -D: each (NAME, VALUE) is read as `#define NAME VALUE` before the file, so an empty VALUE
+  // defines NAME as empty. (The command line turns `-D NAME` into (NAME, "1"), as cpp does.)
+  std::vector<std::pair<std::string, std::string>> defines;
   std::size_t max_include_depth = 64;
   std::size_t max_macro_expansion_depth = 256;
 
@@ -29,11 +30,14 @@ struct ReadOptions {
   std::size_t max_file_size_bytes = 64u << 20;
   std::size_t max_tokens = 4'000'000;   // after preprocessing, all files together
   std::size_t max_nesting_depth = 256;  // ( { [ nested inside each other
-  std::size_t max_errors = 50;          // stop reading after this many errors
+  // Stop reading after this many errors (0: never). Reading applies it to the Diagnostics
+  // too, so whoever reports to them next (the factory) stops at the same count.
+  std::size_t max_errors = kDefaultMaxErrors;
 };
 
 // Reads and parses a file. On any error returns std::nullopt; the problems are in `diags`,
-// and `sources` holds every file that was read (for formatting the messages).
+// and `sources` holds every file that was read (for formatting the messages). Sets the error
+// limit of `diags` to options.max_errors.
 std::optional<Document> read_file(const std::filesystem::path& path, const ReadOptions& options,
                                   SourceManager& sources, Diagnostics& diags);
 

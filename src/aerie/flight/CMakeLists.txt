@@ -69,7 +69,7 @@ if(TARGET aerie_core AND TARGET aerie_fdm)
     "--trajectories: output .*demo2.epp would overwrite the scenario file"
     $<TARGET_FILE:aerie> run --fast --duration 1 ${demo2} --trajectories ${demo2})
   aerie_expect(flight.run_refuses_an_unwritable_output_before_running 2
-    "^aerie: --summary: cannot write /nonexistent-dir/s.json: No such file or directory"
+    "aerie: --summary: cannot write /nonexistent-dir/s.json: No such file or directory"
     $<TARGET_FILE:aerie> run --fast --duration 1 --quiet ${demo2} --summary /nonexistent-dir/s.json)
   foreach(flag --stats --frames-csv --summary --trajectories)
     string(REPLACE "-" "" what ${flag})
@@ -81,6 +81,6 @@ endif()
 if(TARGET aerie_core AND TARGET aerie_fdm)
   # dump shows where each generated UAV was placed (the build step of run, with its seed).
   aerie_expect(flight.dump_shows_generated_placement 0
-    "uav100: UAV +\\[[^]]*\\] +id = 100 .* initXPos = -?[0-9]+\\.[0-9]+ m +initYPos = -?[0-9]+\\.[0-9]+ m"
+    "uav100: UAV.*id = 100.*initXPos = -?[0-9]+\\.[0-9]+ m\n *initYPos = -?[0-9]+\\.[0-9]+ m\n"
     $<TARGET_FILE:aerie> dump -D SWARM_SIZE=2 ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp)
 endif()

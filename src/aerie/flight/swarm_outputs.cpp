@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "aerie/base/json_text.hpp"
 #include "aerie/base/units.hpp"
 #include "aerie/core/factory.hpp"
 #include "aerie/core/player.hpp"
@@ -74,7 +75,7 @@ void SummaryWriter::on_snapshot(const core::Snapshot& snap, const core::FrameRec
 
 void SummaryWriter::on_finish(const core::RunReport& /*report*/) {
   if (!out_.is_open()) return;
-  out_.write(summary_.to_json().dump(2) + "\n");
+  out_.write(json_text(summary_.to_json()) + "\n");
   const std::string e = out_.close();
   if (!e.empty()) fail(e);
 }

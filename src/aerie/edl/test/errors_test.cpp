@@ -283,7 +283,7 @@ TEST(Errors, BadDefines) {
 TEST(Errors, BadIfExpressions) {
   const auto r = read_text(
       "#if 1 +\n#endif\n#if (1\n#endif\n#if 1 / 0\n#endif\n#if\n#endif\n#if 1.5\n#endif\n"
-      "#if defined\n#endif\n#if 2 3\n#endif\n( R )");
+      "#if defined\n#endif\n#if 2 3\n#endif\n#if 99999999999999999999\n#endif\n( R )");
   EXPECT_FALSE(r.doc);
   EXPECT_EQ(line_with(r.messages, "test.edl:1:"),
             "test.edl:1:2: error: bad #if expression: expected a value at the end of the line");
@@ -298,7 +298,10 @@ TEST(Errors, BadIfExpressions) {
             "test.edl:11:5: error: bad #if expression: 'defined' needs a macro name");
   EXPECT_EQ(line_with(r.messages, "test.edl:13:"),
             "test.edl:13:7: error: bad #if expression: unexpected number 3");
-  EXPECT_EQ(r.diags.error_count(), 7u) << r.messages;
+  EXPECT_EQ(line_with(r.messages, "test.edl:15:"),
+            "test.edl:15:5: error: bad #if expression: '99999999999999999999' does not fit in 64 "
+            "bits");
+  EXPECT_EQ(r.diags.error_count(), 8u) << r.messages;
 }
 
 TEST(Errors, DeeplyNestedIfExpressionIsAnErrorNotACrash) {
@@ -387,6 +390,49 @@ TEST(Errors, ErrorFloodStopsAtTheLimit) {
   EXPECT_FALSE(r.doc);
   EXPECT_EQ(r.diags.error_count(), 10u);
   EXPECT_NE(line_with(r.messages, "too many errors"), "");
+  EXPECT_EQ(r.diags.error_limit(), 10u);  // passed on to whoever reports next (the factory)
+}
+
+TEST(Errors, NumberOutOfRangeAtItsPlaceInEveryPosition) {
+  const auto r = read_text(
+      "#define HIGH 1e309\n"
+      "( Player initAlt: 1e309\n"
+      "  initVelocity: ( Knots -1e999 )\n"
+      "  pos: [ 1 1e400 2 ]\n"
+      "  id: 99999999999999999999999999999999999999999999999999999999999999999999999999999999"
+      "9999999999999999999999999999999999999999999999999999999999999999999999999999999999999"
+      "9999999999999999999999999999999999999999999999999999999999999999999999999999999999999"
+      "9999999999999999999999999999999999999999999999999999999999999999999999999999999999999"
+      "99999999999999\n"
+      "  alt: HIGH )\n");
+  EXPECT_FALSE(r.doc);
+  EXPECT_EQ(line_with(r.messages, "test.edl:1:"),
+            "test.edl:1:14: error: number out of range: 1e309 (the largest magnitude a number may "
+            "have is about 1.8e308)");
+  EXPECT_NE(line_with(r.messages, "test.edl:2:19: error: number out of range: 1e309 "), "");
+  EXPECT_NE(line_with(r.messages, "test.edl:3:25: error: number out of range: -1e999 "), "");
+  EXPECT_NE(line_with(r.messages, "test.edl:4:12: error: number out of range: 1e400 "), "");
+  EXPECT_NE(line_with(r.messages, "test.edl:5:7: error: number out of range: 999999999"), "");
+  // Reported once, at the literal: no "has no value" or "vector holds only numbers" after it.
+  EXPECT_EQ(r.diags.error_count(), 5u) << r.messages;
+}
+
+TEST(Errors, MessagesQuoteAtMostEightyBytesOfTheText) {
+  const std::string big(1 << 20, 'Q');
+  const std::string clipped = std::string(77, 'Q') + "...";
+  const auto r = read_text("#" + big + "\n#error " + big + "\n#include \"" + big + "\"\n#define " +
+                           big + " 1\n#define " + big + " 2\n( " + big + "\n  " + big + ": )\n");
+  EXPECT_FALSE(r.doc);
+  EXPECT_EQ(line_with(r.messages, "test.edl:1:"),
+            "test.edl:1:2: error: unknown preprocessor directive '#" + clipped + "'");
+  EXPECT_EQ(line_with(r.messages, "test.edl:2:"), "test.edl:2:1: error: #error " + clipped);
+  EXPECT_EQ(line_with(r.messages, "test.edl:3:"),
+            "test.edl:3:10: error: cannot find include file '" + clipped + "' (searched .)");
+  EXPECT_EQ(line_with(r.messages, "test.edl:5:"),
+            "test.edl:5:9: warning: macro '" + clipped + "' redefined");
+  EXPECT_EQ(line_with(r.messages, "test.edl:7:"),
+            "test.edl:7:3: error: slot '" + clipped + ":' has no value (found ')')");
+  EXPECT_LT(r.messages.size(), 2000u) << r.messages.substr(0, 2000);
 }
 
 TEST(Errors, NestingDepthLimit) {
