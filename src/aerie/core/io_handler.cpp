@@ -169,6 +169,7 @@ void IoHub::start(Simulation& sim) {
 void IoHub::publish(const Snapshot& published, const FrameRecord& timing) {
   for (auto& cp : channels_) {
     Channel& c = *cp;
+    if (c.delivery == IoHandler::Delivery::None) continue;
     const bool every = c.delivery == IoHandler::Delivery::Every;
     if (every && published.frame() % c.stride != 0) continue;
     std::unique_ptr<Channel::Item> item = c.take_spare();

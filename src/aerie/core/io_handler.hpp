@@ -59,7 +59,9 @@ struct RunReport {
 
 class IoHandler : public Component {
  public:
-  enum class Delivery : std::uint8_t { Latest, Every };
+  // Latest: the newest snapshot; Every: every stride()-th, in order; None: no snapshots at all
+  // (a handler that only writes at the end, or only talks to the I/O thread).
+  enum class Delivery : std::uint8_t { Latest, Every, None };
 
   static void declare_slots(SlotTable<IoHandler>& t);  // none of its own
 

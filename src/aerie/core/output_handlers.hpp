@@ -29,6 +29,7 @@ class FrameLogWriter final : public FileHandler {
 class StatsWriter final : public FileHandler {
  public:
   static void declare_slots(SlotTable<StatsWriter>& t);  // file (from FileHandler)
+  Delivery delivery() const override { return Delivery::None; }
   void open(const Simulation& sim) override;
   void on_snapshot(const Snapshot& /*published*/, const FrameRecord& /*timing*/) override {}
   void on_finish(const RunReport& report) override;
