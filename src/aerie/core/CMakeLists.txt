@@ -1,5 +1,5 @@
 aerie_add_library(core SOURCES
-  component.cpp factory.cpp player.cpp simulation.cpp station.cpp system.cpp io_handler.cpp
+  component.cpp factory.cpp slot.cpp player.cpp simulation.cpp station.cpp system.cpp io_handler.cpp
   output_file.cpp output_handlers.cpp
   scheduler.cpp worker_pool.cpp clock.cpp frame_stats.cpp scenario.cpp describe.cpp plugin.cpp
   DEPS aerie_edl aerie_base Threads::Threads nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

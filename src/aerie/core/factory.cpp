@@ -11,56 +11,9 @@
 namespace aerie::core {
 
 // ---------------------------------------------------------------------------------------------
-// Slot kinds and units
+// Messages about values
 
 namespace {
-
-struct UnitDef {
-  std::string_view name;
-  SlotKind kind;
-  double to_si;
-};
-
-// The unit forms a scenario may write, by kind. Facts from base/units.hpp.
-constexpr std::array kUnits{
-    UnitDef{"Meters", SlotKind::Distance, 1.0},
-    UnitDef{"Feet", SlotKind::Distance, units::kFootToMeter},
-    UnitDef{"NauticalMiles", SlotKind::Distance, units::kNauticalMileToMeter},
-    UnitDef{"Kilometers", SlotKind::Distance, units::kKilometerToMeter},
-    UnitDef{"Degrees", SlotKind::Angle, units::kDegToRad},
-    UnitDef{"Radians", SlotKind::Angle, 1.0},
-    UnitDef{"Seconds", SlotKind::Time, 1.0},
-    UnitDef{"MilliSeconds", SlotKind::Time, 1e-3},
-    UnitDef{"Minutes", SlotKind::Time, units::kMinuteToSecond},
-    UnitDef{"Hours", SlotKind::Time, units::kHourToSecond},
-    UnitDef{"MetersPerSecond", SlotKind::Speed, 1.0},
-    UnitDef{"Knots", SlotKind::Speed, units::kKnotToMps},
-    UnitDef{"FeetPerSecond", SlotKind::Speed, units::kFpsToMps},
-    UnitDef{"Hertz", SlotKind::Frequency, 1.0},
-};
-
-const UnitDef* find_unit(std::string_view name) {
-  for (const auto& u : kUnits) {
-    if (u.name == name) return &u;
-  }
-  return nullptr;
-}
-
-}  // namespace
-
-std::vector<std::string> unit_forms(SlotKind kind) {
-  std::vector<std::string> out;
-  for (const auto& u : kUnits) {
-    if (u.kind == kind) out.emplace_back(u.name);
-  }
-  return out;
-}
-
-namespace {
-
-std::vector<std::string> unit_names(SlotKind kind) {
-  return unit_forms(kind);
-}
 
 std::string join(const std::vector<std::string>& names, std::string_view sep = ", ") {
   std::string out;
@@ -80,7 +33,7 @@ std::string describe_node(const edl::Node& n) {
     case edl::NodeKind::Identifier:
       return "the name '" + edl::clip(n.text) + "'";
     case edl::NodeKind::Form: {
-      if (const UnitDef* u = find_unit(n.text)) {
+      if (const UnitForm* u = find_unit_form(n.text)) {
         return "a " + std::string(kind_name(u->kind)) + " ( " + n.text + " ... )";
       }
       return "a ( " + edl::clip(n.text) + " ... ) form";
@@ -94,66 +47,6 @@ std::string describe_node(const edl::Node& n) {
 }
 
 }  // namespace
-
-std::string_view kind_name(SlotKind kind) {
-  switch (kind) {
-    case SlotKind::Distance:
-      return "distance";
-    case SlotKind::Angle:
-      return "angle";
-    case SlotKind::Time:
-      return "time";
-    case SlotKind::Speed:
-      return "speed";
-    case SlotKind::Frequency:
-      return "frequency";
-    case SlotKind::Number:
-      return "number";
-    case SlotKind::Integer:
-      return "integer";
-    case SlotKind::Bool:
-      return "bool";
-    case SlotKind::String:
-      return "string";
-    case SlotKind::Identifier:
-      return "identifier";
-    case SlotKind::Vector:
-      return "vector";
-    case SlotKind::Component:
-      return "component";
-    case SlotKind::List:
-      return "list";
-  }
-  return "?";
-}
-
-std::string_view si_unit(SlotKind kind) {
-  switch (kind) {
-    case SlotKind::Distance:
-      return "m";
-    case SlotKind::Angle:
-      return "rad";
-    case SlotKind::Time:
-      return "s";
-    case SlotKind::Speed:
-      return "m/s";
-    case SlotKind::Frequency:
-      return "Hz";
-    default:
-      return "";
-  }
-}
-
-std::string format_si(double value, std::string_view unit) {
-  std::array<char, 64> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), value);
-  std::string out(buf.data(), res.ptr);
-  if (!unit.empty()) {
-    out += ' ';
-    out += unit;
-  }
-  return out;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Registry
@@ -342,7 +235,7 @@ std::unique_ptr<Component> Builder::build(const edl::Node& node, const TypeInfo*
   const TypeInfo* type = factory_.find(node.text);
   if (type == nullptr) {
     std::string msg = "unknown type '" + edl::clip(node.text) + "'";
-    if (find_unit(node.text) != nullptr) {
+    if (find_unit_form(node.text) != nullptr) {
       msg += " (a unit, not a " + wanted + ")";
     } else {
       msg += edl::did_you_mean(node.text, factory_.type_names());
@@ -450,11 +343,11 @@ bool Builder::convert_real(const SlotSpec& spec, const edl::Node& value, double&
     out = value.number * spec.bare_scale;
     return check_range(spec, value, out);
   }
-  const auto units = unit_names(kind);
+  const auto units = unit_forms(kind);
   const std::string expected =
       std::string(kind_name(kind)) + (units.empty() ? "" : " (a number or " + join(units) + ")");
   if (value.kind == edl::NodeKind::Form && kind != SlotKind::Number) {
-    const UnitDef* unit = find_unit(value.text);
+    const UnitForm* unit = find_unit_form(value.text);
     if (unit != nullptr && unit->kind == kind) {
       if (value.args.size() != 1 || value.args[0]->kind != edl::NodeKind::Number ||
           !value.slots.empty()) {

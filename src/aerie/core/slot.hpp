@@ -51,6 +51,15 @@ std::string_view si_unit(SlotKind kind);
 // The unit forms a value of this kind may be written in ("Meters", "Feet", ...).
 std::vector<std::string> unit_forms(SlotKind kind);
 
+// A unit form a scenario may write: `( Feet 14000 )` is a distance of 14000 * 0.3048 m.
+struct UnitForm {
+  std::string_view name;
+  SlotKind kind;
+  double to_si;
+};
+// The unit form of that name, or null.
+const UnitForm* find_unit_form(std::string_view name);
+
 struct LabeledComponent {
   std::string label;
   std::unique_ptr<Component> component;
