@@ -19,7 +19,7 @@ std::filesystem::path find_plugin(const std::string& name) {
   for (std::string dir; std::getline(dirs, dir, ':');) {
     if (dir.empty()) continue;
     for (const std::string& file : {name, "lib" + name + ".so", name + ".so"}) {
-      const fs::path candidate = fs::path(dir) / file;
+      fs::path candidate = fs::path(dir) / file;
       if (fs::is_regular_file(candidate, ec)) return candidate;
     }
   }

@@ -1,13 +1,10 @@
-# The swarm layer. The pure parts (neighbour index, Reynolds vectors, SimAP control laws, run
-# summary) depend only on base; the UAV player and its systems sit on core and fdm.
-set(AERIE_FLIGHT_SOURCES neighbour_index.cpp reynolds.cpp simap_law.cpp swarm_summary.cpp)
-set(AERIE_FLIGHT_DEPS aerie_base nlohmann_json::nlohmann_json)
-if(TARGET aerie_core AND TARGET aerie_fdm)
-  list(APPEND AERIE_FLIGHT_SOURCES
-    swarm_world.cpp flight_model.cpp swarm_autopilot.cpp simap.cpp waypoint.cpp navigation.cpp
-    onboard_control_agent.cpp reynolds_agent.cpp uav.cpp random_swarm.cpp swarm_outputs.cpp)
-  list(APPEND AERIE_FLIGHT_DEPS aerie_core aerie_fdm)
-endif()
+# The swarm layer, on core (the tree) and fdm (the flight dynamics engine). The pure parts
+# (neighbour index, Reynolds vectors, SimAP's control laws, the run summary) use no tree and
+# are tested on their own; the UAV player and its systems are the tree's adapters.
+set(AERIE_FLIGHT_SOURCES neighbour_index.cpp reynolds.cpp simap_law.cpp swarm_summary.cpp
+  swarm_world.cpp flight_model.cpp swarm_autopilot.cpp simap.cpp waypoint.cpp navigation.cpp
+  onboard_control_agent.cpp reynolds_agent.cpp uav.cpp random_swarm.cpp swarm_outputs.cpp)
+set(AERIE_FLIGHT_DEPS aerie_base aerie_core aerie_fdm nlohmann_json::nlohmann_json)
 # An OBJECT library rather than aerie_add_library's static one: the types register themselves
 # with the Factory from static initialisers that nothing references, which a static archive
 # would drop at link time. Otherwise the same settings as aerie_add_library.
@@ -21,16 +18,13 @@ target_compile_definitions(aerie_flight PRIVATE AERIE_FLIGHT_SOURCE_DATA_DIR="${
   AERIE_FLIGHT_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aerie")
 
 set(AERIE_FLIGHT_TESTS test/neighbour_index_test.cpp test/reynolds_test.cpp
-  test/swarm_summary_test.cpp)
-if(TARGET aerie_core AND TARGET aerie_fdm)
-  list(APPEND AERIE_FLIGHT_TESTS test/simap_flight_test.cpp test/swarm_scenario_test.cpp
-    test/swarm_io_test.cpp)
-endif()
+  test/swarm_summary_test.cpp test/simap_flight_test.cpp test/swarm_scenario_test.cpp
+  test/swarm_io_test.cpp)
 aerie_add_test(aerie_flight_tests SOURCES ${AERIE_FLIGHT_TESTS} DEPS aerie_flight)
 
 # The plugin example, as a user builds it: install into a fresh prefix, build
 # examples/custom_agent with find_package(aerie), run it with --plugin.
-if(AERIE_BUILD_TESTS AND TARGET aerie_core AND TARGET aerie_fdm)
+if(AERIE_BUILD_TESTS)
   add_test(NAME flight.plugin_example
            COMMAND sh ${CMAKE_SOURCE_DIR}/examples/custom_agent/run_example.sh
                    ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plugin_example)
@@ -39,7 +33,7 @@ if(AERIE_BUILD_TESTS AND TARGET aerie_core AND TARGET aerie_fdm)
 endif()
 
 # Scenario errors found by `check` (the same build step as `run`): file:line:col and exit 2.
-if(TARGET aerie_core AND TARGET aerie_fdm)
+block()
   set(bad ${CMAKE_CURRENT_SOURCE_DIR}/test/bad)
   aerie_expect(flight.check_refuses_a_missing_aircraft 2
     "no_such_aircraft.edl:5:26: error: aircraft 'aircraft/no_such_plane' not found"
@@ -77,10 +71,8 @@ if(TARGET aerie_core AND TARGET aerie_fdm)
       "aerie: cannot write /dev/full: No space left on device"
       $<TARGET_FILE:aerie> run --fast --duration 2 --quiet ${demo2} ${flag} /dev/full)
   endforeach()
-endif()
-if(TARGET aerie_core AND TARGET aerie_fdm)
-  # dump shows where each generated UAV was placed (the build step of run, with its seed).
-  aerie_expect(flight.dump_shows_generated_placement 0
-    "uav100: UAV.*id = 100.*initXPos = -?[0-9]+\\.[0-9]+ m\n *initYPos = -?[0-9]+\\.[0-9]+ m\n"
-    $<TARGET_FILE:aerie> dump -D SWARM_SIZE=2 ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp)
-endif()
+endblock()
+# dump shows where each generated UAV was placed (the build step of run, with its seed).
+aerie_expect(flight.dump_shows_generated_placement 0
+  "uav100: UAV.*id = 100.*initXPos = -?[0-9]+\\.[0-9]+ m\n *initYPos = -?[0-9]+\\.[0-9]+ m\n"
+  $<TARGET_FILE:aerie> dump -D SWARM_SIZE=2 ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp)

@@ -6,7 +6,9 @@
 #include <sstream>
 #include <thread>
 
+#include "aerie/core/factory.hpp"
 #include "aerie/core/io_handler.hpp"
+#include "aerie/core/player.hpp"
 #include "aerie/core/scenario.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/core/station.hpp"
@@ -96,6 +98,55 @@ TEST(SwarmIo, AScenarioListsItsOwnOutputs) {
   std::stringstream json;
   json << summary.rdbuf();
   EXPECT_NE(json.str().find("\"frames\": 101"), std::string::npos) << json.str();
+}
+
+// A system of a UAV's `systems` list that notes where its owner was when it ran: before the
+// dynamics it sees the state of the previous frame, after them the new one.
+class PhaseProbe final : public core::System {
+ public:
+  static void declare_slots(core::SlotTable<PhaseProbe>& t) {
+    t.boolean("before", &PhaseProbe::before_, "run before the dynamics");
+  }
+  Phase tc_phase() const override { return before_ ? Phase::BeforeDynamics : Phase::AfterDynamics; }
+  void update_tc(const core::FrameContext& /*ctx*/) override {
+    seen_north_m.push_back(owner()->state().pos_ned_m.x);
+  }
+  std::vector<double> seen_north_m;
+
+ private:
+  bool before_ = false;
+};
+const core::Registration<PhaseProbe, core::System> kPhaseProbe{"TestPhaseProbe", "test"};
+
+TEST(SwarmSystems, ASystemSaysWhetherItRunsBeforeOrAfterTheDynamics) {
+  auto l = core::load_scenario_text(
+      "( Simulation latitude: 39.0084648 longitude: -104.8887177 players: {\n"
+      "  u1: ( UAV id: 1 initAlt: ( Feet 14000 ) dynamicsModel: ( FlightModel ) pilot: ( SimAP )\n"
+      "        systems: { b: ( TestPhaseProbe before: true ) a: ( TestPhaseProbe ) } ) } )",
+      "phase.edl");
+  ASSERT_TRUE(l->ok()) << l->messages();
+  l->sim().initialize(1);
+  const auto& systems = l->sim().players()[0]->systems();
+  PhaseProbe* before = nullptr;
+  PhaseProbe* after = nullptr;
+  for (core::System* s : systems) {
+    if (auto* p = dynamic_cast<PhaseProbe*>(s)) (before == nullptr ? before : after) = p;
+  }
+  ASSERT_NE(before, nullptr);
+  ASSERT_NE(after, nullptr);
+  std::vector<double> published{l->sim().snapshot()[0].pos_ned_m.x};
+  core::ManualClock clock;
+  for (int k = 0; k < 5; ++k) {
+    l->sim().step(clock);
+    published.push_back(l->sim().snapshot()[0].pos_ned_m.x);
+  }
+  ASSERT_EQ(before->seen_north_m.size(), 5U);
+  ASSERT_EQ(after->seen_north_m.size(), 5U);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(before->seen_north_m[k], published[k]) << "frame " << k + 1;     // k-1's state
+    EXPECT_EQ(after->seen_north_m[k], published[k + 1]) << "frame " << k + 1;  // k's state
+    EXPECT_NE(published[k], published[k + 1]);
+  }
 }
 
 }  // namespace
