@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -13,6 +14,8 @@
 #include "aerie/core/simulation.hpp"
 #include "aerie/core/station.hpp"
 #include "aerie/flight/swarm_outputs.hpp"
+#include "aerie/flight/uav.hpp"
+#include "aerie/flight/vehicle.hpp"
 
 namespace aerie::flight {
 namespace {
@@ -147,6 +150,40 @@ TEST(SwarmSystems, ASystemSaysWhetherItRunsBeforeOrAfterTheDynamics) {
     EXPECT_EQ(after->seen_north_m[k], published[k + 1]) << "frame " << k + 1;  // k's state
     EXPECT_NE(published[k], published[k + 1]);
   }
+}
+
+// What the vehicle interface reports for the Rascal trimmed level at 14,000 ft and 45 kt, in
+// SI: checked against the 1976 standard atmosphere and the physics of level flight.
+TEST(VehicleInterface, TrimmedLevelFlightInSIUnits) {
+  auto l = core::load_scenario_text(
+      "( Simulation latitude: 39.0084648 longitude: -104.8887177 players: {\n"
+      "  u1: ( UAV id: 1 initAlt: ( Feet 14000 ) initHeading: ( Degrees 90 )\n"
+      "        dynamicsModel: ( FlightModel ) pilot: ( SimAP ) ) } )",
+      "vehicle.edl");
+  ASSERT_TRUE(l->ok()) << l->messages();
+  l->sim().initialize(1);  // the trimmed start, before SimAP's first (full-throttle) command
+  auto* uav = dynamic_cast<UAV*>(l->sim().players()[0]);
+  ASSERT_NE(uav, nullptr);
+  const VehicleState& v = uav->dynamics()->vehicle_state();
+  EXPECT_FALSE(v.failed);
+  EXPECT_NEAR(v.altitude_msl_m, 4267.2, 1.0);
+  EXPECT_NEAR(v.psi_rad, 1.5708, 0.01);           // east
+  EXPECT_NEAR(v.true_airspeed_mps, 23.15, 0.05);  // 45 kt
+  EXPECT_NEAR(v.velocity_ned_mps.y, 23.15, 0.1);
+  EXPECT_NEAR(v.static_pressure_pa, 59530.0, 150.0);  // ISA at 4,267 m
+  EXPECT_NEAR(v.air_temperature_k, 260.4, 0.3);
+  EXPECT_NEAR(v.air_density_kg_m3, 0.7965, 0.005);
+  // EAS = TAS sqrt(rho / rho0); q = rho V^2 / 2.
+  EXPECT_NEAR(v.equivalent_airspeed_mps, 23.15 * std::sqrt(0.7965 / 1.225), 0.1);
+  EXPECT_NEAR(v.dynamic_pressure_pa, 0.5 * v.air_density_kg_m3 * 23.15 * 23.15, 2.0);
+  // Level, unaccelerated flight: the accelerometer reads one g up, tilted by the trim pitch
+  // (x: g sin theta, z: -g cos theta in body axes).
+  const double g = 9.80;
+  EXPECT_GT(v.theta_rad, 0.0);
+  EXPECT_NEAR(v.specific_force_body_mps2.x, g * std::sin(v.theta_rad), 0.1);
+  EXPECT_NEAR(v.specific_force_body_mps2.z, -g * std::cos(v.theta_rad), 0.1);
+  EXPECT_NEAR(v.specific_force_body_mps2.y, 0.0, 0.05);
+  EXPECT_LT(norm(v.body_rates_rad_s), 1e-3);
 }
 
 }  // namespace
