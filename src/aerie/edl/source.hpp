@@ -9,6 +9,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "aerie/base/spelling.hpp"
 #include "aerie/edl/syntax.hpp"
 
 namespace aerie::edl {
@@ -66,8 +67,8 @@ class Diagnostics {
   std::size_t error_count_ = 0;
 };
 
-// Closest candidates to `name` by edit distance, for "did you mean" hints (at most `max`).
-std::vector<std::string> closest_names(std::string_view name, const std::vector<std::string>& known,
-                                       std::size_t max = 3);
+// Closest candidates to `name` by edit distance, for "did you mean" hints (in base, which the
+// transports' URL parser shares).
+using aerie::closest_names;
 
 }  // namespace aerie::edl
