@@ -55,4 +55,14 @@ std::vector<std::string> closest_names(std::string_view name, const std::vector<
   return out;
 }
 
+std::string format_did_you_mean(const std::vector<std::string>& hints) {
+  if (hints.empty()) return {};
+  std::string out = "; did you mean ";
+  for (std::size_t i = 0; i < hints.size(); ++i) {
+    if (i > 0) out += i + 1 == hints.size() ? " or " : ", ";
+    out += "'" + hints[i] + "'";
+  }
+  return out + "?";
+}
+
 }  // namespace aerie

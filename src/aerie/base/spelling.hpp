@@ -15,4 +15,8 @@ namespace aerie {
 std::vector<std::string> closest_names(std::string_view name, const std::vector<std::string>& known,
                                        std::size_t max = 3);
 
+// "; did you mean 'a'?", "; did you mean 'a' or 'b'?", "; did you mean 'a', 'b' or 'c'?" to
+// end a message with, or "" when there are no hints.
+std::string format_did_you_mean(const std::vector<std::string>& hints);
+
 }  // namespace aerie

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "aerie/base/spelling.hpp"
 #include "aerie/base/units.hpp"
 
 namespace aerie::core {
@@ -72,14 +73,7 @@ std::string join(const std::vector<std::string>& names, std::string_view sep = "
 }
 
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& known) {
-  const auto close = edl::closest_names(name, known);
-  if (close.empty()) return {};
-  std::string out = "; did you mean ";
-  for (std::size_t i = 0; i < close.size(); ++i) {
-    if (i > 0) out += i + 1 == close.size() ? " or " : ", ";
-    out += "'" + close[i] + "'";
-  }
-  return out + "?";
+  return format_did_you_mean(edl::closest_names(name, known));
 }
 
 std::string describe_node(const edl::Node& n) {
