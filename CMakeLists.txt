@@ -22,6 +22,8 @@ find_package(Threads REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG QUIET)
+# Header-only parts of Boost (Asio, System) for the transports in src/aerie/io.
+find_package(Boost 1.74 REQUIRED)
 if(AERIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
@@ -35,7 +37,7 @@ endif()
 set(AERIE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Read-only shared reference folder")
 
 # Modules, bottom layer first; each folder is one library and dependencies only point down.
-foreach(module base edl fdm mavlink core flight hil dis view)
+foreach(module base io edl fdm mavlink core flight hil dis view)
   if(EXISTS ${CMAKE_SOURCE_DIR}/src/aerie/${module}/CMakeLists.txt)
     add_subdirectory(src/aerie/${module})
   endif()

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ clang libclang-rt-14-dev clang-format clang-tidy
   libgtest-dev libgmock-dev libbenchmark-dev
-  libpugixml-dev nlohmann-json3-dev libcli11-dev
+  libpugixml-dev nlohmann-json3-dev libcli11-dev libboost-dev
   python3 python3-matplotlib
 )
 
