@@ -8,4 +8,4 @@ target_link_libraries(aerie_io PRIVATE Boost::headers)
 aerie_add_test(aerie_io_tests SOURCES
   test/url_test.cpp test/udp_test.cpp test/tcp_test.cpp test/serial_test.cpp
   test/send_queue_test.cpp
-  DEPS aerie_io)
+  DEPS aerie_io PREFIX io.)
