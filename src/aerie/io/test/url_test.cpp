@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "aerie/io/io_service.hpp"
+
 #include <string>
 
 namespace aerie::io {
@@ -220,6 +222,22 @@ TEST(ParseUrl, MessagesQuoteLittleAndNoLocation) {
     EXPECT_EQ(m.find('\n'), std::string::npos);
     EXPECT_NE(m.rfind("error", 0), 0u) << "the caller adds 'file:line:col: error: '";
   }
+}
+
+TEST(IoServiceOpen, RefusesBadUrlsAndOptionsBeforeAnyIo) {
+  IoService io;  // never started: nothing is opened
+  try {
+    (void)io.open("udp://0.0.0.0:14540");
+    FAIL() << "accepted";
+  } catch (const UrlError& e) {
+    EXPECT_EQ(std::string(e.what()), parse_url("udp://0.0.0.0:14540").error);
+  }
+  TransportOptions spin;
+  spin.retry_initial_s = 0;
+  EXPECT_THROW((void)io.open("tcpout://127.0.0.1:5760", spin), std::invalid_argument);
+  TransportOptions bad_interface;
+  bad_interface.multicast_interface = "eth0";
+  EXPECT_THROW((void)io.open("udpin://239.1.2.3:3000", bad_interface), std::invalid_argument);
 }
 
 }  // namespace
