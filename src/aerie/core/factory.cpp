@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "aerie/base/spelling.hpp"
 #include "aerie/base/units.hpp"
 
 namespace aerie::core {

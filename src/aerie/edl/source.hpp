@@ -9,6 +9,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "aerie/base/spelling.hpp"
 #include "aerie/edl/syntax.hpp"
 
 namespace aerie::edl {
@@ -93,10 +94,9 @@ inline constexpr std::size_t kMaxQuotedBytes = 80;
 // UTF-8 sequence) followed by "...".
 std::string clip(std::string_view text, std::size_t max_bytes = kMaxQuotedBytes);
 
-// Closest candidates to `name` by edit distance, for "did you mean" hints (at most `max`).
-// Names longer than 256 bytes get no hints, and are offered as none.
-std::vector<std::string> closest_names(std::string_view name, const std::vector<std::string>& known,
-                                       std::size_t max = 3);
+// Closest candidates to `name` by edit distance, for "did you mean" hints (in base, which the
+// transports' URL parser shares).
+using aerie::closest_names;
 // The hint as messages end with it: "; did you mean 'type'?" (the names clipped), or "".
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& known);
 
