@@ -10,6 +10,8 @@
 
 #include <unistd.h>
 
+#include "test_data.hpp"
+
 namespace aerie::fdm {
 namespace {
 
@@ -467,8 +469,7 @@ TEST(FcsSystemFiles, FoundInTheSystemsFolder) {
 
 TEST(FcsRascal, ReferenceFlightControlLoadsAndRuns) {
   LoadReport report;
-  XmlDocument doc = XmlDocument::load_file(
-      std::string(AERIE_SHARED_DIR) + "/reference/rascal110-jsbsim/Rascal110-JSBSim.xml", report);
+  XmlDocument doc = XmlDocument::load_file(testing::reference_model_path(), report);
   ASSERT_TRUE(doc.ok()) << report.format();
   PropertyCatalog catalog;
   FlightControlSystem fcs = FlightControlSystem::load({doc.root().child("flight_control")}, doc,

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "test_data.hpp"
+
 namespace aerie::fdm {
 namespace {
 
@@ -417,8 +419,7 @@ class Reference {
 TEST(Function, EveryRascalFunctionMatchesAReferenceEvaluation) {
   LoadReport report;
   PropertyCatalog catalog;
-  XmlDocument doc = XmlDocument::load_file(
-      std::string(AERIE_SHARED_DIR) + "/reference/rascal110-jsbsim/Rascal110-JSBSim.xml", report);
+  XmlDocument doc = XmlDocument::load_file(testing::reference_model_path(), report);
   ASSERT_TRUE(doc.ok()) << report.format();
   std::vector<std::pair<pugi::xml_node, Function>> functions;
   for (pugi::xpath_node x : doc.root().select_nodes("//function")) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aerie/fdm/flight.hpp"
+#include "test_data.hpp"
 
 namespace aerie::fdm::testing {
 
@@ -42,13 +43,6 @@ inline Table read_csv(const std::string& path) {
     t.rows.push_back(std::move(row));
   }
   return t;
-}
-
-inline std::string data_dir() {
-  return std::string(AERIE_SOURCE_DIR) + "/src/aerie/fdm/test/data/jsbsim-rascal/";
-}
-inline std::string rascal_dir() {
-  return std::string(AERIE_SOURCE_DIR) + "/aircraft/rascal110";
 }
 
 inline InitialState initial_state_from_row0(const Table& t) {

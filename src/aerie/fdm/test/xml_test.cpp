@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "test_data.hpp"
+
 namespace aerie::fdm {
 namespace {
 
@@ -46,8 +48,7 @@ TEST(XmlDocument, MissingFileIsAnError) {
 
 TEST(XmlDocument, LoadsTheRascalReferenceModel) {
   LoadReport report;
-  XmlDocument doc = XmlDocument::load_file(
-      std::string(AERIE_SHARED_DIR) + "/reference/rascal110-jsbsim/Rascal110-JSBSim.xml", report);
+  XmlDocument doc = XmlDocument::load_file(testing::reference_model_path(), report);
   ASSERT_TRUE(doc.ok()) << report.format();
   EXPECT_STREQ(doc.root().name(), "fdm_config");
   EXPECT_GT(doc.line_of(doc.root().child("flight_control")), 100);
