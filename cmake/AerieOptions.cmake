@@ -27,15 +27,21 @@ function(aerie_add_library name)
   target_link_libraries(aerie_${name} PUBLIC ${ARG_DEPS} PRIVATE aerie_options)
 endfunction()
 
-# aerie_add_test(name SOURCES ... DEPS ...): one GoogleTest binary, each test its own ctest entry.
+# aerie_add_test(name SOURCES ... DEPS ... [PREFIX p]): one GoogleTest binary, each test its own
+# ctest entry, named p.Suite.Test when PREFIX is given (`ctest -R fdm` then selects a module).
 function(aerie_add_test name)
   if(NOT AERIE_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main aerie_options)
   target_compile_definitions(${name} PRIVATE
     AERIE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AERIE_SHARED_DIR="${AERIE_SHARED_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  set(prefix "")
+  if(ARG_PREFIX)
+    set(prefix "${ARG_PREFIX}.")
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       TEST_PREFIX "${prefix}")
 endfunction()
