@@ -28,7 +28,8 @@
 
 namespace aerie::fdm {
 
-// One compiled component; the concrete kinds live in fcs.cpp (and fcs_*.cpp).
+// One compiled component. The concrete kinds are declared in fcs_components.hpp (internal to
+// the library); their passes are in fcs.cpp and their loading in fcs_load.cpp.
 class FcsComponent {
  public:
   virtual ~FcsComponent() = default;

@@ -1,0 +1,223 @@
+#pragma once
+// The flight control components behind FlightControlSystem (fcs.hpp), shared by the runtime
+// (fcs.cpp: each component's run() and reset()) and the loader (fcs_load.cpp: XML to
+// components). Internal to the fdm library: code outside it uses fcs.hpp.
+//
+// Each class is one JSBSim component family; its comment names the XML elements it reads
+// (docs/fdm-format.md has the full table). The loader fills the public members once; run() is
+// const and keeps all per-aircraft memory in hidden slots of the property array.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "aerie/fdm/fcs.hpp"
+#include "aerie/fdm/function.hpp"
+#include "aerie/fdm/property.hpp"
+#include "aerie/fdm/table.hpp"
+
+namespace aerie::fdm::fcs {
+
+// FGJSBBase's conversion constants.
+inline constexpr double kRadToDeg = 57.295779513082320876798154814105;
+inline constexpr double kDegToRad = 0.017453292519943295769236907684886;
+
+inline double constrain(double lo, double x, double hi) {
+  if (x < lo) return lo;
+  if (x > hi) return hi;
+  return x;
+}
+
+// FGParameterValue: a number, or a property (a leading '-' negates).
+struct Param {
+  bool is_property = false;
+  PropertyId id = 0;
+  double value = 0.0;  // the number, or the sign of the property
+  [[nodiscard]] double get(const double* p) const { return is_property ? value * p[id] : value; }
+};
+
+// A component output slot. FGFCS ties the control surface positions so that writing the
+// radians also sets the degrees and the magnitude (and the other way round).
+struct OutputSlot {
+  PropertyId slot = 0;
+  enum class Link : std::uint8_t { kNone, kRad, kDeg } link = Link::kNone;
+  PropertyId other = 0;  // deg for kRad, rad for kDeg
+  PropertyId mag = 0;
+  bool has_mag = false;
+};
+
+// The parts every JSBSim component has (FGFCSComponent): inputs, outputs, clipping.
+class BasicComponent : public FcsComponent {
+ public:
+  std::vector<Param> inputs;
+  std::vector<OutputSlot> outputs;
+  bool clip = false;
+  bool cyclic = false;
+  Param clip_min, clip_max;
+
+  [[nodiscard]] double input(const double* p, std::size_t i = 0) const { return inputs[i].get(p); }
+
+  // FGFCSComponent::Clip then SetOutput.
+  void finish(double* p, double out) const {
+    if (clip) {
+      const double vmin = clip_min.get(p);
+      const double vmax = clip_max.get(p);
+      const double range = vmax - vmin;
+      // JSBSim aborts when max < min; a shared model must not, so it clamps as if min == max.
+      if (cyclic && range > 0.0) {
+        out = std::fmod(out - vmin, range) + vmin;
+        if (out < vmin) out += range;
+      } else {
+        out = range < 0.0 ? vmin : constrain(vmin, out, vmax);
+      }
+    }
+    write(p, out);
+  }
+
+  void write(double* p, double out) const {
+    for (const OutputSlot& o : outputs) {
+      p[o.slot] = out;
+      if (o.link == OutputSlot::Link::kRad) {
+        p[o.other] = out * kRadToDeg;
+        if (o.has_mag) p[o.mag] = std::fabs(out);
+      } else if (o.link == OutputSlot::Link::kDeg) {
+        p[o.other] = out * kDegToRad;
+        if (o.has_mag) p[o.mag] = std::fabs(p[o.other]);
+      }
+    }
+  }
+
+  void reset(double* /*props*/) const override {}  // stateless by default
+};
+
+// <summer>: the sum of its <input>s plus <bias> (FGSummer).
+class Summer final : public BasicComponent {
+ public:
+  double bias = 0.0;
+  void run(double* p, double dt, bool trimming) const override;
+};
+
+// <pure_gain>, <scheduled_gain> (gain x <table> x input) and <aerosurface_scale> (<domain> to
+// <range>, zero centred unless <zero_centered> is 0) (FGGain).
+class Gain final : public BasicComponent {
+ public:
+  enum class Kind : std::uint8_t { kPure, kScheduled, kAeroScale } kind = Kind::kPure;
+  Param gain{false, 0, 1.0};
+  std::optional<Table> table;
+  double in_min = -1.0, in_max = 1.0, out_min = 0.0, out_max = 0.0;
+  bool zero_centered = true;
+
+  void run(double* p, double dt, bool trimming) const override;
+};
+
+// <lag_filter>, <lead_lag_filter>, <washout_filter>, <second_order_filter> with <c1>..<c6>
+// (FGFilter): Tustin (bilinear) discretisations of lag, lead-lag, washout and second order.
+class Filter final : public BasicComponent {
+ public:
+  enum class Kind : std::uint8_t { kLag, kLeadLag, kWashout, kOrder2 } kind = Kind::kLag;
+  Param c[7];  // c[1]..c[6]
+  // Hidden state: the remembered input, the first-pass flag and the history.
+  PropertyId s_input = 0, s_init = 0, s_in1 = 0, s_in2 = 0, s_out1 = 0, s_out2 = 0;
+
+  void run(double* p, double dt, bool trimming) const override;
+
+  void reset(double* p) const override;
+};
+
+// <pid> with <kp>, <ki type=...>, <kd>, <pvdot>, <trigger> (FGPID; also <integrator>, which JSBSim
+// turns into a trapezoidal PID with ki = c1).
+class Pid final : public BasicComponent {
+ public:
+  enum class Integration : std::uint8_t {
+    kNone,
+    kRect,
+    kTrap,
+    kAb2,
+    kAb3
+  } integ = Integration::kNone;
+  bool standard = false;
+  Param kp, ki, kd;
+  bool has_pvdot = false, has_trigger = false;
+  Param pvdot, trigger;
+  PropertyId s_total = 0, s_prev = 0, s_prev2 = 0;
+
+  void run(double* p, double dt, bool trimming) const override;
+
+  void reset(double* p) const override { p[s_total] = p[s_prev] = p[s_prev2] = 0.0; }
+};
+
+// <deadband> with <width> and <gain> (FGDeadBand).
+class DeadBand final : public BasicComponent {
+ public:
+  Param width;
+  double gain = 1.0;
+  void run(double* p, double dt, bool trimming) const override;
+};
+
+// FGCondition: a comparison "property op value", or a group of conditions under AND / OR.
+struct Condition {
+  enum class Cmp : std::uint8_t { kEq, kNe, kGt, kGe, kLt, kLe };
+  bool group = false;
+  bool logic_and = true;
+  std::vector<Condition> children;
+  Param left;  // a property
+  Param right;
+  Cmp cmp = Cmp::kEq;
+
+  [[nodiscard]] bool eval(const double* p) const;
+};
+
+// <switch>: <default value=...> and <test logic="AND|OR" value=...> (FGSwitch); the value of
+// the first test that passes, else the default.
+class Switch final : public BasicComponent {
+ public:
+  struct Test {
+    bool is_default = false;
+    Condition condition;
+    Param value;
+  };
+  std::vector<Test> tests;
+
+  void run(double* p, double dt, bool trimming) const override;
+};
+
+// <kinematic> with <traverse> of <setting><position><time> and <noscale/> (FGKinemat): moves its
+// output towards the (scaled, clamped) input at the rates given by the detent settings; the state
+// is the first output property itself.
+class Kinematic final : public BasicComponent {
+ public:
+  std::vector<double> detents, times;
+  bool scale = true;
+
+  void run(double* p, double dt, bool trimming) const override;
+};
+
+// <actuator> with <lag>, <rate_limit>, <deadband_width>, <hysteresis_width>, <bias> and the
+// malfunction properties (FGActuator): lag, rate limit, deadband, hysteresis, bias in that order,
+// then clip.
+class Actuator final : public BasicComponent {
+ public:
+  bool has_lag = false;
+  Param lag;
+  bool has_incr = false, has_decr = false;
+  Param rate_incr, rate_decr;
+  double deadband_width = 0.0, hysteresis_width = 0.0, bias = 0.0;
+  PropertyId fail_zero = 0, fail_hardover = 0, fail_stuck = 0, saturated = 0;
+  PropertyId s_prev_out = 0, s_prev_hyst = 0, s_prev_rate = 0, s_lag_in = 0, s_lag_out = 0;
+  PropertyId s_initialized = 0;
+
+  void run(double* p, double dt, bool trimming) const override;
+
+  void reset(double* p) const override;
+};
+
+// <fcs_function>: a <function>, times the optional <input> (FGFCSFunction).
+class FcsFunction final : public BasicComponent {
+ public:
+  Function function;
+  void run(double* p, double dt, bool trimming) const override;
+};
+
+}  // namespace aerie::fdm::fcs
