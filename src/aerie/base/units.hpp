@@ -26,6 +26,9 @@ inline constexpr double kPoundToKilogram = 0.45359237;
 inline constexpr double kSlugToKilogram = 14.593902937206364;
 inline constexpr double kPoundForceToNewton = 4.4482216152605;
 
+// Standard gravity (the kilogram-force, and the g of load factors).
+inline constexpr double kStandardGravity_mps2 = 9.80665;
+
 inline constexpr double deg_to_rad(double deg) {
   return deg * kDegToRad;
 }

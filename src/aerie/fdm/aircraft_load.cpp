@@ -9,12 +9,13 @@
 
 #include "aerie/fdm/aircraft.hpp"
 #include "aerie/fdm/earth.hpp"
+#include "aerie/fdm/jsbsim_units.hpp"
 
 namespace aerie::fdm {
 
 namespace {
 
-constexpr double kLbToSlug = 1.0 / 32.174049;
+using jsbsim::kLbToSlug;
 
 std::string lower(std::string_view s) {
   std::string r(s);
@@ -310,7 +311,7 @@ void AircraftLoader::metrics(pugi::xml_node el) {
   constant("metrics/bw-ft", m_.wing_span_);
   constant("metrics/cbarw-ft", m_.chord_);
   constant("metrics/iw-rad", m_.wing_incidence_);
-  constant("metrics/iw-deg", m_.wing_incidence_ * 180.0 / 3.14159265358979323846);
+  constant("metrics/iw-deg", m_.wing_incidence_ * units::kRadToDeg);  // GetWingIncidenceDeg
   constant("metrics/Sh-sqft", htail_area);
   constant("metrics/lh-ft", htail_arm);
   constant("metrics/Sv-sqft", vtail_area);
@@ -499,7 +500,7 @@ void AircraftLoader::engine(pugi::xml_node el, std::size_t i) {
   const std::string kind = root.name();
   if (kind == "electric_engine") {
     e.kind = EngineKind::kElectric;
-    e.power_watts = child_number_as(root, "power", "WATTS", 745.7, edoc, report_);
+    e.power_watts = child_number_as(root, "power", "WATTS", jsbsim::kHpToWatts, edoc, report_);
   } else {
     report_.error(edoc.where(root), "engine type <" + kind +
                                         "> is not supported yet (only electric_engine; piston, "

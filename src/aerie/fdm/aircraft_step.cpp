@@ -6,14 +6,15 @@
 
 #include "aerie/fdm/aircraft.hpp"
 #include "aerie/fdm/earth.hpp"
+#include "aerie/fdm/jsbsim_units.hpp"
 
 namespace aerie::fdm {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-constexpr double kFpsToKts = 3600.0 * 0.3048 / 1852.0;  // JSBSim's fpstokts
-constexpr double kStandardGravity = 32.174049;
+using jsbsim::kFpsToKts;
+using units::kRadToDeg;
+constexpr double kStandardGravity = jsbsim::kSlugToLb;  // ft/s^2, for Nz
 
 bool finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -51,7 +52,7 @@ void AircraftModel::set_prop_rpm(AircraftState& s, double rpm) const {
 double AircraftModel::excess_power(const AircraftState& s, std::size_t i) const {
   const Engine& e = engines_[i];
   if (e.thruster != ThrusterKind::kPropeller) return 0.0;
-  return s.props[e.power_hp] * 550.0 - s.props[e.power_required];
+  return s.props[e.power_hp] * jsbsim::kHpToFtLbfPerSec - s.props[e.power_required];
 }
 
 void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt) const {
@@ -316,6 +317,7 @@ void AircraftModel::initialize(AircraftState& s, const InitialState& ic) const {
   s.props = catalog_.initial_values();
   s.failed = false;
   s.lift_lbf = 0.0;
+  // (deg * pi) / 180 rounds differently from deg * kDegToRad; the reference replays use this.
   const Vec3 ecef = earth::from_geodetic_msl(ic.lat_deg * std::numbers::pi / 180.0,
                                              ic.lon_deg * std::numbers::pi / 180.0, ic.alt_msl_ft);
   set_initial_state(s.eom, ecef, ic.phi_rad, ic.theta_rad, ic.psi_rad, ic.uvw_fps, ic.pqr_rad_s);

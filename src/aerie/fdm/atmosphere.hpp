@@ -7,6 +7,9 @@
 
 #include <array>
 
+#include "aerie/base/units.hpp"
+#include "aerie/fdm/jsbsim_units.hpp"
+
 namespace aerie::fdm {
 
 struct AtmosphereSample {
@@ -19,11 +22,12 @@ struct AtmosphereSample {
 class StandardAtmosphere final {
  public:
   // JSBSim's constants (FGAtmosphere.h): gas constant, molar mass of air, g0 and gamma.
-  static constexpr double kFtToM = 0.3048;
-  static constexpr double kKgToSlug = 0.06852168;
-  static constexpr double kRstar = 8.31432 * kKgToSlug / (1.8 * kFtToM * kFtToM);
+  static constexpr double kFtToM = units::kFootToMeter;
+  static constexpr double kKgToSlug = jsbsim::kKgToSlug;
+  static constexpr double kRstar =
+      8.31432 * kKgToSlug / (jsbsim::kKelvinToRankine * kFtToM * kFtToM);
   static constexpr double kMair = 28.9645 * kKgToSlug / 1000.0;
-  static constexpr double kG0_fps2 = 9.80665 / kFtToM;
+  static constexpr double kG0_fps2 = units::kStandardGravity_mps2 / kFtToM;
   static constexpr double kReng = kRstar / kMair;  // ft*lbf/(slug*R)
   static constexpr double kGamma = 1.4;
   static constexpr double kSeaLevelPressure_psf = 2116.228;

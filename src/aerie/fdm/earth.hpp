@@ -4,6 +4,7 @@
 // latitude, sea-level radius at the geocentric latitude, h-sl = |r| - that radius). All in
 // JSBSim's units: ft, s, rad. Stateless functions over ECEF vectors.
 
+#include "aerie/base/geodesy.hpp"
 #include "aerie/base/vec3.hpp"
 
 namespace aerie::fdm::earth {
@@ -12,7 +13,7 @@ inline constexpr double kSemiMajor_ft = 20925646.32546;
 inline constexpr double kSemiMinor_ft = 20855486.5951;
 inline constexpr double kGM_ft3_s2 = 14.0764417572E15;
 inline constexpr double kJ2 = 1.08262982E-03;
-inline constexpr double kRotationRate_rad_s = 0.00007292115;
+inline constexpr double kRotationRate_rad_s = geo::kEarthRotationRate_rad_s;
 inline constexpr double kEc = kSemiMinor_ft / kSemiMajor_ft;
 inline constexpr double kEc2 = kEc * kEc;
 inline constexpr double kE2 = 1.0 - kEc2;

@@ -8,6 +8,7 @@
 // using the derivatives computed at the end of the previous step. Units: ft, s, rad, slug, lbf.
 
 #include "aerie/base/vec3.hpp"
+#include "aerie/fdm/earth.hpp"
 
 namespace aerie::fdm {
 
@@ -47,7 +48,7 @@ struct Kinematics {
   Vec3 gravity_ecef;  // J2 gravitation at the position (ft/s^2)
 };
 
-inline constexpr Vec3 kEarthOmega{0.0, 0.0, 0.00007292115};
+inline constexpr Vec3 kEarthOmega{0.0, 0.0, earth::kRotationRate_rad_s};
 
 Kinematics compute_kinematics(const EomState& s);
 

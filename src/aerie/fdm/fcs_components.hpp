@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "aerie/base/units.hpp"
 #include "aerie/fdm/fcs.hpp"
 #include "aerie/fdm/function.hpp"
 #include "aerie/fdm/property.hpp"
@@ -20,9 +21,9 @@
 
 namespace aerie::fdm::fcs {
 
-// FGJSBBase's conversion constants.
-inline constexpr double kRadToDeg = 57.295779513082320876798154814105;
-inline constexpr double kDegToRad = 0.017453292519943295769236907684886;
+// FGJSBBase's radtodeg and degtorad are the same doubles as base's 180 / pi and pi / 180.
+using units::kDegToRad;
+using units::kRadToDeg;
 
 inline double constrain(double lo, double x, double hi) {
   if (x < lo) return lo;

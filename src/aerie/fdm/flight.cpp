@@ -6,14 +6,15 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <sstream>
 #include <variant>
+
+#include "aerie/base/units.hpp"
 
 namespace aerie::fdm {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using units::kDegToRad;
 
 // A tiny JSON reader for objects of numbers and nested objects (all INIT.json needs).
 class JsonReader {

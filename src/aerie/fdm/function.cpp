@@ -417,7 +417,7 @@ bool is_jump(Op op) {
         top = whole;
         break;
       }
-      case Op::kToRad:
+      case Op::kToRad:  // FGFunction's x * M_PI / 180 (not x * degtorad: it rounds otherwise)
         top = top * std::numbers::pi / 180.;
         break;
       case Op::kToDeg:

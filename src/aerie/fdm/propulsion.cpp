@@ -4,11 +4,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "aerie/fdm/jsbsim_units.hpp"
+
 namespace aerie::fdm {
 namespace {
 
-constexpr double kHpToWatts = 745.7;        // FGElectric's hptowatts
-constexpr double kHpToFtLbfPerSec = 550.0;  // FGJSBBase::hptoftlbssec
+using jsbsim::kHpToFtLbfPerSec;
+using jsbsim::kHpToWatts;
 
 // Index r with bp[r-1] <= x < bp[r] for a clamped lookup, and the interpolation factor.
 inline void locate(const std::vector<double>& bp, double x, std::size_t& r, double& f) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aerie/base/vec3.hpp"
+#include "aerie/fdm/jsbsim_units.hpp"
 #include "aerie/fdm/property.hpp"
 
 namespace aerie::fdm {
@@ -48,7 +49,7 @@ enum class EngineKind : std::uint8_t { kElectric };
 // One engine with its thruster; immutable. Per-aircraft values live in property slots.
 struct Engine {
   EngineKind kind = EngineKind::kElectric;
-  double power_watts = 745.7;
+  double power_watts = jsbsim::kHpToWatts;  // 1 hp, FGElectric's default
   ThrusterKind thruster = ThrusterKind::kPropeller;
   Propeller prop;
   Vec3 thruster_location_in;  // structural frame
@@ -88,7 +89,7 @@ void run_engine(const Engine& e, const PropulsionInputs& in, double* props, Vec3
 
 // FGMassBalance::StructuralToBody: structural inches to body-axis feet from the CG.
 inline Vec3 structural_to_body(const Vec3& r_in, const Vec3& cg_in) {
-  constexpr double kInchToFt = 1.0 / 12.0;
+  using jsbsim::kInchToFt;
   return {kInchToFt * (cg_in.x - r_in.x), kInchToFt * (r_in.y - cg_in.y),
           kInchToFt * (cg_in.z - r_in.z)};
 }

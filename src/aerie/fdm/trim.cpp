@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
+
+#include "aerie/base/units.hpp"
+#include "aerie/fdm/jsbsim_units.hpp"
 
 namespace aerie::fdm {
 namespace {
@@ -12,8 +14,8 @@ namespace {
 constexpr int kN = 7;
 using Vec = std::array<double, kN>;
 using Mat = std::array<Vec, kN>;
-constexpr double kKtsToFps = 1852.0 / (3600.0 * 0.3048);
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using jsbsim::kKtsToFps;
+using units::kDegToRad;
 // Residual weights: accelerations (ft/s^2, rad/s^2) and excess power (ft*lbf/s).
 constexpr Vec kWeight{1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.01};
 

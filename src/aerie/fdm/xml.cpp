@@ -5,9 +5,10 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <sstream>
 #include <utility>
+
+#include "aerie/base/units.hpp"
 
 namespace aerie::fdm {
 
@@ -159,6 +160,8 @@ std::optional<double> parse_number(std::string_view s) {
 }
 
 // JSBSim's FGXMLElement conversion table: only the listed pairs convert (factor: from * f = to).
+// Its factors are FGXMLElement's own (M to FT 3.2808399 rather than 1 / 0.3048): this table is
+// their one definition. Where JSBSim's value is an exact one of base, base's is used.
 class UnitTable {
  public:
   UnitTable() {
@@ -195,13 +198,13 @@ class UnitTable {
     c["LTR"]["GAL"] = c["LTR"]["IN3"] * c["IN3"]["GAL"];
     c["M3"]["GAL"] = 1000. * c["LTR"]["GAL"];
     c["CC"]["GAL"] = c["CC"]["IN3"] * c["IN3"]["GAL"];
-    c["LBS"]["KG"] = 0.45359237;
+    c["LBS"]["KG"] = units::kPoundToKilogram;
     c["KG"]["LBS"] = 1.0 / c["LBS"]["KG"];
     c["SLUG"]["KG"] = 14.59390;
     c["KG"]["SLUG"] = 1.0 / c["SLUG"]["KG"];
     c["SLUG*FT2"]["KG*M2"] = 1.35594;
     c["KG*M2"]["SLUG*FT2"] = 1.0 / c["SLUG*FT2"]["KG*M2"];
-    c["RAD"]["DEG"] = 180.0 / std::numbers::pi;
+    c["RAD"]["DEG"] = units::kRadToDeg;
     c["DEG"]["RAD"] = 1.0 / c["RAD"]["DEG"];
     c["RAD/SEC"]["DEG/SEC"] = c["RAD"]["DEG"];
     c["DEG/SEC"]["RAD/SEC"] = 1.0 / c["RAD/SEC"]["DEG/SEC"];

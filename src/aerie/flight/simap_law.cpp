@@ -7,7 +7,7 @@
 
 namespace aerie::flight {
 namespace {
-constexpr double kGravity_mps2 = 9.80665;
+constexpr double kGravity_mps2 = units::kStandardGravity_mps2;
 }
 
 double wrap_pi(double a) {

@@ -17,15 +17,16 @@
 #include "aerie/fdm/atmosphere.hpp"
 #include "aerie/fdm/earth.hpp"
 #include "aerie/fdm/flight.hpp"
+#include "aerie/fdm/jsbsim_units.hpp"
 #include "aerie/fdm/trim.hpp"
 #include "reference_flight.hpp"
 
 namespace aerie::fdm {
 namespace {
 
-constexpr double kD2R = std::numbers::pi / 180.0;
+constexpr double kD2R = units::kDegToRad;
 constexpr double kDt = 1.0 / 120.0;
-constexpr double kKtsToFps = 1852.0 / (3600.0 * 0.3048);
+using jsbsim::kKtsToFps;
 
 std::string rascal_xml() {
   std::ifstream in(testing::rascal_dir() + "/rascal110.xml");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "aerie/base/units.hpp"
 #include "aerie/fdm/atmosphere.hpp"
 #include "aerie/fdm/earth.hpp"
 #include "aerie/fdm/eom.hpp"
@@ -13,7 +14,7 @@
 namespace aerie::fdm {
 namespace {
 
-constexpr double kD2R = std::numbers::pi / 180.0;
+constexpr double kD2R = units::kDegToRad;
 
 TEST(Atmosphere, MatchesJsbsimAt14000ft) {
   const StandardAtmosphere atm;

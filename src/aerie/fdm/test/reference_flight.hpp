@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "aerie/base/units.hpp"
 #include "aerie/fdm/flight.hpp"
 #include "test_data.hpp"
 
@@ -46,7 +47,7 @@ inline Table read_csv(const std::string& path) {
 }
 
 inline InitialState initial_state_from_row0(const Table& t) {
-  constexpr double d2r = std::numbers::pi / 180.0;
+  constexpr double d2r = units::kDegToRad;
   InitialState s;
   s.lat_deg = t.at(0, "lat_deg");
   s.lon_deg = t.at(0, "lon_deg");
