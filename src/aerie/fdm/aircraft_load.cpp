@@ -59,15 +59,16 @@ LookupTable read_lookup_table(pugi::xml_node table, const XmlDocument& doc, Load
   std::istringstream in{std::string(data.text().get())};
   std::vector<std::vector<double>> lines;
   std::string line;
-  while (std::getline(in, line)) {
+  int line_no = doc.line_of(data.first_child());  // where the text starts
+  for (; std::getline(in, line); ++line_no) {
     std::istringstream ls(line);
     std::vector<double> row;
     std::string tok;
     while (ls >> tok) {
-      char* end = nullptr;
-      const double v = std::strtod(tok.c_str(), &end);
-      if (end == tok.c_str() || *end != '\0') {
-        report.error(doc.where(data), "bad number '" + tok + "' in table");
+      double v = 0.0;
+      if (parse_number_text(tok, v) != NumberText::kFinite) {
+        report.error(str_cat({doc.file_name(), ":", std::to_string(line_no), ": <tableData>"}),
+                     "bad number '" + tok + "' in table (a finite number is needed)");
         return LookupTable{};
       }
       row.push_back(v);
@@ -149,6 +150,14 @@ class AircraftLoader {
   void ground(pugi::xml_node el);
   void aerodynamics(pugi::xml_node el);
   std::optional<std::filesystem::path> engine_file(const std::string& name);
+
+  // child_number_as for a physical quantity that must be positive (a wing area, a mass, an
+  // inertia, a power, a diameter) or at least not negative (a tail arm, a friction
+  // coefficient): a value that breaks it is an error at the child element, naming it and its
+  // line. `fallback` (not checked) when there is no such child.
+  enum class Need : std::uint8_t { kPositive, kNonNegative };
+  double quantity(pugi::xml_node parent, const char* name, std::string_view unit, double fallback,
+                  Need need, const XmlDocument& doc);
 
   AircraftModel& m_;
   const XmlDocument& doc_;
@@ -278,14 +287,15 @@ void AircraftLoader::intern_slots() {
 }
 
 void AircraftLoader::metrics(pugi::xml_node el) {
-  m_.wing_area_ = child_number_as(el, "wingarea", "FT2", 0.0, doc_, report_);
-  m_.wing_span_ = child_number_as(el, "wingspan", "FT", 0.0, doc_, report_);
-  m_.chord_ = child_number_as(el, "chord", "FT", 0.0, doc_, report_);
+  constexpr Need kPos = Need::kPositive, kNonNeg = Need::kNonNegative;
+  m_.wing_area_ = quantity(el, "wingarea", "FT2", 0.0, kPos, doc_);
+  m_.wing_span_ = quantity(el, "wingspan", "FT", 0.0, kPos, doc_);
+  m_.chord_ = quantity(el, "chord", "FT", 0.0, kPos, doc_);
   m_.wing_incidence_ = child_number_as(el, "wing_incidence", "RAD", 0.0, doc_, report_);
-  const double htail_area = child_number_as(el, "htailarea", "FT2", 0.0, doc_, report_);
-  const double htail_arm = child_number_as(el, "htailarm", "FT", 0.0, doc_, report_);
-  const double vtail_area = child_number_as(el, "vtailarea", "FT2", 0.0, doc_, report_);
-  const double vtail_arm = child_number_as(el, "vtailarm", "FT", 0.0, doc_, report_);
+  const double htail_area = quantity(el, "htailarea", "FT2", 0.0, kNonNeg, doc_);
+  const double htail_arm = quantity(el, "htailarm", "FT", 0.0, kNonNeg, doc_);
+  const double vtail_area = quantity(el, "vtailarea", "FT2", 0.0, kNonNeg, doc_);
+  const double vtail_arm = quantity(el, "vtailarm", "FT", 0.0, kNonNeg, doc_);
   bool have_rp = false;
   for (pugi::xml_node loc : el.children("location")) {
     const std::string name = loc.attribute("name").as_string();
@@ -302,7 +312,7 @@ void AircraftLoader::metrics(pugi::xml_node el) {
     }
   }
   if (!have_rp) report_.warning(doc_.where(el), "no AERORP location: the origin is used");
-  if (m_.wing_area_ <= 0.0) report_.error(doc_.where(el), "wingarea must be positive");
+  if (!el.child("wingarea")) report_.error(doc_.where(el), "metrics needs <wingarea>");
   auto constant = [&](const char* name, double value) {
     const PropertyId id = written(name);
     m_.catalog_.set_initial(id, value);
@@ -328,9 +338,9 @@ void AircraftLoader::metrics(pugi::xml_node el) {
 }
 
 void AircraftLoader::mass_balance(pugi::xml_node el) {
-  const double ixx = child_number_as(el, "ixx", "SLUG*FT2", 0.0, doc_, report_);
-  const double iyy = child_number_as(el, "iyy", "SLUG*FT2", 0.0, doc_, report_);
-  const double izz = child_number_as(el, "izz", "SLUG*FT2", 0.0, doc_, report_);
+  const double ixx = quantity(el, "ixx", "SLUG*FT2", 0.0, Need::kPositive, doc_);
+  const double iyy = quantity(el, "iyy", "SLUG*FT2", 0.0, Need::kPositive, doc_);
+  const double izz = quantity(el, "izz", "SLUG*FT2", 0.0, Need::kPositive, doc_);
   double ixy = child_number_as(el, "ixy", "SLUG*FT2", 0.0, doc_, report_);
   double ixz = child_number_as(el, "ixz", "SLUG*FT2", 0.0, doc_, report_);
   double iyz = child_number_as(el, "iyz", "SLUG*FT2", 0.0, doc_, report_);
@@ -348,12 +358,12 @@ void AircraftLoader::mass_balance(pugi::xml_node el) {
   base_j_.m[1][2] = base_j_.m[2][1] = -iyz;
   pugi::xml_node w = el.child("emptywt");
   if (!w) report_.error(doc_.where(el), "mass_balance needs <emptywt>");
-  empty_weight_ = child_number_as(el, "emptywt", "LBS", 0.0, doc_, report_);
+  empty_weight_ = quantity(el, "emptywt", "LBS", 0.0, Need::kPositive, doc_);
   pugi::xml_node cg = el.child("location");
   if (!cg) report_.error(doc_.where(el), "mass_balance needs <location name=\"CG\">");
   empty_cg_ = cg ? triplet_as(cg, "IN", doc_, report_) : Vec3{};
   for (pugi::xml_node pm : el.children("pointmass")) {
-    const double wt = child_number_as(pm, "weight", "LBS", 0.0, doc_, report_);
+    const double wt = quantity(pm, "weight", "LBS", 0.0, Need::kNonNegative, doc_);
     pugi::xml_node loc = pm.child("location");
     if (!loc) {
       report_.error(doc_.where(pm), "pointmass without <location>");
@@ -377,6 +387,20 @@ std::optional<std::filesystem::path> AircraftLoader::engine_file(const std::stri
   if (auto p = find_file_ci(dir_ / ".." / ".." / "engine", file)) return p;
   if (auto p = find_file_ci(dir_ / "engine", file)) return p;
   return std::nullopt;
+}
+
+double AircraftLoader::quantity(pugi::xml_node parent, const char* name, std::string_view unit,
+                                double fallback, Need need, const XmlDocument& doc) {
+  const pugi::xml_node c = parent.child(name);
+  if (!c) return fallback;
+  const std::size_t errors = report_.error_count();
+  const double v = number_as(c, unit, doc, report_);
+  if (report_.error_count() != errors) return v;  // not a finite number, or a bad unit: said
+  if (need == Need::kPositive ? v > 0.0 : v >= 0.0) return v;
+  report_.error(doc.where(c), str_cat({"<", name, "> must be ",
+                                       need == Need::kPositive ? "positive" : "zero or positive",
+                                       ", not ", trimmed_text(c)}));
+  return v;
 }
 
 bool AircraftLoader::thruster(pugi::xml_node el, Engine& e, std::size_t index) {
@@ -417,15 +441,21 @@ bool AircraftLoader::thruster(pugi::xml_node el, Engine& e, std::size_t index) {
   }
   e.thruster = ThrusterKind::kPropeller;
   Propeller& p = e.prop;
-  p.ixx_slug_ft2 = child_number_as(root, "ixx", "SLUG*FT2", 0.0, tdoc, report_);
-  p.diameter_ft = child_number_as(root, "diameter", "FT", 0.0, tdoc, report_);
-  p.blades = static_cast<int>(child_number_as(root, "numblades", "", 2.0, tdoc, report_));
-  p.gear_ratio = child_number_as(root, "gearratio", "", 1.0, tdoc, report_);
+  p.ixx_slug_ft2 = quantity(root, "ixx", "SLUG*FT2", 0.0, Need::kPositive, tdoc);
+  p.diameter_ft = quantity(root, "diameter", "FT", 0.0, Need::kPositive, tdoc);
+  const double blades = quantity(root, "numblades", "", 2.0, Need::kPositive, tdoc);
+  if (blades >= 1.0 && blades <= 100.0 && blades == std::floor(blades)) {
+    p.blades = static_cast<int>(blades);
+  } else if (blades > 0.0) {  // not positive: already reported
+    report_.error(tdoc.where(root.child("numblades")),
+                  "<numblades> must be a whole number, 1 to 100");
+  }
+  p.gear_ratio = quantity(root, "gearratio", "", 1.0, Need::kPositive, tdoc);
   p.min_pitch_deg = child_number_as(root, "minpitch", "", 0.0, tdoc, report_);
   p.max_pitch_deg = child_number_as(root, "maxpitch", "", 0.0, tdoc, report_);
-  p.min_rpm = child_number_as(root, "minrpm", "", 0.0, tdoc, report_);
+  p.min_rpm = quantity(root, "minrpm", "", 0.0, Need::kNonNegative, tdoc);
   if (root.child("maxrpm")) {
-    p.max_rpm = child_number_as(root, "maxrpm", "", 0.0, tdoc, report_);
+    p.max_rpm = quantity(root, "maxrpm", "", 0.0, Need::kNonNegative, tdoc);
     p.constant_speed = true;
   }
   if (root.child("constspeed"))
@@ -455,7 +485,7 @@ bool AircraftLoader::thruster(pugi::xml_node el, Engine& e, std::size_t index) {
   }
   if (p.variable_pitch() && (p.c_thrust.col_bp.empty() || p.c_power.col_bp.empty()))
     report_.warning(tdoc.where(root), "variable-pitch propeller with 1-D tables: pitch is ignored");
-  if (p.diameter_ft <= 0.0 || p.ixx_slug_ft2 <= 0.0) {
+  if (!root.child("diameter") || !root.child("ixx")) {
     report_.error(tdoc.where(root), "propeller needs a positive <diameter> and <ixx>");
     return false;
   }
@@ -500,7 +530,7 @@ void AircraftLoader::engine(pugi::xml_node el, std::size_t i) {
   const std::string kind = root.name();
   if (kind == "electric_engine") {
     e.kind = EngineKind::kElectric;
-    e.power_watts = child_number_as(root, "power", "WATTS", jsbsim::kHpToWatts, edoc, report_);
+    e.power_watts = quantity(root, "power", "WATTS", jsbsim::kHpToWatts, Need::kPositive, edoc);
   } else {
     report_.error(edoc.where(root), "engine type <" + kind +
                                         "> is not supported yet (only electric_engine; piston, "
@@ -528,7 +558,7 @@ void AircraftLoader::propulsion(pugi::xml_node el) {
       engine(c, index++);
     } else if (n == "tank") {
       pugi::xml_node loc = c.child("location");
-      const double contents = child_number_as(c, "contents", "LBS", 0.0, doc_, report_);
+      const double contents = quantity(c, "contents", "LBS", 0.0, Need::kNonNegative, doc_);
       if (!loc) {
         report_.error(doc_.where(c), "tank without <location>");
         continue;
@@ -560,13 +590,14 @@ void AircraftLoader::ground(pugi::xml_node el) {
       continue;
     }
     g.location_in = triplet_as(loc, "IN", doc_, report_);
-    g.static_friction = child_number_as(c, "static_friction", "", 0.0, doc_, report_);
-    g.dynamic_friction = child_number_as(c, "dynamic_friction", "", 0.0, doc_, report_);
-    g.rolling_friction = child_number_as(c, "rolling_friction", "", 0.0, doc_, report_);
-    g.spring_lbf_ft = child_number_as(c, "spring_coeff", "LBS/FT", 0.0, doc_, report_);
-    g.damping_lbf_s_ft = child_number_as(c, "damping_coeff", "LBS/FT/SEC", 0.0, doc_, report_);
-    g.rebound_damping_lbf_s_ft = child_number_as(c, "damping_coeff_rebound", "LBS/FT/SEC",
-                                                 g.damping_lbf_s_ft, doc_, report_);
+    constexpr Need kPos = Need::kPositive, kNonNeg = Need::kNonNegative;
+    g.static_friction = quantity(c, "static_friction", "", 0.0, kNonNeg, doc_);
+    g.dynamic_friction = quantity(c, "dynamic_friction", "", 0.0, kNonNeg, doc_);
+    g.rolling_friction = quantity(c, "rolling_friction", "", 0.0, kNonNeg, doc_);
+    g.spring_lbf_ft = quantity(c, "spring_coeff", "LBS/FT", 0.0, kPos, doc_);
+    g.damping_lbf_s_ft = quantity(c, "damping_coeff", "LBS/FT/SEC", 0.0, kNonNeg, doc_);
+    g.rebound_damping_lbf_s_ft =
+        quantity(c, "damping_coeff_rebound", "LBS/FT/SEC", g.damping_lbf_s_ft, kNonNeg, doc_);
     g.max_steer_rad = child_number_as(c, "max_steer", "RAD", 0.0, doc_, report_);
     g.retractable = child_number_as(c, "retractable", "", 0.0, doc_, report_) != 0.0;
     const std::string brake = c.child("brake_group").text().get();
@@ -688,7 +719,7 @@ void AircraftLoader::load() {
     weight += it.weight_lbf;
     moment += it.weight_lbf * it.loc_in;
   }
-  if (weight <= 0.0) {
+  if (!(weight > 0.0) || !std::isfinite(weight)) {
     report_.error(doc_.where(root), "the aircraft weight must be positive");
     weight = 1.0;
   }
@@ -699,7 +730,7 @@ void AircraftLoader::load() {
   for (const MassItem& it : items_)
     j = j + point_mass_inertia(kLbToSlug * it.weight_lbf, it.loc_in, m_.cg_in_);
   m_.j_ = j;
-  if (std::fabs(determinant(j)) < 1e-12) {
+  if (!(std::fabs(determinant(j)) >= 1e-12) || !std::isfinite(determinant(j))) {
     report_.error(doc_.where(root), "the inertia matrix is singular");
     m_.jinv_ = Mat3::identity();
   } else {

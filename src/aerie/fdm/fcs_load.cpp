@@ -111,11 +111,10 @@ class FcsLoader {
     for (pugi::xml_node pe = el.child("property"); pe; pe = pe.next_sibling("property")) {
       double value = 0.0;
       if (pugi::xml_attribute a = pe.attribute("value")) {
-        const std::string text = a.value();
-        char* end = nullptr;
-        value = std::strtod(text.c_str(), &end);
-        if (text.empty() || end == nullptr || *end != '\0' || !std::isfinite(value)) {
-          report_.error(doc.where(pe), "property value \"" + text + "\" is not a number");
+        const std::string_view text = trim_blanks(a.value());
+        if (parse_number_text(text, value) != NumberText::kFinite) {
+          report_.error(doc.where(pe),
+                        str_cat({"property value \"", text, "\" is not a finite number"}));
           value = 0.0;
         }
       }
@@ -190,12 +189,17 @@ class FcsLoader {
 
   Param param_text(std::string_view text, const std::string& where) {
     Param p;
-    std::string s(text);
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (!s.empty() && end != nullptr && *end == '\0' && std::isfinite(v)) {
-      p.value = v;
-      return p;
+    const std::string s(text);
+    double v = 0.0;
+    switch (parse_number_text(s, v)) {
+      case NumberText::kFinite:
+        p.value = v;
+        return p;
+      case NumberText::kNotFinite:  // nan, inf, 1e999: a number, but not one a model can use
+        report_.error(where, "\"" + s + "\" is not a finite number");
+        return p;
+      case NumberText::kNotANumber:
+        break;  // a property
     }
     if (s.empty()) {
       report_.error(where, "expected a number or a property, found nothing");

@@ -588,8 +588,8 @@ class FunctionCompiler {
     } else if (name == "random" || name == "urandom") {
       if (n != 0) return arity_error(el, "no");
       const bool normal = name == "random";
-      const double a = el.attribute(normal ? "mean" : "lower").as_double(normal ? 0.0 : -1.0);
-      const double b = el.attribute(normal ? "stddev" : "upper").as_double(1.0);
+      const double a = attribute_number(el, normal ? "mean" : "lower", normal ? 0.0 : -1.0);
+      const double b = attribute_number(el, normal ? "stddev" : "upper", 1.0);
       const double mean = normal ? a : 0.5 * (a + b);
       report_.warning(doc_.where(el),
                       str_cat({"<", name, "> is not random in aerie: it is replaced by its mean ",
@@ -628,6 +628,17 @@ class FunctionCompiler {
       }
     }
     return out;
+  }
+
+  // A numeric attribute (random's mean=, lower=, ...): `fallback` when absent; a value that is not
+  // a finite number is an error at the element and gives the fallback.
+  double attribute_number(pugi::xml_node el, const char* name, double fallback) {
+    const pugi::xml_attribute a = el.attribute(name);
+    if (!a) return fallback;
+    double v = 0.0;
+    if (parse_number_text(trim_blanks(a.value()), v) == NumberText::kFinite) return v;
+    report_.error(doc_.where(el), str_cat({name, "=\"", a.value(), "\" is not a finite number"}));
+    return fallback;
   }
 
   bool arity_error(pugi::xml_node el, const char* expected) {

@@ -139,25 +139,31 @@ std::string str_cat(std::initializer_list<std::string_view> parts) {
   return out;
 }
 
-std::string_view trimmed_text(pugi::xml_node element) {
-  std::string_view s = element.child_value();
+std::string_view trim_blanks(std::string_view s) {
   auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
   while (!s.empty() && blank(s.front())) s.remove_prefix(1);
   while (!s.empty() && blank(s.back())) s.remove_suffix(1);
   return s;
 }
 
-namespace {
+std::string_view trimmed_text(pugi::xml_node element) {
+  return trim_blanks(element.child_value());
+}
 
-// Strict: the whole text must be one number (as JSBSim's atof_locale_c demands).
-std::optional<double> parse_number(std::string_view s) {
+NumberText parse_number_text(std::string_view s, double& value) {
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return std::nullopt;
+  if (s.empty()) return NumberText::kNotANumber;
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
+  if (ptr != s.data() + s.size() || (ec != std::errc() && ec != std::errc::result_out_of_range))
+    return NumberText::kNotANumber;
+  // from_chars reads "nan" and "inf" as numbers and flags 1e999 as out of range.
+  if (ec == std::errc::result_out_of_range || !std::isfinite(v)) return NumberText::kNotFinite;
+  value = v;
+  return NumberText::kFinite;
 }
+
+namespace {
 
 // JSBSim's FGXMLElement conversion table: only the listed pairs convert (factor: from * f = to).
 // Its factors are FGXMLElement's own (M to FT 3.2808399 rather than 1 / 0.3048): this table is
@@ -306,13 +312,33 @@ double number(pugi::xml_node element, const XmlDocument& doc, LoadReport& report
     report.error(doc.where(element), "expected a number, but the element is empty");
     return 0.0;
   }
-  const auto v = parse_number(text);
-  if (!v) {
-    report.error(doc.where(element), "expected a number, but got \"" + std::string(text) + "\"");
-    return 0.0;
+  double v = 0.0;
+  switch (parse_number_text(text, v)) {
+    case NumberText::kFinite:
+      return v;
+    case NumberText::kNotFinite:
+      report.error(doc.where(element),
+                   str_cat({"expected a finite number, but got \"", text, "\""}));
+      return 0.0;
+    case NumberText::kNotANumber:
+      break;
   }
-  return *v;
+  report.error(doc.where(element), str_cat({"expected a number, but got \"", text, "\""}));
+  return 0.0;
 }
+
+namespace {
+
+// A converted value that left the range of a double (1e308 M in IN) is an error at the element.
+double finite_or_report(double v, pugi::xml_node element, const XmlDocument& doc,
+                        LoadReport& report) {
+  if (std::isfinite(v)) return v;
+  report.error(doc.where(element),
+               "the value converted to its unit is out of the range of a double");
+  return 0.0;
+}
+
+}  // namespace
 
 namespace {
 
@@ -341,7 +367,7 @@ double number_as(pugi::xml_node element, std::string_view target_unit, const Xml
                  LoadReport& report) {
   const auto f = unit_factor(element, target_unit, doc, report);
   const double v = number(element, doc, report);
-  return f ? v * *f : v;
+  return f ? finite_or_report(v * *f, element, doc, report) : v;
 }
 
 Vec3 triplet_as(pugi::xml_node element, std::string_view target_unit, const XmlDocument& doc,
@@ -350,7 +376,7 @@ Vec3 triplet_as(pugi::xml_node element, std::string_view target_unit, const XmlD
   auto axis = [&](const char* a, const char* b) {
     pugi::xml_node item = element.child(a);
     if (!item) item = element.child(b);
-    return item ? number(item, doc, report) * f : 0.0;
+    return item ? finite_or_report(number(item, doc, report) * f, item, doc, report) : 0.0;
   };
   return Vec3{axis("x", "roll"), axis("y", "pitch"), axis("z", "yaw")};
 }

@@ -4,6 +4,7 @@
 // locations, and JSBSim's unit conversions for element values.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <memory>
@@ -98,12 +99,21 @@ class XmlDocument final {
                                                   std::string_view to);
 [[nodiscard]] bool is_known_unit(std::string_view unit);
 
-// The element's text as a number. Bad or empty text is an error (at the element) and gives 0.
+// One number token read strictly, as JSBSim reads XML numbers: the whole text (with an optional
+// leading '+') must be one decimal number. A number that is not finite (nan, inf, or one out of
+// the range of a double such as 1e999) is refused with kNotFinite, so that no NaN or infinity
+// ever enters a model from its file. `value` is set only for kFinite.
+enum class NumberText : std::uint8_t { kFinite, kNotFinite, kNotANumber };
+[[nodiscard]] NumberText parse_number_text(std::string_view text, double& value);
+
+// The element's text as a number. Bad, empty or non-finite text is an error (at the element)
+// and gives 0.
 [[nodiscard]] double number(pugi::xml_node element, const XmlDocument& doc, LoadReport& report);
 
 // The element's text converted from its unit= attribute (none: already in target_unit) to
 // target_unit, as FGXMLElement::FindElementValueAsNumberConvertTo does. An unknown unit or one
-// that does not convert is an error and the unconverted number is returned. An empty
+// that does not convert is an error and the unconverted number is returned; a value that the
+// conversion takes out of the range of a double is an error and gives 0. An empty
 // target_unit reads the plain number and ignores unit= (FindElementValueAsNumber).
 [[nodiscard]] double number_as(pugi::xml_node element, std::string_view target_unit,
                                const XmlDocument& doc, LoadReport& report);
@@ -123,6 +133,8 @@ class XmlDocument final {
 // Concatenation for messages (avoids a GCC 12 -Wrestrict false positive on "x" + std::string).
 [[nodiscard]] std::string str_cat(std::initializer_list<std::string_view> parts);
 
+// Text without the blanks (space, tab, CR, LF) around it.
+[[nodiscard]] std::string_view trim_blanks(std::string_view text);
 // Trimmed text of an element (JSBSim trims surrounding white space from data lines).
 [[nodiscard]] std::string_view trimmed_text(pugi::xml_node element);
 

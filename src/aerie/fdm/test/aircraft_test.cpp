@@ -123,6 +123,117 @@ TEST(Aircraft, NotAnAircraft) {
   EXPECT_TRUE(report.has_errors());
 }
 
+// A copy of the Rascal (aircraft file and engine files) in a folder of its own, to edit and load.
+class RascalCopy {
+ public:
+  RascalCopy() {
+    static int counter = 0;
+    root_ = std::filesystem::temp_directory_path() /
+            ("aerie_fdm_copy_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    std::filesystem::remove_all(root_);
+    std::filesystem::create_directories(dir() / "Engines");
+    std::filesystem::copy_file(testing::rascal_dir() + "/rascal110.xml", dir() / "rascal110.xml");
+    for (const char* f : {"electric_2207w.xml", "prop_18x8.xml"})
+      std::filesystem::copy_file(testing::rascal_dir() + "/Engines/" + f, dir() / "Engines" / f);
+  }
+  ~RascalCopy() { std::filesystem::remove_all(root_); }
+  RascalCopy(const RascalCopy&) = delete;
+  RascalCopy& operator=(const RascalCopy&) = delete;
+  RascalCopy(RascalCopy&&) = delete;
+  RascalCopy& operator=(RascalCopy&&) = delete;
+
+  [[nodiscard]] std::filesystem::path dir() const { return root_ / "rascal110"; }
+  // Replaces the first `from` in `file` (relative to dir()) by `to`; returns its 1-based line.
+  int replace(const std::string& file, const std::string& from, const std::string& to) const {
+    std::string text;
+    {
+      std::ifstream in(dir() / file);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      text = ss.str();
+    }
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) {
+      ADD_FAILURE() << from << " not in " << file;
+      return 0;
+    }
+    text.replace(at, from.size(), to);
+    std::ofstream(dir() / file) << text;
+    return 1 +
+           static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  }
+
+ private:
+  std::filesystem::path root_;
+};
+
+struct BadValue {
+  const char* file;     // relative to the aircraft folder
+  const char* from;     // text replaced
+  const char* to;       // by this
+  const char* element;  // the element the error names
+  const char* message;  // part of the message
+};
+
+class BadValues : public ::testing::TestWithParam<BadValue> {};
+
+// A value a model cannot use is a load error at the element and line that hold it.
+TEST_P(BadValues, AreLoadErrorsAtTheirElementAndLine) {
+  const BadValue& b = GetParam();
+  RascalCopy copy;
+  const int line = copy.replace(b.file, b.from, b.to);
+  LoadReport report;
+  EXPECT_EQ(AircraftModel::load(copy.dir(), report), nullptr);
+  const std::string where =
+      (copy.dir() / b.file).string() + ":" + std::to_string(line) + ": <" + b.element + ">";
+  bool found = false;
+  for (const Diagnostic& d : report.diagnostics()) {
+    found = found || (d.severity == Diagnostic::Severity::kError && d.where == where &&
+                      d.message.find(b.message) != std::string::npos);
+  }
+  EXPECT_TRUE(found) << "expected " << where << ": error: ..." << b.message << "\n"
+                     << report.format();
+}
+
+constexpr const char* kXml = "rascal110.xml";
+constexpr const char* kMotor = "Engines/electric_2207w.xml";
+constexpr const char* kProp = "Engines/prop_18x8.xml";
+constexpr const char* kFinite = "expected a finite number";
+constexpr const char* kPositive = "must be positive";
+
+INSTANTIATE_TEST_SUITE_P(
+    Aircraft, BadValues,
+    ::testing::Values(
+        BadValue{kXml, "> 10.57 </wingarea>", "> nan </wingarea>", "wingarea", kFinite},
+        BadValue{kXml, "> 10.57 </wingarea>", "> -10.57 </wingarea>", "wingarea", kPositive},
+        BadValue{kXml, "\"FT2\"> 10.57 </wingarea>", "\"M2\"> 1e308 </wingarea>", "wingarea",
+                 "out of the range of a double"},
+        BadValue{kXml, "> 9.17 </wingspan>", "> inf </wingspan>", "wingspan", kFinite},
+        BadValue{kXml, "> 1.15 </chord>", "> -1.15 </chord>", "chord", kPositive},
+        BadValue{kXml, "> 1.69 </htailarea>", "> -1.69 </htailarea>", "htailarea",
+                 "must be zero or positive"},
+        BadValue{kXml, "> 13 </emptywt>", "> -13 </emptywt>", "emptywt", kPositive},
+        BadValue{kXml, "> 13 </emptywt>", "> NaN </emptywt>", "emptywt", kFinite},
+        BadValue{kXml, "> 1.95 </ixx>", "> -1.95 </ixx>", "ixx", kPositive},
+        BadValue{kXml, "> 1.55 </iyy>", "> 1e999 </iyy>", "iyy", kFinite},
+        BadValue{kXml, "> 1.91 </izz>", "> 0 </izz>", "izz", kPositive},
+        BadValue{kXml, "<x> 36.4 </x>", "<x> -inf </x>", "x", kFinite},
+        BadValue{kXml, "> 120 </spring_coeff>", "> -120 </spring_coeff>", "spring_coeff",
+                 kPositive},
+        BadValue{kXml, "> 0.8 </static_friction>", "> -0.8 </static_friction>", "static_friction",
+                 "must be zero or positive"},
+        BadValue{kXml, "> 1.5 </contents>", "> -1.5 </contents>", "contents",
+                 "must be zero or positive"},
+        BadValue{kXml, "<value>0.04</value>", "<value>nan</value>", "value", kFinite},
+        BadValue{kXml, "<min>-1</min>", "<min>infinity</min>", "min", "is not a finite number"},
+        BadValue{kXml, "-0.26    0.056", "-0.26    inf", "tableData", "bad number \"inf\""},
+        BadValue{kMotor, "> 2207.27 </power>", "> -2207.27 </power>", "power", kPositive},
+        BadValue{kMotor, "> 2207.27 </power>", "> inf </power>", "power", kFinite},
+        BadValue{kProp, "> 18 </diameter>", "> -18 </diameter>", "diameter", kPositive},
+        BadValue{kProp, "> 0.00085 </ixx>", "> nan </ixx>", "ixx", kFinite},
+        BadValue{kProp, "> 2 </numblades>", "> 2.5 </numblades>", "numblades", "whole number"},
+        BadValue{kProp, "0.3   0.0655", "0.3   nan", "tableData", "bad number 'nan'"}));
+
 TEST(Trim, ConvergesAndMatchesTheReferenceTrim) {
   auto m = rascal();
   ASSERT_NE(m, nullptr);

@@ -444,6 +444,12 @@ TEST(FcsErrors, ReportedWithFileLineAndElement) {
   EXPECT_TRUE(a.report.mentions("must have more than 1 <setting>"));
   EXPECT_EQ(a.fcs.component_count(), 0U);
   a.run(0.01);  // still safe to run
+  Rig n(
+      "<system name=\"s\"><property value=\"inf\">fcs/k</property>\n<channel name=\"c\">\n"
+      "<pure_gain name=\"g\"><input>fcs/a</input><gain>nan</gain></pure_gain></channel></system>");
+  EXPECT_TRUE(n.report.mentions("fcs.xml:3: <gain>")) << n.report.format();
+  EXPECT_TRUE(n.report.mentions("\"nan\" is not a finite number"));
+  EXPECT_TRUE(n.report.mentions("property value \"inf\" is not a finite number"));
   Rig b("<system file=\"no_such_system\"/>", "/nonexistent");
   EXPECT_TRUE(b.report.mentions("system file \"no_such_system\" not found"));
 }

@@ -285,6 +285,12 @@ TEST(Function, ErrorsNameFileLineAndElement) {
   Compiled h("<function><urandom lower=\"2\" upper=\"4\"/></function>");
   EXPECT_TRUE(h.report.mentions("not random"));
   EXPECT_EQ(h.eval(), 3.0);
+  Compiled i("<function>\n<random mean=\"nan\"/></function>");
+  EXPECT_TRUE(i.report.mentions("f.xml:2: <random>")) << i.report.format();
+  EXPECT_TRUE(i.report.mentions("mean=\"nan\" is not a finite number"));
+  EXPECT_EQ(i.eval(), 0.0);
+  Compiled k("<function><v>inf</v></function>");
+  EXPECT_TRUE(k.report.mentions("expected a finite number, but got \"inf\""));
 }
 
 TEST(Function, DeepNestingIsRejectedNotCrashing) {

@@ -99,6 +99,32 @@ TEST(Units, BadNumbersAreErrors) {
   EXPECT_EQ(report.error_count(), 2U);
 }
 
+TEST(Units, NonFiniteNumbersAreErrorsAtTheirElement) {
+  LoadReport report;
+  XmlDocument doc = parse(
+      "<r>\n<a>nan</a>\n<b>-inf</b>\n<c>1e999</c>\n<d>infinity</d>\n<e unit=\"M\">1e308</e>\n"
+      "<f unit=\"IN\"><x>1</x><y>NaN</y></f></r>",
+      report);
+  for (const char* name : {"a", "b", "c", "d"}) {
+    EXPECT_EQ(number(doc.root().child(name), doc, report), 0.0) << name;
+  }
+  EXPECT_EQ(number_as(doc.root().child("e"), "IN", doc, report), 0.0);  // 1e308 m is no double
+  EXPECT_EQ(triplet_as(doc.root().child("f"), "FT", doc, report).y, 0.0);
+  ASSERT_EQ(report.error_count(), 6U) << report.format();
+  EXPECT_EQ(report.diagnostics()[0].where, "u.xml:2: <a>");
+  EXPECT_EQ(report.diagnostics()[0].message, "expected a finite number, but got \"nan\"");
+  EXPECT_EQ(report.diagnostics()[2].where, "u.xml:4: <c>");
+  EXPECT_EQ(report.diagnostics()[4].where, "u.xml:6: <e>");
+  EXPECT_TRUE(report.mentions("out of the range of a double"));
+  EXPECT_EQ(report.diagnostics()[5].where, "u.xml:7: <y>");
+  double v = 0.0;
+  EXPECT_EQ(parse_number_text("+2.5e1", v), NumberText::kFinite);
+  EXPECT_EQ(v, 25.0);
+  EXPECT_EQ(parse_number_text("inf", v), NumberText::kNotFinite);
+  EXPECT_EQ(parse_number_text("1e-999", v), NumberText::kNotFinite);
+  EXPECT_EQ(parse_number_text("fcs/x", v), NumberText::kNotANumber);
+}
+
 TEST(Units, TripletsWithFallbackAxes) {
   LoadReport report;
   XmlDocument doc = parse(R"(<r><loc unit="IN"><x>12</x><y>-24</y><z>6</z></loc>
