@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "aerie/fdm/flight.hpp"
+#include "aerie/fdm/text_file.hpp"
 #include "command.hpp"
 #include "fdm_cli.hpp"
 
@@ -23,15 +24,13 @@ int run_fly(const FlyOptions& o) {
   }
   auto model = load_aircraft_for_cli(o.aircraft);
   if (!model) return kExitBadInput;
-  std::ifstream in(o.init);
-  if (!in) {
-    std::cerr << "aerie fly: " << o.init << ": cannot open\n";
+  std::string error;
+  const std::optional<std::string> init_text = fdm::read_text_file(o.init, error);
+  if (!init_text) {
+    std::cerr << "aerie fly: " << o.init << ": " << error << "\n";
     return kExitBadInput;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string error;
-  auto init = fdm::parse_init_json(ss.str(), error);
+  auto init = fdm::parse_init_json(*init_text, error);
   if (!init) {
     std::cerr << "aerie fly: " << o.init << ":" << error << "\n";
     return kExitBadInput;

@@ -1,7 +1,7 @@
 # aerie_fdm: the flight dynamics engine (JSBSim-format aircraft). Depends only on base + pugixml.
 aerie_add_library(fdm
   SOURCES
-    xml.cpp property.cpp table.cpp function.cpp fcs.cpp fcs_load.cpp
+    text_file.cpp xml.cpp property.cpp table.cpp function.cpp fcs.cpp fcs_load.cpp
     atmosphere.cpp earth.cpp eom.cpp propulsion.cpp ground.cpp
     aircraft_load.cpp aircraft_step.cpp trim.cpp flight.cpp
   DEPS aerie_base pugixml::pugixml)
@@ -15,3 +15,19 @@ aerie_add_test(aerie_fdm_fcs_tests
 aerie_add_test(aerie_fdm_physics_tests SOURCES test/physics_test.cpp DEPS aerie_fdm PREFIX fdm)
 aerie_add_test(aerie_fdm_aircraft_tests SOURCES test/aircraft_test.cpp DEPS aerie_fdm PREFIX fdm)
 aerie_add_test(aerie_fdm_validation_tests SOURCES test/validation_test.cpp DEPS aerie_fdm PREFIX fdm)
+
+# `aerie fly` and `aerie trim` on bad input: exit code and message (test/expect_exit.sh).
+if(AERIE_BUILD_TESTS)
+  set(expect sh ${CMAKE_CURRENT_SOURCE_DIR}/test/expect_exit.sh)
+  set(aerie_cli $<TARGET_FILE:aerie>)
+  set(rascal ${CMAKE_SOURCE_DIR}/aircraft/rascal110)
+  set(controls ${CMAKE_CURRENT_SOURCE_DIR}/test/data/jsbsim-rascal/b_controls.csv)
+  set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli_test)  # paths go into sh -c strings: quoted there
+  file(MAKE_DIRECTORY ${cli_out})
+  add_test(NAME fdm.cli.aircraft_dev_zero_is_refused
+           COMMAND ${expect} 2 "^/dev/zero: error: cannot read: not a regular file"
+                   "'${aerie_cli}' trim --aircraft /dev/zero --vtrue-kts 45 --alt-msl-ft 14000")
+  add_test(NAME fdm.cli.init_dev_zero_is_refused
+           COMMAND ${expect} 2 "^aerie fly: /dev/zero: cannot read: not a regular file"
+                   "'${aerie_cli}' fly --aircraft '${rascal}' --init /dev/zero --controls '${controls}' --out '${cli_out}/x.csv'")
+endif()

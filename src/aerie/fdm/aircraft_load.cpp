@@ -112,14 +112,19 @@ LookupTable read_lookup_table(pugi::xml_node table, const XmlDocument& doc, Load
   return t;
 }
 
+// The entry `name` of `dir`, matched without regard to case. Anything but a folder counts, so
+// that a FIFO or a device of that name is refused by name when it is read, not passed over.
 std::optional<std::filesystem::path> find_file_ci(const std::filesystem::path& dir,
                                                   const std::string& name) {
   std::error_code ec;
-  if (std::filesystem::is_regular_file(dir / name, ec)) return dir / name;
+  auto usable = [&](const std::filesystem::path& p) {
+    return std::filesystem::exists(p, ec) && !std::filesystem::is_directory(p, ec);
+  };
+  if (usable(dir / name)) return dir / name;
   if (!std::filesystem::is_directory(dir, ec)) return std::nullopt;
   const std::string want = lower(name);
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    if (lower(entry.path().filename().string()) == want && entry.is_regular_file(ec))
+    if (lower(entry.path().filename().string()) == want && usable(entry.path()))
       return entry.path();
   }
   return std::nullopt;

@@ -4,12 +4,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <variant>
 
 #include "aerie/base/units.hpp"
+#include "aerie/fdm/text_file.hpp"
 
 namespace aerie::fdm {
 namespace {
@@ -341,14 +340,12 @@ std::optional<std::vector<ControlRow>> parse_controls_csv(std::string_view text,
 std::optional<std::vector<ControlRow>> read_controls_csv(const std::string& path, double dt,
                                                          const Controls& initial,
                                                          std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": cannot open";
+  const std::optional<std::string> text = read_text_file(path, error);
+  if (!text) {
+    error = path + ": " + error;
     return std::nullopt;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  auto rows = parse_controls_csv(ss.str(), dt, initial, error);
+  auto rows = parse_controls_csv(*text, dt, initial, error);
   if (!rows) error = path + ":" + error;
   return rows;
 }

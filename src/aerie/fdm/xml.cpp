@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <utility>
 
 #include "aerie/base/units.hpp"
+#include "aerie/fdm/text_file.hpp"
 
 namespace aerie::fdm {
 
@@ -82,18 +81,18 @@ XmlDocument XmlDocument::load_string(std::string_view text, std::string name, Lo
   return d;
 }
 
-XmlDocument XmlDocument::load_file(const std::filesystem::path& path, LoadReport& report) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    XmlDocument d;
-    d.file_name_ = path.string();
-    d.path_ = path;
-    report.error(path.string(), "cannot open file");
-    return d;
+XmlDocument XmlDocument::load_file(const std::filesystem::path& path, LoadReport& report,
+                                   std::size_t max_file_size_bytes) {
+  std::string error;
+  const std::optional<std::string> text = read_text_file(path, error, max_file_size_bytes);
+  if (!text) {
+    XmlDocument unread;
+    unread.file_name_ = path.string();
+    unread.path_ = path;
+    report.error(path.string(), error);
+    return unread;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  XmlDocument d = load_string(text.str(), path.string(), report);
+  XmlDocument d = load_string(*text, path.string(), report);
   d.path_ = path;
   return d;
 }

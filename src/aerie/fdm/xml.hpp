@@ -16,6 +16,7 @@
 #include <pugixml.hpp>
 
 #include "aerie/base/vec3.hpp"
+#include "aerie/fdm/text_file.hpp"
 
 namespace aerie::fdm {
 
@@ -62,9 +63,12 @@ class XmlDocument final {
   XmlDocument(const XmlDocument&) = delete;
   XmlDocument& operator=(const XmlDocument&) = delete;
 
-  // Reads and parses a file. A missing file or a parse error is recorded in `report` (with the
-  // line and column of the parse error) and gives a document with no root (ok() == false).
-  static XmlDocument load_file(const std::filesystem::path& path, LoadReport& report);
+  // Reads and parses a file (read_text_file). A missing file, one that is not a regular file (a
+  // device such as /dev/zero, a FIFO, a folder), one larger than max_file_size_bytes, or a
+  // parse error is recorded in `report` (naming the file, and the
+  // line and column of a parse error) and gives a document with no root (ok() == false).
+  static XmlDocument load_file(const std::filesystem::path& path, LoadReport& report,
+                               std::size_t max_file_size_bytes = kMaxInputFileBytes);
   // Parses text; `name` stands for the file name in messages.
   static XmlDocument load_string(std::string_view text, std::string name, LoadReport& report);
 

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <sstream>
 
+#include <sys/stat.h>
 #include <unistd.h>
 #include <pugixml.hpp>
 
@@ -115,6 +116,36 @@ TEST(Aircraft, UnknownElementsAndReadOnlyPropertiesAreReported) {
   EXPECT_NE(AircraftModel::load_string(xml, testing::rascal_dir(), report), nullptr);
   EXPECT_TRUE(report.mentions("not supported")) << report.format();
   EXPECT_TRUE(report.mentions("aero/never-written")) << report.format();
+}
+
+// `aerie fly --aircraft /dev/zero` read without bound: the loader refuses what is not a regular
+// file (a device, a FIFO, also under the aircraft folder's name), a folder without its X.xml,
+// and files over the limit, each naming the file.
+TEST(Aircraft, RefusesDevicesFifosFoldersWithoutTheirFileAndHugeFiles) {
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() / ("aerie_fdm_refuse_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "empty");
+  std::filesystem::create_directories(root / "piped");
+  ASSERT_EQ(::mkfifo((root / "fifo.xml").c_str(), 0600), 0);
+  ASSERT_EQ(::mkfifo((root / "piped" / "piped.xml").c_str(), 0600), 0);
+  std::ofstream(root / "big.xml") << "<fdm_config/>";
+  std::filesystem::resize_file(root / "big.xml", 100u << 20);
+  const std::pair<std::filesystem::path, std::string> cases[] = {
+      {"/dev/zero", "/dev/zero: error: cannot read: not a regular file"},
+      {root / "fifo.xml",
+       (root / "fifo.xml").string() + ": error: cannot read: not a regular file"},
+      {root / "piped",
+       (root / "piped" / "piped.xml").string() + ": error: cannot read: not a regular file"},
+      {root / "empty", (root / "empty").string() + ": error: no empty.xml in the aircraft folder"},
+      {root / "big.xml", (root / "big.xml").string() +
+                             ": error: cannot read: larger than the limit of 67108864 bytes"}};
+  for (const auto& [path, message] : cases) {
+    LoadReport report;
+    EXPECT_EQ(AircraftModel::load(path, report), nullptr) << path;
+    EXPECT_EQ(report.format(), message + "\n");
+  }
+  std::filesystem::remove_all(root);
 }
 
 TEST(Aircraft, NotAnAircraft) {

@@ -3,7 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "test_data.hpp"
 
@@ -44,6 +49,35 @@ TEST(XmlDocument, MissingFileIsAnError) {
   EXPECT_FALSE(doc.ok());
   EXPECT_TRUE(report.mentions("cannot open"));
   EXPECT_EQ(report.diagnostics()[0].where, "/nonexistent/dir/x.xml");
+}
+
+// As the EDL reader: a device never ends and a FIFO blocks, so only regular files are read, and
+// none larger than the limit (a sparse 100 MB file costs no disk).
+TEST(XmlDocument, RefusesWhatIsNotARegularFileOrTooLarge) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("aerie_xml_limits_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path fifo = dir / "fifo.xml", big = dir / "big.xml", small = dir / "a.xml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::ofstream(big) << "<a/>";
+  std::filesystem::resize_file(big, 100u << 20);
+  std::ofstream(small) << "<a/>";
+  for (const std::filesystem::path& p : {std::filesystem::path("/dev/zero"), fifo, dir}) {
+    LoadReport report;
+    EXPECT_FALSE(XmlDocument::load_file(p, report).ok());
+    ASSERT_EQ(report.error_count(), 1U) << p;
+    EXPECT_EQ(report.diagnostics()[0].where, p.string());
+    EXPECT_EQ(report.diagnostics()[0].message, "cannot read: not a regular file");
+  }
+  LoadReport a, b, c;
+  EXPECT_FALSE(XmlDocument::load_file(big, a).ok());
+  EXPECT_EQ(a.format(),
+            big.string() + ": error: cannot read: larger than the limit of 67108864 bytes\n");
+  EXPECT_FALSE(XmlDocument::load_file(small, b, 3).ok());
+  EXPECT_TRUE(b.mentions("larger than the limit of 3 bytes")) << b.format();
+  EXPECT_TRUE(XmlDocument::load_file(small, c).ok()) << c.format();
+  std::filesystem::remove_all(dir);
 }
 
 TEST(XmlDocument, LoadsTheRascalReferenceModel) {
