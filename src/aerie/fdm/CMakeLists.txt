@@ -1,10 +1,11 @@
-# aerie_fdm: the flight dynamics engine (JSBSim-format aircraft). Depends only on base + pugixml.
+# aerie_fdm: the flight dynamics engine (JSBSim-format aircraft). Depends only on base, pugixml
+# and nlohmann_json (INIT.json of `aerie fly`).
 aerie_add_library(fdm
   SOURCES
     text_file.cpp xml.cpp property.cpp table.cpp function.cpp fcs.cpp fcs_load.cpp
     atmosphere.cpp earth.cpp eom.cpp propulsion.cpp ground.cpp
     aircraft_load.cpp aircraft_step.cpp trim.cpp flight.cpp
-  DEPS aerie_base pugixml::pugixml)
+  DEPS aerie_base pugixml::pugixml nlohmann_json::nlohmann_json)
 
 # XML, properties, tables, functions and flight control
 aerie_add_test(aerie_fdm_fcs_tests

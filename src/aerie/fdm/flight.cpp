@@ -1,11 +1,16 @@
 #include "aerie/fdm/flight.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <map>
-#include <variant>
+#include <set>
+#include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "aerie/base/units.hpp"
 #include "aerie/fdm/text_file.hpp"
@@ -15,119 +20,141 @@ namespace {
 
 using units::kDegToRad;
 
-// A tiny JSON reader for objects of numbers and nested objects (all INIT.json needs).
-class JsonReader {
- public:
-  explicit JsonReader(std::string_view t) : t_(t) {}
-  using Object = std::map<std::string, std::variant<double, std::map<std::string, double>>>;
-
-  bool read(Object& out, std::string& error) {
-    skip();
-    if (!expect('{', error)) return false;
-    skip();
-    if (peek() == '}') {
-      ++i_;
-      return end(error);
-    }
-    while (true) {
-      std::string key;
-      if (!string(key, error)) return false;
-      skip();
-      if (!expect(':', error)) return false;
-      skip();
-      if (peek() == '{') {
-        std::map<std::string, double> inner;
-        if (!flat(inner, error)) return false;
-        out[key] = inner;
-      } else {
-        double v = 0.0;
-        if (!number(v, error)) return false;
-        out[key] = v;
-      }
-      skip();
-      if (peek() == ',') {
-        ++i_;
-        skip();
-        continue;
-      }
-      if (!expect('}', error)) return false;
-      return end(error);
+// The text position of an offset, "line:column" (both from 1, columns in bytes).
+std::string line_col(std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
     }
   }
+  return std::to_string(line) + ":" + std::to_string(col);
+}
+
+// An iterator over the text that counts what nlohmann's parser has read: at a key callback the
+// parser has read exactly to the key's closing quote, which gives the key a position (the
+// parser itself keeps positions only for syntax errors).
+class CountingIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+  CountingIterator(const char* p, std::size_t* read) : p_(p), read_(read) {}
+  reference operator*() const { return *p_; }
+  CountingIterator& operator++() {
+    ++p_;
+    ++*read_;
+    return *this;
+  }
+  CountingIterator operator++(int) {
+    CountingIterator before = *this;
+    ++*this;
+    return before;
+  }
+  bool operator==(const CountingIterator& o) const { return p_ == o.p_; }
+  bool operator!=(const CountingIterator& o) const { return p_ != o.p_; }
 
  private:
-  bool flat(std::map<std::string, double>& out, std::string& error) {
-    if (!expect('{', error)) return false;
-    skip();
-    if (peek() == '}') {
-      ++i_;
-      return true;
-    }
-    while (true) {
-      skip();
-      std::string key;
-      if (!string(key, error)) return false;
-      skip();
-      if (!expect(':', error)) return false;
-      skip();
-      double v = 0.0;
-      if (!number(v, error)) return false;
-      out[key] = v;
-      skip();
-      if (peek() == ',') {
-        ++i_;
-        continue;
-      }
-      return expect('}', error);
-    }
+  const char* p_;
+  std::size_t* read_;
+};
+
+// Where each key of INIT.json ("lat_deg", "trim.vtrue_kts") and each object starts.
+struct JsonPositions {
+  std::map<std::string, std::size_t, std::less<>> keys;     // offset of the opening quote
+  std::map<std::string, std::size_t, std::less<>> objects;  // "" for the root, "trim", ...
+  std::set<std::pair<std::string, std::string>> seen;       // (object, key) pairs read
+  std::string duplicate;                                    // the first key given twice
+  std::size_t duplicate_at = 0;
+
+  // Offsets of a key or an object (the start of the text if unknown: never throws).
+  [[nodiscard]] std::size_t key(std::string_view path) const { return find(keys, path); }
+  [[nodiscard]] std::size_t object(std::string_view path) const { return find(objects, path); }
+
+ private:
+  static std::size_t find(const std::map<std::string, std::size_t, std::less<>>& m,
+                          std::string_view path) {
+    const auto it = m.find(path);
+    return it == m.end() ? 0 : it->second;
   }
-  bool end(std::string& error) {
-    skip();
-    if (i_ != t_.size()) return fail("unexpected text after the object", error);
+};
+
+// A message that quotes input (nlohmann's "last read: '...'") is cut to a readable length.
+std::string capped(std::string s) {
+  constexpr std::size_t kMax = 160;
+  if (s.size() > kMax) s = s.substr(0, kMax) + "...";
+  return s;
+}
+
+// nlohmann's message without its "[json.exception...] parse error at line L, column C: " head.
+std::string without_prefix(const std::string& what) {
+  const std::size_t col = what.find(", column ");
+  const std::size_t colon = col == std::string::npos ? col : what.find(": ", col);
+  return capped(colon == std::string::npos ? what : what.substr(colon + 2));
+}
+
+// Parses INIT.json into `doc`, recording positions; false with "line:col: message" in `error`.
+bool parse_json(std::string_view text, nlohmann::json& doc, JsonPositions& pos,
+                std::string& error) {
+  std::size_t read = 0;
+  std::string top_key;  // the depth-1 key whose value is being read
+  auto record = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start && depth <= 1) {
+      pos.objects.emplace(depth == 0 ? std::string() : top_key, read - 1);
+    } else if (event == Event::key && depth <= 2) {
+      const std::string& key = parsed.get_ref<const std::string&>();
+      if (depth == 1) top_key = key;
+      const std::string parent = depth == 1 ? std::string() : top_key;
+      std::string path = depth == 1 ? key : top_key + "." + key;
+      // The opening quote: back from the closing one (text[read - 1]) past escaped quotes.
+      std::size_t at = read >= 2 ? read - 2 : 0;
+      while (at > 0 && !(text[at] == '"' && text[at - 1] != '\\')) --at;
+      pos.keys.emplace(path, at);
+      if (!pos.seen.emplace(parent, key).second && pos.duplicate.empty()) {
+        pos.duplicate = std::move(path);
+        pos.duplicate_at = at;
+      }
+    }
     return true;
-  }
-  char peek() const { return i_ < t_.size() ? t_[i_] : '\0'; }
-  void skip() {
-    while (i_ < t_.size() && std::isspace(static_cast<unsigned char>(t_[i_]))) ++i_;
-  }
-  bool fail(const std::string& what, std::string& error) const {
-    int line = 1, col = 1;
-    for (std::size_t k = 0; k < i_ && k < t_.size(); ++k) {
-      if (t_[k] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    error = std::to_string(line) + ":" + std::to_string(col) + ": " + what;
+  };
+  const CountingIterator begin(text.data(), &read), end(text.data() + text.size(), &read);
+  try {
+    doc = nlohmann::json::parse(begin, end, record);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte counts from 1 and names the last character read (one past the end at its end).
+    error = line_col(text, e.byte > 0 ? e.byte - 1 : 0) + ": " + without_prefix(e.what());
+    return false;
+  } catch (const nlohmann::json::exception& e) {
+    // A number out of the range of a double ("number overflow parsing '1e999'"): find it.
+    const std::string what = e.what();
+    const std::size_t q = what.find('\'');
+    const std::string token =
+        q == std::string::npos ? std::string() : what.substr(q + 1, what.size() - q - 2);
+    const std::size_t at = token.empty() ? std::string_view::npos : text.rfind(token, read);
+    error = line_col(text, at == std::string_view::npos ? read : at) + ": " +
+            capped(what.substr(what.find(']') + 2));
     return false;
   }
-  bool expect(char c, std::string& error) {
-    if (peek() != c) return fail(std::string("expected '") + c + "'", error);
-    ++i_;
-    return true;
+  return true;
+}
+
+// The number at key `path` of `obj` (finite), or an error at the key.
+bool finite_number(const nlohmann::json& value, std::string_view text, const JsonPositions& pos,
+                   const std::string& path, double& out, std::string& error) {
+  if (value.is_number()) {
+    out = value.get<double>();
+    if (std::isfinite(out)) return true;
   }
-  bool string(std::string& s, std::string& error) {
-    if (!expect('"', error)) return false;
-    while (i_ < t_.size() && t_[i_] != '"') {
-      if (t_[i_] == '\\') return fail("escapes are not supported in keys", error);
-      s += t_[i_++];
-    }
-    return expect('"', error);
-  }
-  bool number(double& v, std::string& error) {
-    const char* b = t_.data() + i_;
-    const char* e = t_.data() + t_.size();
-    auto [ptr, ec] = std::from_chars(b, e, v);
-    if (ec != std::errc() || ptr == b || !std::isfinite(v))
-      return fail("expected a finite number", error);
-    i_ += static_cast<std::size_t>(ptr - b);
-    return true;
-  }
-  std::string_view t_;
-  std::size_t i_ = 0;
-};
+  error = line_col(text, pos.key(path)) + ": \"" + path + "\" must be a finite number";
+  return false;
+}
 
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> out;
@@ -152,83 +179,93 @@ bool parse_double(std::string_view f, double& v) {
 }  // namespace
 
 std::optional<InitFile> parse_init_json(std::string_view text, std::string& error) {
-  JsonReader::Object obj;
-  if (!JsonReader(text).read(obj, error)) return std::nullopt;
+  nlohmann::json doc;
+  JsonPositions pos;
+  if (!parse_json(text, doc, pos, error)) return std::nullopt;
+  const auto at = [&](std::size_t offset) { return line_col(text, offset) + ": "; };
+  if (!doc.is_object()) {
+    const std::size_t first = text.find_first_not_of(" \t\r\n");
+    error = at(first == std::string_view::npos ? 0 : first) + "INIT.json holds one JSON object";
+    return std::nullopt;
+  }
+  if (!pos.duplicate.empty()) {
+    error = at(pos.duplicate_at) + "duplicate key \"" + pos.duplicate + "\"";
+    return std::nullopt;
+  }
   InitFile f;
-  if (auto it = obj.find("trim"); it != obj.end()) {
-    const auto* t = std::get_if<std::map<std::string, double>>(&it->second);
-    if (!t) {
-      error = "\"trim\" must be an object";
+  if (const auto t = doc.find("trim"); t != doc.end()) {
+    if (!t->is_object()) {
+      error = at(pos.key("trim")) + "\"trim\" must be an object";
       return std::nullopt;
     }
-    f.is_trim = true;
-    for (const auto& [k, v] : *t) {
-      if (k == "vtrue_kts")
-        f.trim.vtrue_kts = v;
-      else if (k == "alt_msl_ft")
-        f.trim.alt_msl_ft = v;
-      else if (k == "lat_deg")
-        f.trim.lat_deg = v;
-      else if (k == "lon_deg")
-        f.trim.lon_deg = v;
-      else if (k == "psi_deg")
-        f.trim.psi_deg = v;
-      else if (k == "turn_rate_deg_s")
-        f.trim.turn_rate_deg_s = v;
-      else {
-        error = "unknown key \"trim." + k + "\"";
+    for (const auto& [k, v] : doc.items()) {
+      if (k != "trim") {
+        error = at(pos.key(k)) + "unknown key \"" + k + "\" (a trim request holds only \"trim\")";
         return std::nullopt;
       }
     }
+    f.is_trim = true;
+    TrimRequest& r = f.trim;
+    const std::pair<const char*, double*> fields[] = {
+        {"vtrue_kts", &r.vtrue_kts}, {"alt_msl_ft", &r.alt_msl_ft},
+        {"lat_deg", &r.lat_deg},     {"lon_deg", &r.lon_deg},
+        {"psi_deg", &r.psi_deg},     {"turn_rate_deg_s", &r.turn_rate_deg_s}};
+    for (const auto& item : t->items()) {
+      const std::string& k = item.key();  // not a structured binding: lambdas capture it
+      const std::string path = "trim." + k;
+      const auto field = std::find_if(std::begin(fields), std::end(fields),
+                                      [&](const auto& fd) { return k == fd.first; });
+      if (field == std::end(fields)) {
+        error = at(pos.key(path)) + "unknown key \"" + path + "\"";
+        return std::nullopt;
+      }
+      if (!finite_number(item.value(), text, pos, path, *field->second, error)) return std::nullopt;
+    }
     if (!t->contains("vtrue_kts") || !t->contains("alt_msl_ft")) {
-      error = "\"trim\" needs vtrue_kts and alt_msl_ft";
+      error = at(pos.object("trim")) + "\"trim\" needs vtrue_kts and alt_msl_ft";
       return std::nullopt;
     }
     return f;
   }
-  static const char* required[] = {"lat_deg",   "lon_deg", "alt_msl_ft", "phi_deg",
-                                   "theta_deg", "psi_deg", "u_fps",      "v_fps",
-                                   "w_fps",     "p_rad_s", "q_rad_s",    "r_rad_s"};
-  std::map<std::string, double> vals;
-  for (const auto& [k, v] : obj) {
-    const double* d = std::get_if<double>(&v);
-    if (!d) {
-      error = "\"" + k + "\" must be a number";
+  static constexpr std::string_view kRequired[] = {"lat_deg",   "lon_deg", "alt_msl_ft", "phi_deg",
+                                                   "theta_deg", "psi_deg", "u_fps",      "v_fps",
+                                                   "w_fps",     "p_rad_s", "q_rad_s",    "r_rad_s"};
+  static constexpr std::string_view kOptional[] = {"prop_rpm", "aileron_cmd", "elevator_cmd",
+                                                   "rudder_cmd", "throttle_cmd"};
+  std::map<std::string, double, std::less<>> vals;
+  for (const auto& item : doc.items()) {
+    const std::string& k = item.key();
+    const auto is = [&](std::string_view n) { return n == k; };
+    if (std::none_of(std::begin(kRequired), std::end(kRequired), is) &&
+        std::none_of(std::begin(kOptional), std::end(kOptional), is)) {
+      error = at(pos.key(k)) + "unknown key \"" + k + "\"";
       return std::nullopt;
     }
-    vals[k] = *d;
+    if (!finite_number(item.value(), text, pos, k, vals[k], error)) return std::nullopt;
   }
-  for (const char* r : required) {
+  for (const std::string_view r : kRequired) {
     if (!vals.contains(r)) {
-      error = std::string("missing \"") + r + "\"";
+      error = at(pos.object("")) + "missing \"" + std::string(r) + "\"";
       return std::nullopt;
     }
   }
-  static const char* known[] = {"prop_rpm", "aileron_cmd", "elevator_cmd", "rudder_cmd",
-                                "throttle_cmd"};
-  for (const auto& [k, v] : vals) {
-    bool ok = false;
-    for (const char* r : required) ok = ok || k == r;
-    for (const char* r : known) ok = ok || k == r;
-    if (!ok) {
-      error = "unknown key \"" + k + "\"";
-      return std::nullopt;
-    }
-  }
+  const auto get = [&](std::string_view k) {
+    const auto it = vals.find(k);
+    return it == vals.end() ? 0.0 : it->second;
+  };
   InitialState& s = f.state;
-  s.lat_deg = vals["lat_deg"];
-  s.lon_deg = vals["lon_deg"];
-  s.alt_msl_ft = vals["alt_msl_ft"];
-  s.phi_rad = vals["phi_deg"] * kDegToRad;
-  s.theta_rad = vals["theta_deg"] * kDegToRad;
-  s.psi_rad = vals["psi_deg"] * kDegToRad;
-  s.uvw_fps = {vals["u_fps"], vals["v_fps"], vals["w_fps"]};
-  s.pqr_rad_s = {vals["p_rad_s"], vals["q_rad_s"], vals["r_rad_s"]};
-  s.prop_rpm = vals["prop_rpm"];
-  s.controls = {vals["aileron_cmd"], vals["elevator_cmd"], vals["rudder_cmd"],
-                vals["throttle_cmd"]};
+  s.lat_deg = get("lat_deg");
+  s.lon_deg = get("lon_deg");
+  s.alt_msl_ft = get("alt_msl_ft");
+  s.phi_rad = get("phi_deg") * kDegToRad;
+  s.theta_rad = get("theta_deg") * kDegToRad;
+  s.psi_rad = get("psi_deg") * kDegToRad;
+  s.uvw_fps = {get("u_fps"), get("v_fps"), get("w_fps")};
+  s.pqr_rad_s = {get("p_rad_s"), get("q_rad_s"), get("r_rad_s")};
+  s.prop_rpm = get("prop_rpm");
+  s.controls = {get("aileron_cmd"), get("elevator_cmd"), get("rudder_cmd"), get("throttle_cmd")};
   if (std::fabs(s.lat_deg) > 90.0) {
-    error = "lat_deg must be within [-90, 90]";
+    error = at(pos.key("lat_deg")) + "lat_deg must be within [-90, 90]";
     return std::nullopt;
   }
   return f;

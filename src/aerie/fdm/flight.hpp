@@ -28,8 +28,9 @@ struct InitFile {
   TrimRequest trim;
 };
 
-// Parses INIT.json text. On error returns nullopt and sets `error` (with the offending key or
-// the line:column of a syntax error).
+// Parses INIT.json text (with nlohmann_json: strict JSON). On error returns nullopt and sets
+// `error` to "line:column: message", the position of the syntax error, of the offending key
+// (unknown, duplicated, not a finite number, out of range) or of the object missing a key.
 std::optional<InitFile> parse_init_json(std::string_view text, std::string& error);
 // An INIT.json for a state (what `aerie trim` prints).
 std::string init_json(const InitialState& s);

@@ -549,5 +549,39 @@ TEST(Flight, InitJsonErrors) {
   EXPECT_DOUBLE_EQ(back->state.controls.throttle, 0.3);
 }
 
+// INIT.json is read by nlohmann_json; every refusal says where, as line:column.
+TEST(Flight, InitJsonErrorsNameLineAndColumn) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"{\"lat_deg\": 1,", "1:15: syntax error while parsing object key"},
+      {"{\n  \"lat_deg\": x}", "2:14: syntax error while parsing value - invalid literal"},
+      {"", "1:1: syntax error while parsing value - unexpected end of input"},
+      {"  [1]", "1:3: INIT.json holds one JSON object"},
+      {"{\"lat_deg\": 1e999}", "1:13: number overflow parsing '1e999'"},
+      {"{\"lat_deg\": nan}", "1:14: syntax error while parsing value - invalid literal"},
+      {"{\"lat_deg\": 1,\n \"lat_deg\": 2}", "2:2: duplicate key \"lat_deg\""},
+      {"{\"lat_deg\": \"a\"}", "1:2: \"lat_deg\" must be a finite number"},
+      {"{\"lat_deg\": 1, \"speed\": 2}", "1:16: unknown key \"speed\""},
+      {"{\"lat_deg\": 1}", "1:1: missing \"lon_deg\""},
+      {"{\"trim\": 5}", "1:2: \"trim\" must be an object"},
+      {"{\"trim\": {\"vtrue_kts\": true}}", "1:11: \"trim.vtrue_kts\" must be a finite number"},
+      {"{\"trim\": {\"vtrue_kts\": 45}}", "1:10: \"trim\" needs vtrue_kts and alt_msl_ft"},
+      {"{\"trim\": {\"vtrue_kts\": 45, \"alt_msl_ft\": 9}, \"u_fps\": 1}",
+       "1:46: unknown key \"u_fps\" (a trim request holds only \"trim\")"}};
+  for (const auto& [text, message] : cases) {
+    std::string error;
+    EXPECT_FALSE(parse_init_json(text, error).has_value()) << text;
+    EXPECT_EQ(error.rfind(message, 0), 0U) << text << "\n  gave: " << error;
+  }
+  // What a message quotes of the input is capped.
+  std::string error;
+  EXPECT_FALSE(parse_init_json("{\"a\": \"" + std::string(100000, 'x') + "\\q\"}", error));
+  EXPECT_LT(error.size(), 200U) << error.size();
+  // A state file's latitude is checked where it is.
+  InitialState s;
+  s.lat_deg = 95.0;
+  EXPECT_FALSE(parse_init_json(init_json(s), error));
+  EXPECT_EQ(error, "2:3: lat_deg must be within [-90, 90]");
+}
+
 }  // namespace
 }  // namespace aerie::fdm
