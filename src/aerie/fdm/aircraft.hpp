@@ -12,6 +12,7 @@
 // Units inside are JSBSim's: ft, s, slug, lbf, rad, Rankine, psf.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <span>
@@ -53,11 +54,40 @@ struct InitialState {
   Controls controls;
 };
 
+// Why an aircraft stopped: a state JSBSim's equations can no longer mean anything for. A step
+// that ends in such a state marks the aircraft failed at once; it is not stepped again and
+// keeps that state (at most one step past the limit), so nothing absurd is written after it.
+enum class Failure : std::uint8_t {
+  kNone,
+  kNonFinite,     // a value of the state went NaN or infinite
+  kBelowTerrain,  // crashed: the CG went below the terrain
+  kHardImpact,    // crashed: a contact point struck the ground faster than kCrashSinkRate_fps
+  kTooHigh,       // above kMaxAltitude_ft
+  kTooFast,       // ground speed or airspeed above kMaxSpeed_fps
+  kTumbling,      // a body rate above kMaxBodyRate_rad_s
+};
+// "crashed: the CG went below the terrain", ...
+[[nodiscard]] std::string_view describe(Failure f);
+
+// The physical envelope. The terrain is the ground contacts' (0 ft geodetic). As JSBSim's
+// FGLGear::CrashDetect (which freezes the simulation), a crash ends the flight: an aircraft
+// whose CG reaches the terrain has driven its structure into the ground whatever its attitude,
+// and a contact point sinking into the ground faster than 30 mph (JSBSim's 1.4666 * 30 ft/s)
+// has broken it. The other bounds lie beyond anything an aircraft of the format can do: the
+// top of the 1976 standard atmosphere, Earth orbital speed (25,900 ft/s) with a margin, and 16
+// turns a second.
+inline constexpr double kCrashDepth_ft = 0.0;  // CG below the terrain by more than this
+inline constexpr double kCrashSinkRate_fps = 1.4666 * 30.0;
+inline constexpr double kMaxAltitude_ft = 300000.0;
+inline constexpr double kMaxSpeed_fps = 30000.0;
+inline constexpr double kMaxBodyRate_rad_s = 100.0;
+
 struct AircraftState {
   EomState eom;
   std::vector<double> props;
   double lift_lbf = 0.0;  // wind-axis lift of the last step, for aero/cl-squared
-  bool failed = false;    // a value went non-finite; the aircraft is no longer stepped
+  bool failed = false;    // the state left the envelope; the aircraft is no longer stepped
+  Failure failure = Failure::kNone;  // why (set together with `failed`)
 };
 
 // Values reported for logs (the reference CSV columns), in the reference's units.
@@ -107,7 +137,8 @@ class AircraftModel final {
   // Re-evaluates forces and derivatives at the current state without integrating (dt = 0).
   void evaluate(AircraftState& s) const;
   void set_controls(AircraftState& s, const Controls& c) const;
-  // One step of dt seconds. A failed aircraft is left as it is.
+  // One step of dt seconds. A failed aircraft is left as it is; a step that ends with the state
+  // non-finite or outside the envelope (kMaxAltitude_ft, ...) sets failed and failure.
   void step(AircraftState& s, double dt) const;
   // Steps every aircraft of the span (all of this model).
   void step_all(std::span<AircraftState> aircraft, double dt) const;
@@ -135,7 +166,12 @@ class AircraftModel final {
  private:
   AircraftModel() = default;
   friend class AircraftLoader;
-  void run_forces(AircraftState& s, const Kinematics& k, double dt) const;
+  // What the envelope check needs from the forces pass.
+  struct GroundCheck {
+    double cg_agl_ft = 0.0;  // CG height above the terrain (h-sl when far above any terrain)
+    double sink_fps = 0.0;   // fastest sink of a contact point touching the ground
+  };
+  GroundCheck run_forces(AircraftState& s, const Kinematics& k, double dt) const;
 
   std::string name_;
   PropertyCatalog catalog_;

@@ -55,7 +55,8 @@ double AircraftModel::excess_power(const AircraftState& s, std::size_t i) const 
   return s.props[e.power_hp] * jsbsim::kHpToFtLbfPerSec - s.props[e.power_required];
 }
 
-void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt) const {
+AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kinematics& k,
+                                                     double dt) const {
   double* p = s.props.data();
   const ModelSlots& sl = slots_;
   EomState& eom = s.eom;
@@ -266,22 +267,24 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
   // Ground reactions (terrain at 0 ft geodetic). Skipped high above any terrain.
   Vec3 gear_force, gear_moment;
   bool wow = false;
-  if (!gear_.empty()) {
-    if (h_sl < 1000.0) {
+  GroundCheck check{h_sl, 0.0};
+  if (h_sl < 1000.0) {
+    check.cg_agl_ft = earth::to_geodetic(k.ecef_ft).alt_ft;
+    if (!gear_.empty()) {
       GroundInputs gi;
       gi.uvw_fps = k.uvw_fps;
       gi.pqr_rad_s = k.pqr_rad_s;
       gi.tl2b = k.tl2b;
       gi.tb2l = k.tb2l;
-      gi.alt_geod_ft = earth::to_geodetic(k.ecef_ft).alt_ft;
+      gi.alt_geod_ft = check.cg_agl_ft;
       gi.dt = dt;
       gi.mass_slug = mass_slug_;
       gi.jinv = jinv_;
       gi.cg_in = cg_in_;
-      wow = run_ground(gear_, gi, p, gear_force, gear_moment);
-    } else {
-      for (const GearContact& g : gear_) p[g.wow] = 0.0;
+      wow = run_ground(gear_, gi, p, gear_force, gear_moment, check.sink_fps);
     }
+  } else {
+    for (const GearContact& g : gear_) p[g.wow] = 0.0;
   }
   p[sl.wow] = wow ? 1.0 : 0.0;
   p[sl.fbx_gear] = gear_force.x;
@@ -306,6 +309,7 @@ void AircraftModel::run_forces(AircraftState& s, const Kinematics& k, double dt)
   p[sl.qdot] = eom.pqr_dot.y;
   p[sl.rdot] = eom.pqr_dot.z;
   p[sl.nz] = -(force.z / mass_slug_) / kStandardGravity;
+  return check;
 }
 
 void AircraftModel::evaluate(AircraftState& s) const {
@@ -316,6 +320,7 @@ void AircraftModel::evaluate(AircraftState& s) const {
 void AircraftModel::initialize(AircraftState& s, const InitialState& ic) const {
   s.props = catalog_.initial_values();
   s.failed = false;
+  s.failure = Failure::kNone;
   s.lift_lbf = 0.0;
   // (deg * pi) / 180 rounds differently from deg * kDegToRad; the reference replays use this.
   const Vec3 ecef = earth::from_geodetic_msl(ic.lat_deg * std::numbers::pi / 180.0,
@@ -334,12 +339,52 @@ void AircraftModel::step(AircraftState& s, double dt) const {
   if (s.failed) return;
   propagate(s.eom, dt);
   const Kinematics k = compute_kinematics(s.eom);
-  run_forces(s, k, dt);
+  const GroundCheck ground = run_forces(s, k, dt);
   const EomState& e = s.eom;
+  const double* p = s.props.data();
+  // Squared bounds: no square root on the path of every step.
+  constexpr double kMaxSpeed2 = kMaxSpeed_fps * kMaxSpeed_fps;
+  constexpr double kMaxRate2 = kMaxBodyRate_rad_s * kMaxBodyRate_rad_s;
+  Failure why = Failure::kNone;
   if (!finite(e.pos_eci_ft) || !finite(e.vel_eci_fps) || !finite(e.pqr_eci_rad_s) ||
       !finite(e.uvwi_dot) || !finite(e.pqri_dot) || !std::isfinite(e.q_eci_to_body.w)) {
-    s.failed = true;
+    why = Failure::kNonFinite;
+  } else if (ground.cg_agl_ft < -kCrashDepth_ft) {
+    why = Failure::kBelowTerrain;
+  } else if (ground.sink_fps > kCrashSinkRate_fps) {
+    why = Failure::kHardImpact;
+  } else if (p[slots_.h_sl] > kMaxAltitude_ft) {
+    why = Failure::kTooHigh;
+  } else if (norm_squared(k.uvw_fps) > kMaxSpeed2 || p[slots_.vt_fps] > kMaxSpeed_fps) {
+    why = Failure::kTooFast;
+  } else if (norm_squared(k.pqr_rad_s) > kMaxRate2) {
+    why = Failure::kTumbling;
   }
+  if (why != Failure::kNone) {
+    s.failed = true;
+    s.failure = why;
+  }
+}
+
+std::string_view describe(Failure f) {
+  // The figures are the constants of aircraft.hpp.
+  switch (f) {
+    case Failure::kNone:
+      return "not failed";
+    case Failure::kNonFinite:
+      return "the state went non-finite";
+    case Failure::kBelowTerrain:
+      return "crashed: the CG went below the terrain";
+    case Failure::kHardImpact:
+      return "crashed: a contact point struck the ground faster than 44 ft/s (30 mph)";
+    case Failure::kTooHigh:
+      return "left the envelope: above 300,000 ft";
+    case Failure::kTooFast:
+      return "left the envelope: faster than 30,000 ft/s";
+    case Failure::kTumbling:
+      return "left the envelope: a body rate above 100 rad/s";
+  }
+  return "failed";
 }
 
 void AircraftModel::step_all(std::span<AircraftState> aircraft, double dt) const {

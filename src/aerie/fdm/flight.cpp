@@ -468,7 +468,8 @@ bool fly(const AircraftModel& m, const InitialState& init, const std::vector<Con
     m.step(s, dt);
     frame = c.frame;
     if (s.failed) {
-      error = "the aircraft state went non-finite at frame " + std::to_string(frame);
+      error = "the aircraft failed at frame " + std::to_string(frame) +
+              " (t = " + std::to_string(s.eom.time_s) + " s): " + std::string(describe(s.failure));
       return false;
     }
     row(frame, s, c.controls);

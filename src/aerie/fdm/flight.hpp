@@ -56,8 +56,9 @@ std::vector<double> output_row(const AircraftModel& m, const AircraftState& s, l
 std::string format_csv_row(const std::vector<double>& values);
 
 // Flies from `init` (frame 0) through every control row; calls `row` for frame 0 and after
-// each step. Stops early (returns false, with `error`) if the aircraft fails (non-finite state)
-// or the rows have a gap.
+// each step. Stops early (returns false, with `error` giving the frame and the reason) if the
+// aircraft fails (a crash, a non-finite state or one outside the envelope: the failed frame's
+// row is not written) or the rows have a gap.
 bool fly(const AircraftModel& m, const InitialState& init, const std::vector<ControlRow>& controls,
          double dt,
          const std::function<void(long frame, const AircraftState&, const Controls&)>& row,

@@ -8,7 +8,7 @@
 namespace aerie::fdm {
 
 bool run_ground(std::span<const GearContact> gear, const GroundInputs& in, double* props,
-                Vec3& force, Vec3& moment) {
+                Vec3& force, Vec3& moment, double& sink_fps) {
   bool any = false;
   const Vec3 up_body = in.tl2b * Vec3{0.0, 0.0, -1.0};
   int touching = 0;
@@ -53,6 +53,7 @@ bool run_ground(std::span<const GearContact> gear, const GroundInputs& in, doubl
     const Vec3 contact = r + displacement;
     const Vec3 v = in.uvw_fps + cross(in.pqr_rad_s, contact);
     const double vn = dot(v, up_body);  // > 0 moving away from the ground
+    sink_fps = std::max(sink_fps, -vn);
     double compress_speed = -vn;
     if (g.type == GearContact::Type::kBogey && leg_projection > 0.0)
       compress_speed /= leg_projection;

@@ -49,8 +49,9 @@ struct GroundInputs {
 };
 
 // Adds the contact forces and their moments about the CG (body axes). Returns true if any
-// contact touches the ground.
+// contact touches the ground; `sink_fps` is raised to the speed at which the fastest touching
+// contact point moves into the ground (for crash detection).
 bool run_ground(std::span<const GearContact> gear, const GroundInputs& in, double* props,
-                Vec3& force, Vec3& moment);
+                Vec3& force, Vec3& moment, double& sink_fps);
 
 }  // namespace aerie::fdm

@@ -499,19 +499,157 @@ TEST(Physics, TakesOffFromTheRunway) {
   EXPECT_LT(std::fabs(end.phi_deg), 20.0);
 }
 
+// n Rascals trimmed at 45 kt and 14,000 ft (empty if the model or the trim fails).
+std::vector<AircraftState> trimmed_fleet(std::size_t n, InitialState* trimmed = nullptr) {
+  auto m = rascal();
+  if (!m) return {};
+  const TrimResult t = trim(*m, request(45.0, 14000.0));
+  if (!t.converged) return {};
+  if (trimmed != nullptr) *trimmed = t.state;
+  std::vector<AircraftState> fleet(n, m->make_state());
+  for (auto& s : fleet) m->initialize(s, t.state);
+  return fleet;
+}
+
 TEST(Physics, NonFiniteStateFailsOnlyThatAircraft) {
   auto m = rascal();
-  ASSERT_NE(m, nullptr);
-  const TrimResult t = trim(*m, request(45.0, 14000.0));
-  ASSERT_TRUE(t.converged);
-  std::vector<AircraftState> fleet(3, m->make_state());
-  for (auto& s : fleet) m->initialize(s, t.state);
+  std::vector<AircraftState> fleet = trimmed_fleet(3);
+  ASSERT_EQ(fleet.size(), 3U);
   fleet[1].eom.vel_eci_fps.x = std::nan("");
   for (int i = 0; i < 10; ++i) m->step_all(fleet, kDt);
   EXPECT_FALSE(fleet[0].failed);
   EXPECT_TRUE(fleet[1].failed);
+  EXPECT_EQ(fleet[1].failure, Failure::kNonFinite);
   EXPECT_FALSE(fleet[2].failed);
   EXPECT_NEAR(fleet[2].eom.time_s, 10 * kDt, 1e-12);
+}
+
+// Ground contact for any attitude, and the envelope. With constant controls the Rascal used to
+// sink below the ground wherever no contact point was below it (inverted, nose down) and then
+// diverge to absurd values that were written out. Now a CG that reaches the terrain, or a
+// contact point striking it faster than 30 mph, is a crash (JSBSim's FGLGear::CrashDetect
+// freezes the simulation there): the aircraft is failed in that step and keeps that state.
+
+// Flies with constant controls until the aircraft fails or `seconds` pass. Every state before
+// the failure has its CG above the terrain; the failed state is at most one step's fall below
+// it, and nothing in it is absurd.
+Failure fly_into_the_ground(const AircraftModel& m, AircraftState& s, const Controls& c,
+                            double seconds) {
+  m.set_controls(s, c);
+  for (int i = 0; i < static_cast<int>(seconds / kDt) && !s.failed; ++i) {
+    m.step(s, kDt);
+    const FlightData d = m.data(s);
+    const double sink_fps = std::max(0.0, d.vned_fps.z);
+    if (!s.failed) {
+      EXPECT_GE(d.alt_geod_ft, -kCrashDepth_ft) << "below the terrain at t = " << d.time_s;
+    } else {
+      EXPECT_GE(d.alt_geod_ft, -kCrashDepth_ft - 1.5 * sink_fps * kDt) << describe(s.failure);
+    }
+    EXPECT_TRUE(std::isfinite(d.alt_geod_ft) && std::isfinite(d.lat_deg) &&
+                std::isfinite(d.phi_deg) && std::isfinite(d.theta_deg));
+    EXPECT_LT(norm(d.uvw_fps), 500.0) << "at t = " << d.time_s;
+    EXPECT_LT(norm(d.pqr_rad_s), 50.0) << "at t = " << d.time_s;
+  }
+  return s.failure;
+}
+
+// On the equator h-sl is the geodetic height above the terrain.
+InitialState on_the_equator(double alt_ft) {
+  InitialState ic;
+  ic.lat_deg = 0.0;
+  ic.lon_deg = 10.0;
+  ic.alt_msl_ft = alt_ft;
+  return ic;
+}
+
+TEST(Ground, AnInvertedAircraftCrashesOnTheGroundNotThroughIt) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  InitialState ic = on_the_equator(20.0);
+  ic.phi_rad = std::numbers::pi;  // wheels up: no contact point faces the ground
+  AircraftState s = m->make_state();
+  m->initialize(s, ic);
+  EXPECT_EQ(fly_into_the_ground(*m, s, {}, 10.0), Failure::kBelowTerrain);
+  EXPECT_LT(s.eom.time_s, 2.0);  // a 20 ft fall
+}
+
+TEST(Ground, FullDownElevatorDivesIntoTheGroundAndCrashes) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  TrimRequest r = request(45.0, 300.0);
+  r.lat_deg = 0.0;
+  r.lon_deg = 10.0;
+  const TrimResult t = trim(*m, r);
+  ASSERT_TRUE(t.converged) << t.message;
+  AircraftState s = m->make_state();
+  m->initialize(s, t.state);
+  Controls c = t.state.controls;
+  c.elevator = 1.0;  // full nose down
+  const Failure f = fly_into_the_ground(*m, s, c, 60.0);
+  EXPECT_TRUE(f == Failure::kBelowTerrain || f == Failure::kHardImpact) << describe(f);
+}
+
+TEST(Ground, ConstantControlsFromTheRunwayEndInACrashNotADivergence) {
+  // The case: 60 % power from the runway with the controls held: the torque rolls the
+  // aircraft over and it went through the ground (to -288 ft, then non-finite at 11 s).
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  InitialState ic = on_the_equator(1.19);
+  ic.theta_rad = 17.1 * kD2R;
+  ic.prop_rpm = 6000.0;
+  ic.controls.throttle = 0.6;
+  AircraftState s = m->make_state();
+  m->initialize(s, ic);
+  EXPECT_EQ(fly_into_the_ground(*m, s, ic.controls, 15.0), Failure::kBelowTerrain);
+  std::string error;
+  std::vector<ControlRow> rows(1800);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].frame = static_cast<long>(i) + 1;
+    rows[i].controls = ic.controls;
+  }
+  long last = -1;
+  EXPECT_FALSE(fly(
+      *m, ic, rows, kDt,
+      [&](long frame, const AircraftState& st, const Controls&) {
+        last = frame;
+        EXPECT_FALSE(st.failed);  // the failed frame is not written
+      },
+      error));
+  EXPECT_NE(error.find("crashed: the CG went below the terrain"), std::string::npos) << error;
+  EXPECT_NE(error.find("at frame " + std::to_string(last + 1)), std::string::npos) << error;
+}
+
+TEST(Ground, AHardLandingOnTheGearIsACrash) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  InitialState ic = on_the_equator(5.0);
+  ic.uvw_fps = {0.0, 0.0, 60.0};  // level, falling at 60 ft/s (41 mph)
+  AircraftState s = m->make_state();
+  m->initialize(s, ic);
+  EXPECT_EQ(fly_into_the_ground(*m, s, {}, 2.0), Failure::kHardImpact);
+  EXPECT_GT(m->data(s).alt_geod_ft, 0.5);  // on its wheels, the CG still above the ground
+}
+
+TEST(Envelope, AStateBeyondItFailsInThatStep) {
+  auto m = rascal();
+  InitialState high;
+  std::vector<AircraftState> fleet = trimmed_fleet(4, &high);
+  ASSERT_EQ(fleet.size(), 4U);
+  const Mat3 tb2i = fleet[0].eom.q_eci_to_body.to_matrix().transposed();
+  fleet[1].eom.vel_eci_fps += tb2i * Vec3{40000.0, 0.0, 0.0};
+  fleet[2].eom.pqr_eci_rad_s.x += 200.0;
+  high.alt_msl_ft = 350000.0;
+  m->initialize(fleet[3], high);
+  m->step_all(fleet, kDt);
+  EXPECT_FALSE(fleet[0].failed);
+  EXPECT_EQ(fleet[1].failure, Failure::kTooFast);
+  EXPECT_EQ(fleet[2].failure, Failure::kTumbling);
+  EXPECT_EQ(fleet[3].failure, Failure::kTooHigh);
+  for (const auto& s : fleet) EXPECT_EQ(s.failed, s.failure != Failure::kNone);
+  m->step_all(fleet, kDt);  // failed aircraft are no longer stepped
+  EXPECT_NEAR(fleet[0].eom.time_s, 2 * kDt, 1e-12);
+  EXPECT_NEAR(fleet[1].eom.time_s, kDt, 1e-12);
+  EXPECT_EQ(describe(Failure::kTooFast), "left the envelope: faster than 30,000 ft/s");
 }
 
 TEST(Flight, ControlsCsvErrorsNameTheLine) {
