@@ -1,8 +1,9 @@
 // `aerie fly`: fly a control sequence from an initial state (or a trim) and log every step.
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "aerie/fdm/flight.hpp"
 #include "aerie/fdm/text_file.hpp"
@@ -49,20 +50,27 @@ int run_fly(const FlyOptions& o) {
     std::cerr << "aerie fly: " << error << "\n";
     return kExitBadInput;
   }
+  errno = 0;
   std::ofstream out(o.out);
   if (!out) {
-    std::cerr << "aerie fly: " << o.out << ": cannot write\n";
+    std::cerr << "aerie fly: " << o.out
+              << ": cannot write: " << (errno != 0 ? std::strerror(errno) : "cannot open") << "\n";
     return kExitBadInput;
   }
+  WriteCheck written(out, o.out);
   const auto& cols = fdm::output_columns();
   for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
   out << '\n';
+  written.note();
   const bool ok = fdm::fly(
       *model, state, *rows, o.dt,
       [&](long frame, const fdm::AircraftState& s, const fdm::Controls& c) {
         out << fdm::format_csv_row(fdm::output_row(*model, s, frame, c)) << '\n';
+        written.note();
       },
       error);
+  // The rows up to a failure are worth keeping: they must have got through as well.
+  if (!written.finish("fly")) return kExitInternal;
   if (!ok) {
     std::cerr << "aerie fly: " << error << "\n";
     return kExitInternal;

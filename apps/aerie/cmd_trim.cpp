@@ -37,8 +37,10 @@ int run_trim(const TrimOptions& o) {
     std::cerr << "aerie trim: no trim: " << t.message << "\n";
     return kExitBadInput;
   }
+  WriteCheck written(std::cout, "stdout");
   std::cout << fdm::init_json(t.state);
-  return kExitOk;
+  written.note();
+  return written.finish("trim") ? kExitOk : kExitInternal;
 }
 
 CommandRun add_trim(CLI::App& sub) {

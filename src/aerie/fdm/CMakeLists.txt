@@ -17,18 +17,29 @@ aerie_add_test(aerie_fdm_physics_tests SOURCES test/physics_test.cpp DEPS aerie_
 aerie_add_test(aerie_fdm_aircraft_tests SOURCES test/aircraft_test.cpp DEPS aerie_fdm PREFIX fdm)
 aerie_add_test(aerie_fdm_validation_tests SOURCES test/validation_test.cpp DEPS aerie_fdm PREFIX fdm)
 
-# `aerie fly` and `aerie trim` on bad input: exit code and message (test/expect_exit.sh).
+# `aerie fly` and `aerie trim` on bad input: exit code and message. Paths go into sh -c
+# strings (so that a test may redirect), quoted there.
 if(AERIE_BUILD_TESTS)
-  set(expect sh ${CMAKE_CURRENT_SOURCE_DIR}/test/expect_exit.sh)
-  set(aerie_cli $<TARGET_FILE:aerie>)
-  set(rascal ${CMAKE_SOURCE_DIR}/aircraft/rascal110)
-  set(controls ${CMAKE_CURRENT_SOURCE_DIR}/test/data/jsbsim-rascal/b_controls.csv)
-  set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli_test)  # paths go into sh -c strings: quoted there
-  file(MAKE_DIRECTORY ${cli_out})
-  add_test(NAME fdm.cli.aircraft_dev_zero_is_refused
-           COMMAND ${expect} 2 "^/dev/zero: error: cannot read: not a regular file"
-                   "'${aerie_cli}' trim --aircraft /dev/zero --vtrue-kts 45 --alt-msl-ft 14000")
-  add_test(NAME fdm.cli.init_dev_zero_is_refused
-           COMMAND ${expect} 2 "^aerie fly: /dev/zero: cannot read: not a regular file"
-                   "'${aerie_cli}' fly --aircraft '${rascal}' --init /dev/zero --controls '${controls}' --out '${cli_out}/x.csv'")
+  function(fdm_cli_test name code regex command)
+    add_test(NAME fdm.cli.${name}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/expect_exit.sh ${code} "${regex}" "${command}")
+  endfunction()
+  set(aerie_cli "'$<TARGET_FILE:aerie>'")
+  set(rascal "'${CMAKE_SOURCE_DIR}/aircraft/rascal110'")
+  set(data ${CMAKE_CURRENT_SOURCE_DIR}/test/data)
+  set(controls "'${data}/jsbsim-rascal/b_controls.csv'")
+  set(trim_init "'${data}/trim_45kt_14000ft.json'")
+  set(scratch "'${CMAKE_CURRENT_BINARY_DIR}/cli_test.csv'")
+  # Input files must be regular files under the size limit.
+  fdm_cli_test(aircraft_dev_zero_is_refused 2 "^/dev/zero: error: cannot read: not a regular file"
+               "${aerie_cli} trim --aircraft /dev/zero --vtrue-kts 45 --alt-msl-ft 14000")
+  fdm_cli_test(init_dev_zero_is_refused 2 "^aerie fly: /dev/zero: cannot read: not a regular file"
+               "${aerie_cli} fly --aircraft ${rascal} --init /dev/zero --controls ${controls} --out ${scratch}")
+  # A write that fails is an error with the reason, exit code 1.
+  fdm_cli_test(fly_out_to_a_full_disk_is_an_error 1
+               "^aerie fly: /dev/full: cannot write: No space left on device"
+               "${aerie_cli} fly --aircraft ${rascal} --init ${trim_init} --controls ${controls} --out /dev/full")
+  fdm_cli_test(trim_to_a_full_stdout_is_an_error 1
+               "aerie trim: stdout: cannot write: No space left on device"
+               "${aerie_cli} trim --aircraft ${rascal} --vtrue-kts 45 --alt-msl-ft 14000 > /dev/full")
 endif()
