@@ -1,6 +1,7 @@
-// The Rascal 110 as a whole: loading and its errors, mass properties, trim, and the physical
-// checks of issue 3 that need no reference (trim holds, energy without propulsion and drag,
-// stall speed from the lift table, sitting still on the gear, a failed aircraft).
+// The Rascal 110 as a whole: loading and its errors, mass properties, trim, the physical checks
+// that need no reference (trim holds, energy without propulsion and drag, stall speed from the
+// lift table, sitting still on the gear, a failed aircraft), crashes and the envelope, and the
+// flight files of `aerie fly`.
 #include <gtest/gtest.h>
 
 #include <algorithm>

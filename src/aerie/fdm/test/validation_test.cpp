@@ -1,6 +1,6 @@
-// The four validations of issue 3: replay each real-JSBSim reference flight of the Rascal 110
+// The four validations of the engine: replay each real-JSBSim reference flight of the Rascal 110
 // from its row-0 state and commands through fly() (the `aerie fly` code path) and compare every
-// logged frame in the window with the issue's tolerances.
+// logged frame in the window with the acceptance tolerances (docs/fdm.md, Validation).
 #include <gtest/gtest.h>
 
 #include <iostream>
