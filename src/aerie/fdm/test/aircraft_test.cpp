@@ -207,6 +207,20 @@ struct BadValue {
   const char* message;  // part of the message
 };
 
+// "wingarea=nan": the element and the value put in (test names are made of it).
+void PrintTo(const BadValue& b, std::ostream* os) {
+  std::string value;
+  bool in_tag = false;
+  for (const char c : std::string_view(b.to)) {
+    if (c == '<') in_tag = true;
+    if (!in_tag && c == '>') value.clear();  // the end of an opening tag: the value follows
+    if (!in_tag && c != '>' && !(c == ' ' && (value.empty() || value.back() == ' '))) value += c;
+    if (c == '>') in_tag = false;
+  }
+  while (!value.empty() && value.back() == ' ') value.pop_back();
+  *os << b.element << "=" << value;
+}
+
 class BadValues : public ::testing::TestWithParam<BadValue> {};
 
 // A value a model cannot use is a load error at the element and line that hold it.
