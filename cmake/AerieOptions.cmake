@@ -64,8 +64,8 @@ function(aerie_boundary_test from to header code)
   set_tests_properties(boundary.${from}_uses_${to} PROPERTIES RESOURCE_LOCK aerie_build_dir)
 endfunction()
 
-# aerie_add_test(name SOURCES ... DEPS ... [PREFIX p.]): one GoogleTest binary, each test its
-# own ctest entry (named PREFIX Suite.Test, so `ctest -R '^p\.'` picks a module's tests).
+# aerie_add_test(name SOURCES ... DEPS ... [PREFIX p]): one GoogleTest binary, each test its own
+# ctest entry, named p.Suite.Test when PREFIX is given (`ctest -R fdm` then selects a module).
 function(aerie_add_test name)
   if(NOT AERIE_BUILD_TESTS)
     return()
@@ -75,8 +75,12 @@ function(aerie_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main aerie_options)
   target_compile_definitions(${name} PRIVATE
     AERIE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AERIE_SHARED_DIR="${AERIE_SHARED_DIR}")
+  set(prefix "")
+  if(ARG_PREFIX)
+    set(prefix "${ARG_PREFIX}.")
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       TEST_PREFIX "${ARG_PREFIX}")
+                       TEST_PREFIX "${prefix}")
 endfunction()
 
 # aerie_expect(NAME CODE PATTERN COMMAND...): a ctest entry that passes when COMMAND's output

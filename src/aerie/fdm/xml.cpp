@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <numbers>
-#include <sstream>
 #include <utility>
+
+#include "aerie/base/units.hpp"
+#include "aerie/fdm/text_file.hpp"
 
 namespace aerie::fdm {
 
@@ -81,18 +81,18 @@ XmlDocument XmlDocument::load_string(std::string_view text, std::string name, Lo
   return d;
 }
 
-XmlDocument XmlDocument::load_file(const std::filesystem::path& path, LoadReport& report) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    XmlDocument d;
-    d.file_name_ = path.string();
-    d.path_ = path;
-    report.error(path.string(), "cannot open file");
-    return d;
+XmlDocument XmlDocument::load_file(const std::filesystem::path& path, LoadReport& report,
+                                   std::size_t max_file_size_bytes) {
+  std::string error;
+  const std::optional<std::string> text = read_text_file(path, error, max_file_size_bytes);
+  if (!text) {
+    XmlDocument unread;
+    unread.file_name_ = path.string();
+    unread.path_ = path;
+    report.error(path.string(), error);
+    return unread;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  XmlDocument d = load_string(text.str(), path.string(), report);
+  XmlDocument d = load_string(*text, path.string(), report);
   d.path_ = path;
   return d;
 }
@@ -138,27 +138,35 @@ std::string str_cat(std::initializer_list<std::string_view> parts) {
   return out;
 }
 
-std::string_view trimmed_text(pugi::xml_node element) {
-  std::string_view s = element.child_value();
+std::string_view trim_blanks(std::string_view s) {
   auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
   while (!s.empty() && blank(s.front())) s.remove_prefix(1);
   while (!s.empty() && blank(s.back())) s.remove_suffix(1);
   return s;
 }
 
-namespace {
-
-// Strict: the whole text must be one number (as JSBSim's atof_locale_c demands).
-std::optional<double> parse_number(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return std::nullopt;
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
+std::string_view trimmed_text(pugi::xml_node element) {
+  return trim_blanks(element.child_value());
 }
 
+NumberText parse_number_text(std::string_view s, double& value) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return NumberText::kNotANumber;
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ptr != s.data() + s.size() || (ec != std::errc() && ec != std::errc::result_out_of_range))
+    return NumberText::kNotANumber;
+  // from_chars reads "nan" and "inf" as numbers and flags 1e999 as out of range.
+  if (ec == std::errc::result_out_of_range || !std::isfinite(v)) return NumberText::kNotFinite;
+  value = v;
+  return NumberText::kFinite;
+}
+
+namespace {
+
 // JSBSim's FGXMLElement conversion table: only the listed pairs convert (factor: from * f = to).
+// Its factors are FGXMLElement's own (M to FT 3.2808399 rather than 1 / 0.3048): this table is
+// their one definition. Where JSBSim's value is an exact one of base, base's is used.
 class UnitTable {
  public:
   UnitTable() {
@@ -195,13 +203,13 @@ class UnitTable {
     c["LTR"]["GAL"] = c["LTR"]["IN3"] * c["IN3"]["GAL"];
     c["M3"]["GAL"] = 1000. * c["LTR"]["GAL"];
     c["CC"]["GAL"] = c["CC"]["IN3"] * c["IN3"]["GAL"];
-    c["LBS"]["KG"] = 0.45359237;
+    c["LBS"]["KG"] = units::kPoundToKilogram;
     c["KG"]["LBS"] = 1.0 / c["LBS"]["KG"];
     c["SLUG"]["KG"] = 14.59390;
     c["KG"]["SLUG"] = 1.0 / c["SLUG"]["KG"];
     c["SLUG*FT2"]["KG*M2"] = 1.35594;
     c["KG*M2"]["SLUG*FT2"] = 1.0 / c["SLUG*FT2"]["KG*M2"];
-    c["RAD"]["DEG"] = 180.0 / std::numbers::pi;
+    c["RAD"]["DEG"] = units::kRadToDeg;
     c["DEG"]["RAD"] = 1.0 / c["RAD"]["DEG"];
     c["RAD/SEC"]["DEG/SEC"] = c["RAD"]["DEG"];
     c["DEG/SEC"]["RAD/SEC"] = 1.0 / c["RAD/SEC"]["DEG/SEC"];
@@ -303,13 +311,33 @@ double number(pugi::xml_node element, const XmlDocument& doc, LoadReport& report
     report.error(doc.where(element), "expected a number, but the element is empty");
     return 0.0;
   }
-  const auto v = parse_number(text);
-  if (!v) {
-    report.error(doc.where(element), "expected a number, but got \"" + std::string(text) + "\"");
-    return 0.0;
+  double v = 0.0;
+  switch (parse_number_text(text, v)) {
+    case NumberText::kFinite:
+      return v;
+    case NumberText::kNotFinite:
+      report.error(doc.where(element),
+                   str_cat({"expected a finite number, but got \"", text, "\""}));
+      return 0.0;
+    case NumberText::kNotANumber:
+      break;
   }
-  return *v;
+  report.error(doc.where(element), str_cat({"expected a number, but got \"", text, "\""}));
+  return 0.0;
 }
+
+namespace {
+
+// A converted value that left the range of a double (1e308 M in IN) is an error at the element.
+double finite_or_report(double v, pugi::xml_node element, const XmlDocument& doc,
+                        LoadReport& report) {
+  if (std::isfinite(v)) return v;
+  report.error(doc.where(element),
+               "the value converted to its unit is out of the range of a double");
+  return 0.0;
+}
+
+}  // namespace
 
 namespace {
 
@@ -338,7 +366,7 @@ double number_as(pugi::xml_node element, std::string_view target_unit, const Xml
                  LoadReport& report) {
   const auto f = unit_factor(element, target_unit, doc, report);
   const double v = number(element, doc, report);
-  return f ? v * *f : v;
+  return f ? finite_or_report(v * *f, element, doc, report) : v;
 }
 
 Vec3 triplet_as(pugi::xml_node element, std::string_view target_unit, const XmlDocument& doc,
@@ -347,7 +375,7 @@ Vec3 triplet_as(pugi::xml_node element, std::string_view target_unit, const XmlD
   auto axis = [&](const char* a, const char* b) {
     pugi::xml_node item = element.child(a);
     if (!item) item = element.child(b);
-    return item ? number(item, doc, report) * f : 0.0;
+    return item ? finite_or_report(number(item, doc, report) * f, item, doc, report) : 0.0;
   };
   return Vec3{axis("x", "roll"), axis("y", "pitch"), axis("z", "yaw")};
 }

@@ -41,6 +41,9 @@ block()
   aerie_expect(flight.run_refuses_a_missing_aircraft 2
     "no_such_aircraft.edl:5:26: error: aircraft 'aircraft/no_such_plane' not found"
     $<TARGET_FILE:aerie> run --fast --duration 1 ${bad}/no_such_aircraft.edl)
+  aerie_expect(flight.check_refuses_an_aircraft_that_is_no_file 2
+    "dev_zero_aircraft.edl:5:26: error: cannot load aircraft /dev/zero.*not a regular file"
+    $<TARGET_FILE:aerie> check ${bad}/dev_zero_aircraft.edl)
   aerie_expect(flight.check_refuses_an_agent_without_a_uav 2
     "agent_without_uav.edl:4:62: error: ReynoldsAgent is an onboard control agent: it needs a UAV owner"
     $<TARGET_FILE:aerie> check ${bad}/agent_without_uav.edl)

@@ -1,6 +1,7 @@
-// The Rascal 110 as a whole: loading and its errors, mass properties, trim, and the physical
-// checks of issue 3 that need no reference (trim holds, energy without propulsion and drag,
-// stall speed from the lift table, sitting still on the gear, a failed aircraft).
+// The Rascal 110 as a whole: loading and its errors, mass properties, trim, the physical checks
+// that need no reference (trim holds, energy without propulsion and drag, stall speed from the
+// lift table, sitting still on the gear, a failed aircraft), crashes and the envelope, and the
+// flight files of `aerie fly`.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 
+#include <sys/stat.h>
 #include <unistd.h>
 #include <pugixml.hpp>
 
@@ -17,15 +19,16 @@
 #include "aerie/fdm/atmosphere.hpp"
 #include "aerie/fdm/earth.hpp"
 #include "aerie/fdm/flight.hpp"
+#include "aerie/fdm/jsbsim_units.hpp"
 #include "aerie/fdm/trim.hpp"
 #include "reference_flight.hpp"
 
 namespace aerie::fdm {
 namespace {
 
-constexpr double kD2R = std::numbers::pi / 180.0;
+constexpr double kD2R = units::kDegToRad;
 constexpr double kDt = 1.0 / 120.0;
-constexpr double kKtsToFps = 1852.0 / (3600.0 * 0.3048);
+using jsbsim::kKtsToFps;
 
 std::string rascal_xml() {
   std::ifstream in(testing::rascal_dir() + "/rascal110.xml");
@@ -116,11 +119,166 @@ TEST(Aircraft, UnknownElementsAndReadOnlyPropertiesAreReported) {
   EXPECT_TRUE(report.mentions("aero/never-written")) << report.format();
 }
 
+// `aerie fly --aircraft /dev/zero` read without bound: the loader refuses what is not a regular
+// file (a device, a FIFO, also under the aircraft folder's name), a folder without its X.xml,
+// and files over the limit, each naming the file.
+TEST(Aircraft, RefusesDevicesFifosFoldersWithoutTheirFileAndHugeFiles) {
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() / ("aerie_fdm_refuse_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "empty");
+  std::filesystem::create_directories(root / "piped");
+  ASSERT_EQ(::mkfifo((root / "fifo.xml").c_str(), 0600), 0);
+  ASSERT_EQ(::mkfifo((root / "piped" / "piped.xml").c_str(), 0600), 0);
+  std::ofstream(root / "big.xml") << "<fdm_config/>";
+  std::filesystem::resize_file(root / "big.xml", 100u << 20);
+  const std::pair<std::filesystem::path, std::string> cases[] = {
+      {"/dev/zero", "/dev/zero: error: cannot read: not a regular file"},
+      {root / "fifo.xml",
+       (root / "fifo.xml").string() + ": error: cannot read: not a regular file"},
+      {root / "piped",
+       (root / "piped" / "piped.xml").string() + ": error: cannot read: not a regular file"},
+      {root / "empty", (root / "empty").string() + ": error: no empty.xml in the aircraft folder"},
+      {root / "big.xml", (root / "big.xml").string() +
+                             ": error: cannot read: larger than the limit of 67108864 bytes"}};
+  for (const auto& [path, message] : cases) {
+    LoadReport report;
+    EXPECT_EQ(AircraftModel::load(path, report), nullptr) << path;
+    EXPECT_EQ(report.format(), message + "\n");
+  }
+  std::filesystem::remove_all(root);
+}
+
 TEST(Aircraft, NotAnAircraft) {
   LoadReport report;
   EXPECT_EQ(AircraftModel::load_string("<propeller/>", ".", report), nullptr);
   EXPECT_TRUE(report.has_errors());
 }
+
+// A copy of the Rascal (aircraft file and engine files) in a folder of its own, to edit and load.
+class RascalCopy {
+ public:
+  RascalCopy() {
+    static int counter = 0;
+    root_ = std::filesystem::temp_directory_path() /
+            ("aerie_fdm_copy_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    std::filesystem::remove_all(root_);
+    std::filesystem::create_directories(dir() / "Engines");
+    std::filesystem::copy_file(testing::rascal_dir() + "/rascal110.xml", dir() / "rascal110.xml");
+    for (const char* f : {"electric_2207w.xml", "prop_18x8.xml"})
+      std::filesystem::copy_file(testing::rascal_dir() + "/Engines/" + f, dir() / "Engines" / f);
+  }
+  ~RascalCopy() { std::filesystem::remove_all(root_); }
+  RascalCopy(const RascalCopy&) = delete;
+  RascalCopy& operator=(const RascalCopy&) = delete;
+  RascalCopy(RascalCopy&&) = delete;
+  RascalCopy& operator=(RascalCopy&&) = delete;
+
+  [[nodiscard]] std::filesystem::path dir() const { return root_ / "rascal110"; }
+  // Replaces the first `from` in `file` (relative to dir()) by `to`; returns its 1-based line.
+  int replace(const std::string& file, const std::string& from, const std::string& to) const {
+    std::string text;
+    {
+      std::ifstream in(dir() / file);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      text = ss.str();
+    }
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) {
+      ADD_FAILURE() << from << " not in " << file;
+      return 0;
+    }
+    text.replace(at, from.size(), to);
+    std::ofstream(dir() / file) << text;
+    return 1 +
+           static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  }
+
+ private:
+  std::filesystem::path root_;
+};
+
+struct BadValue {
+  const char* file;     // relative to the aircraft folder
+  const char* from;     // text replaced
+  const char* to;       // by this
+  const char* element;  // the element the error names
+  const char* message;  // part of the message
+};
+
+// "wingarea=nan": the element and the value put in (test names are made of it).
+void PrintTo(const BadValue& b, std::ostream* os) {
+  std::string value;
+  bool in_tag = false;
+  for (const char c : std::string_view(b.to)) {
+    if (c == '<') in_tag = true;
+    if (!in_tag && c == '>') value.clear();  // the end of an opening tag: the value follows
+    if (!in_tag && c != '>' && !(c == ' ' && (value.empty() || value.back() == ' '))) value += c;
+    if (c == '>') in_tag = false;
+  }
+  while (!value.empty() && value.back() == ' ') value.pop_back();
+  *os << b.element << "=" << value;
+}
+
+class BadValues : public ::testing::TestWithParam<BadValue> {};
+
+// A value a model cannot use is a load error at the element and line that hold it.
+TEST_P(BadValues, AreLoadErrorsAtTheirElementAndLine) {
+  const BadValue& b = GetParam();
+  RascalCopy copy;
+  const int line = copy.replace(b.file, b.from, b.to);
+  LoadReport report;
+  EXPECT_EQ(AircraftModel::load(copy.dir(), report), nullptr);
+  const std::string where =
+      (copy.dir() / b.file).string() + ":" + std::to_string(line) + ": <" + b.element + ">";
+  bool found = false;
+  for (const Diagnostic& d : report.diagnostics()) {
+    found = found || (d.severity == Diagnostic::Severity::kError && d.where == where &&
+                      d.message.find(b.message) != std::string::npos);
+  }
+  EXPECT_TRUE(found) << "expected " << where << ": error: ..." << b.message << "\n"
+                     << report.format();
+}
+
+constexpr const char* kXml = "rascal110.xml";
+constexpr const char* kMotor = "Engines/electric_2207w.xml";
+constexpr const char* kProp = "Engines/prop_18x8.xml";
+constexpr const char* kFinite = "expected a finite number";
+constexpr const char* kPositive = "must be positive";
+
+INSTANTIATE_TEST_SUITE_P(
+    Aircraft, BadValues,
+    ::testing::Values(
+        BadValue{kXml, "> 10.57 </wingarea>", "> nan </wingarea>", "wingarea", kFinite},
+        BadValue{kXml, "> 10.57 </wingarea>", "> -10.57 </wingarea>", "wingarea", kPositive},
+        BadValue{kXml, "\"FT2\"> 10.57 </wingarea>", "\"M2\"> 1e308 </wingarea>", "wingarea",
+                 "out of the range of a double"},
+        BadValue{kXml, "> 9.17 </wingspan>", "> inf </wingspan>", "wingspan", kFinite},
+        BadValue{kXml, "> 1.15 </chord>", "> -1.15 </chord>", "chord", kPositive},
+        BadValue{kXml, "> 1.69 </htailarea>", "> -1.69 </htailarea>", "htailarea",
+                 "must be zero or positive"},
+        BadValue{kXml, "> 13 </emptywt>", "> -13 </emptywt>", "emptywt", kPositive},
+        BadValue{kXml, "> 13 </emptywt>", "> NaN </emptywt>", "emptywt", kFinite},
+        BadValue{kXml, "> 1.95 </ixx>", "> -1.95 </ixx>", "ixx", kPositive},
+        BadValue{kXml, "> 1.55 </iyy>", "> 1e999 </iyy>", "iyy", kFinite},
+        BadValue{kXml, "> 1.91 </izz>", "> 0 </izz>", "izz", kPositive},
+        BadValue{kXml, "<x> 36.4 </x>", "<x> -inf </x>", "x", kFinite},
+        BadValue{kXml, "> 120 </spring_coeff>", "> -120 </spring_coeff>", "spring_coeff",
+                 kPositive},
+        BadValue{kXml, "> 0.8 </static_friction>", "> -0.8 </static_friction>", "static_friction",
+                 "must be zero or positive"},
+        BadValue{kXml, "> 1.5 </contents>", "> -1.5 </contents>", "contents",
+                 "must be zero or positive"},
+        BadValue{kXml, "<value>0.04</value>", "<value>nan</value>", "value", kFinite},
+        BadValue{kXml, "<min>-1</min>", "<min>infinity</min>", "min", "is not a finite number"},
+        BadValue{kXml, "-0.26    0.056", "-0.26    inf", "tableData", "bad number \"inf\""},
+        BadValue{kMotor, "> 2207.27 </power>", "> -2207.27 </power>", "power", kPositive},
+        BadValue{kMotor, "> 2207.27 </power>", "> inf </power>", "power", kFinite},
+        BadValue{kProp, "> 18 </diameter>", "> -18 </diameter>", "diameter", kPositive},
+        BadValue{kProp, "> 0.00085 </ixx>", "> nan </ixx>", "ixx", kFinite},
+        BadValue{kProp, "> 2 </numblades>", "> 2.5 </numblades>", "numblades", "whole number"},
+        BadValue{kProp, "0.3   0.0655", "0.3   nan", "tableData", "bad number 'nan'"}));
 
 TEST(Trim, ConvergesAndMatchesTheReferenceTrim) {
   auto m = rascal();
@@ -356,19 +514,157 @@ TEST(Physics, TakesOffFromTheRunway) {
   EXPECT_LT(std::fabs(end.phi_deg), 20.0);
 }
 
+// n Rascals trimmed at 45 kt and 14,000 ft (empty if the model or the trim fails).
+std::vector<AircraftState> trimmed_fleet(std::size_t n, InitialState* trimmed = nullptr) {
+  auto m = rascal();
+  if (!m) return {};
+  const TrimResult t = trim(*m, request(45.0, 14000.0));
+  if (!t.converged) return {};
+  if (trimmed != nullptr) *trimmed = t.state;
+  std::vector<AircraftState> fleet(n, m->make_state());
+  for (auto& s : fleet) m->initialize(s, t.state);
+  return fleet;
+}
+
 TEST(Physics, NonFiniteStateFailsOnlyThatAircraft) {
   auto m = rascal();
-  ASSERT_NE(m, nullptr);
-  const TrimResult t = trim(*m, request(45.0, 14000.0));
-  ASSERT_TRUE(t.converged);
-  std::vector<AircraftState> fleet(3, m->make_state());
-  for (auto& s : fleet) m->initialize(s, t.state);
+  std::vector<AircraftState> fleet = trimmed_fleet(3);
+  ASSERT_EQ(fleet.size(), 3U);
   fleet[1].eom.vel_eci_fps.x = std::nan("");
   for (int i = 0; i < 10; ++i) m->step_all(fleet, kDt);
   EXPECT_FALSE(fleet[0].failed);
   EXPECT_TRUE(fleet[1].failed);
+  EXPECT_EQ(fleet[1].failure, Failure::kNonFinite);
   EXPECT_FALSE(fleet[2].failed);
   EXPECT_NEAR(fleet[2].eom.time_s, 10 * kDt, 1e-12);
+}
+
+// Ground contact for any attitude, and the envelope. With constant controls the Rascal used to
+// sink below the ground wherever no contact point was below it (inverted, nose down) and then
+// diverge to absurd values that were written out. Now a CG that reaches the terrain, or a
+// contact point striking it faster than 30 mph, is a crash (JSBSim's FGLGear::CrashDetect
+// freezes the simulation there): the aircraft is failed in that step and keeps that state.
+
+// Flies with constant controls until the aircraft fails or `seconds` pass. Every state before
+// the failure has its CG above the terrain; the failed state is at most one step's fall below
+// it, and nothing in it is absurd.
+Failure fly_into_the_ground(const AircraftModel& m, AircraftState& s, const Controls& c,
+                            double seconds) {
+  m.set_controls(s, c);
+  for (int i = 0; i < static_cast<int>(seconds / kDt) && !s.failed; ++i) {
+    m.step(s, kDt);
+    const FlightData d = m.data(s);
+    const double sink_fps = std::max(0.0, d.vned_fps.z);
+    if (!s.failed) {
+      EXPECT_GE(d.alt_geod_ft, -kCrashDepth_ft) << "below the terrain at t = " << d.time_s;
+    } else {
+      EXPECT_GE(d.alt_geod_ft, -kCrashDepth_ft - 1.5 * sink_fps * kDt) << describe(s.failure);
+    }
+    EXPECT_TRUE(std::isfinite(d.alt_geod_ft) && std::isfinite(d.lat_deg) &&
+                std::isfinite(d.phi_deg) && std::isfinite(d.theta_deg));
+    EXPECT_LT(norm(d.uvw_fps), 500.0) << "at t = " << d.time_s;
+    EXPECT_LT(norm(d.pqr_rad_s), 50.0) << "at t = " << d.time_s;
+  }
+  return s.failure;
+}
+
+// On the equator h-sl is the geodetic height above the terrain.
+InitialState on_the_equator(double alt_ft) {
+  InitialState ic;
+  ic.lat_deg = 0.0;
+  ic.lon_deg = 10.0;
+  ic.alt_msl_ft = alt_ft;
+  return ic;
+}
+
+TEST(Ground, AnInvertedAircraftCrashesOnTheGroundNotThroughIt) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  InitialState ic = on_the_equator(20.0);
+  ic.phi_rad = std::numbers::pi;  // wheels up: no contact point faces the ground
+  AircraftState s = m->make_state();
+  m->initialize(s, ic);
+  EXPECT_EQ(fly_into_the_ground(*m, s, {}, 10.0), Failure::kBelowTerrain);
+  EXPECT_LT(s.eom.time_s, 2.0);  // a 20 ft fall
+}
+
+TEST(Ground, FullDownElevatorDivesIntoTheGroundAndCrashes) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  TrimRequest r = request(45.0, 300.0);
+  r.lat_deg = 0.0;
+  r.lon_deg = 10.0;
+  const TrimResult t = trim(*m, r);
+  ASSERT_TRUE(t.converged) << t.message;
+  AircraftState s = m->make_state();
+  m->initialize(s, t.state);
+  Controls c = t.state.controls;
+  c.elevator = 1.0;  // full nose down
+  const Failure f = fly_into_the_ground(*m, s, c, 60.0);
+  EXPECT_TRUE(f == Failure::kBelowTerrain || f == Failure::kHardImpact) << describe(f);
+}
+
+TEST(Ground, ConstantControlsFromTheRunwayEndInACrashNotADivergence) {
+  // The issue's case: 60 % power from the runway with the controls held: the torque rolls the
+  // aircraft over and it went through the ground (to -288 ft, then non-finite at 11 s).
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  InitialState ic = on_the_equator(1.19);
+  ic.theta_rad = 17.1 * kD2R;
+  ic.prop_rpm = 6000.0;
+  ic.controls.throttle = 0.6;
+  AircraftState s = m->make_state();
+  m->initialize(s, ic);
+  EXPECT_EQ(fly_into_the_ground(*m, s, ic.controls, 15.0), Failure::kBelowTerrain);
+  std::string error;
+  std::vector<ControlRow> rows(1800);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].frame = static_cast<long>(i) + 1;
+    rows[i].controls = ic.controls;
+  }
+  long last = -1;
+  EXPECT_FALSE(fly(
+      *m, ic, rows, kDt,
+      [&](long frame, const AircraftState& st, const Controls&) {
+        last = frame;
+        EXPECT_FALSE(st.failed);  // the failed frame is not written
+      },
+      error));
+  EXPECT_NE(error.find("crashed: the CG went below the terrain"), std::string::npos) << error;
+  EXPECT_NE(error.find("at frame " + std::to_string(last + 1)), std::string::npos) << error;
+}
+
+TEST(Ground, AHardLandingOnTheGearIsACrash) {
+  auto m = rascal();
+  ASSERT_NE(m, nullptr);
+  InitialState ic = on_the_equator(5.0);
+  ic.uvw_fps = {0.0, 0.0, 60.0};  // level, falling at 60 ft/s (41 mph)
+  AircraftState s = m->make_state();
+  m->initialize(s, ic);
+  EXPECT_EQ(fly_into_the_ground(*m, s, {}, 2.0), Failure::kHardImpact);
+  EXPECT_GT(m->data(s).alt_geod_ft, 0.5);  // on its wheels, the CG still above the ground
+}
+
+TEST(Envelope, AStateBeyondItFailsInThatStep) {
+  auto m = rascal();
+  InitialState high;
+  std::vector<AircraftState> fleet = trimmed_fleet(4, &high);
+  ASSERT_EQ(fleet.size(), 4U);
+  const Mat3 tb2i = fleet[0].eom.q_eci_to_body.to_matrix().transposed();
+  fleet[1].eom.vel_eci_fps += tb2i * Vec3{40000.0, 0.0, 0.0};
+  fleet[2].eom.pqr_eci_rad_s.x += 200.0;
+  high.alt_msl_ft = 350000.0;
+  m->initialize(fleet[3], high);
+  m->step_all(fleet, kDt);
+  EXPECT_FALSE(fleet[0].failed);
+  EXPECT_EQ(fleet[1].failure, Failure::kTooFast);
+  EXPECT_EQ(fleet[2].failure, Failure::kTumbling);
+  EXPECT_EQ(fleet[3].failure, Failure::kTooHigh);
+  for (const auto& s : fleet) EXPECT_EQ(s.failed, s.failure != Failure::kNone);
+  m->step_all(fleet, kDt);  // failed aircraft are no longer stepped
+  EXPECT_NEAR(fleet[0].eom.time_s, 2 * kDt, 1e-12);
+  EXPECT_NEAR(fleet[1].eom.time_s, kDt, 1e-12);
+  EXPECT_EQ(describe(Failure::kTooFast), "left the envelope: faster than 30,000 ft/s");
 }
 
 TEST(Flight, ControlsCsvErrorsNameTheLine) {
@@ -404,6 +700,40 @@ TEST(Flight, InitJsonErrors) {
   EXPECT_DOUBLE_EQ(back->state.lat_deg, 12.5);
   EXPECT_DOUBLE_EQ(back->state.theta_rad, 0.1);
   EXPECT_DOUBLE_EQ(back->state.controls.throttle, 0.3);
+}
+
+// INIT.json is read by nlohmann_json; every refusal says where, as line:column.
+TEST(Flight, InitJsonErrorsNameLineAndColumn) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"{\"lat_deg\": 1,", "1:15: syntax error while parsing object key"},
+      {"{\n  \"lat_deg\": x}", "2:14: syntax error while parsing value - invalid literal"},
+      {"", "1:1: syntax error while parsing value - unexpected end of input"},
+      {"  [1]", "1:3: INIT.json holds one JSON object"},
+      {"{\"lat_deg\": 1e999}", "1:13: number overflow parsing '1e999'"},
+      {"{\"lat_deg\": nan}", "1:14: syntax error while parsing value - invalid literal"},
+      {"{\"lat_deg\": 1,\n \"lat_deg\": 2}", "2:2: duplicate key \"lat_deg\""},
+      {"{\"lat_deg\": \"a\"}", "1:2: \"lat_deg\" must be a finite number"},
+      {"{\"lat_deg\": 1, \"speed\": 2}", "1:16: unknown key \"speed\""},
+      {"{\"lat_deg\": 1}", "1:1: missing \"lon_deg\""},
+      {"{\"trim\": 5}", "1:2: \"trim\" must be an object"},
+      {"{\"trim\": {\"vtrue_kts\": true}}", "1:11: \"trim.vtrue_kts\" must be a finite number"},
+      {"{\"trim\": {\"vtrue_kts\": 45}}", "1:10: \"trim\" needs vtrue_kts and alt_msl_ft"},
+      {"{\"trim\": {\"vtrue_kts\": 45, \"alt_msl_ft\": 9}, \"u_fps\": 1}",
+       "1:46: unknown key \"u_fps\" (a trim request holds only \"trim\")"}};
+  for (const auto& [text, message] : cases) {
+    std::string error;
+    EXPECT_FALSE(parse_init_json(text, error).has_value()) << text;
+    EXPECT_EQ(error.rfind(message, 0), 0U) << text << "\n  gave: " << error;
+  }
+  // What a message quotes of the input is capped.
+  std::string error;
+  EXPECT_FALSE(parse_init_json("{\"a\": \"" + std::string(100000, 'x') + "\\q\"}", error));
+  EXPECT_LT(error.size(), 200U) << error.size();
+  // A state file's latitude is checked where it is.
+  InitialState s;
+  s.lat_deg = 95.0;
+  EXPECT_FALSE(parse_init_json(init_json(s), error));
+  EXPECT_EQ(error, "2:3: lat_deg must be within [-90, 90]");
 }
 
 }  // namespace

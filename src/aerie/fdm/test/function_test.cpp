@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "test_data.hpp"
+
 namespace aerie::fdm {
 namespace {
 
@@ -283,6 +285,12 @@ TEST(Function, ErrorsNameFileLineAndElement) {
   Compiled h("<function><urandom lower=\"2\" upper=\"4\"/></function>");
   EXPECT_TRUE(h.report.mentions("not random"));
   EXPECT_EQ(h.eval(), 3.0);
+  Compiled i("<function>\n<random mean=\"nan\"/></function>");
+  EXPECT_TRUE(i.report.mentions("f.xml:2: <random>")) << i.report.format();
+  EXPECT_TRUE(i.report.mentions("mean=\"nan\" is not a finite number"));
+  EXPECT_EQ(i.eval(), 0.0);
+  Compiled k("<function><v>inf</v></function>");
+  EXPECT_TRUE(k.report.mentions("expected a finite number, but got \"inf\""));
 }
 
 TEST(Function, DeepNestingIsRejectedNotCrashing) {
@@ -417,8 +425,7 @@ class Reference {
 TEST(Function, EveryRascalFunctionMatchesAReferenceEvaluation) {
   LoadReport report;
   PropertyCatalog catalog;
-  XmlDocument doc = XmlDocument::load_file(
-      std::string(AERIE_SHARED_DIR) + "/reference/rascal110-jsbsim/Rascal110-JSBSim.xml", report);
+  XmlDocument doc = XmlDocument::load_file(testing::reference_model_path(), report);
   ASSERT_TRUE(doc.ok()) << report.format();
   std::vector<std::pair<pugi::xml_node, Function>> functions;
   for (pugi::xpath_node x : doc.root().select_nodes("//function")) {

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "aerie/base/units.hpp"
 #include "aerie/fdm/flight.hpp"
+#include "test_data.hpp"
 
 namespace aerie::fdm::testing {
 
@@ -44,15 +46,8 @@ inline Table read_csv(const std::string& path) {
   return t;
 }
 
-inline std::string data_dir() {
-  return std::string(AERIE_SOURCE_DIR) + "/src/aerie/fdm/test/data/jsbsim-rascal/";
-}
-inline std::string rascal_dir() {
-  return std::string(AERIE_SOURCE_DIR) + "/aircraft/rascal110";
-}
-
 inline InitialState initial_state_from_row0(const Table& t) {
-  constexpr double d2r = std::numbers::pi / 180.0;
+  constexpr double d2r = units::kDegToRad;
   InitialState s;
   s.lat_deg = t.at(0, "lat_deg");
   s.lon_deg = t.at(0, "lon_deg");

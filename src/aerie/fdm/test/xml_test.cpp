@@ -3,7 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "test_data.hpp"
 
 namespace aerie::fdm {
 namespace {
@@ -44,10 +51,38 @@ TEST(XmlDocument, MissingFileIsAnError) {
   EXPECT_EQ(report.diagnostics()[0].where, "/nonexistent/dir/x.xml");
 }
 
+// As the EDL reader: a device never ends and a FIFO blocks, so only regular files are read, and
+// none larger than the limit (a sparse 100 MB file costs no disk).
+TEST(XmlDocument, RefusesWhatIsNotARegularFileOrTooLarge) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("aerie_xml_limits_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path fifo = dir / "fifo.xml", big = dir / "big.xml", small = dir / "a.xml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::ofstream(big) << "<a/>";
+  std::filesystem::resize_file(big, 100u << 20);
+  std::ofstream(small) << "<a/>";
+  for (const std::filesystem::path& p : {std::filesystem::path("/dev/zero"), fifo, dir}) {
+    LoadReport report;
+    EXPECT_FALSE(XmlDocument::load_file(p, report).ok());
+    ASSERT_EQ(report.error_count(), 1U) << p;
+    EXPECT_EQ(report.diagnostics()[0].where, p.string());
+    EXPECT_EQ(report.diagnostics()[0].message, "cannot read: not a regular file");
+  }
+  LoadReport a, b, c;
+  EXPECT_FALSE(XmlDocument::load_file(big, a).ok());
+  EXPECT_EQ(a.format(),
+            big.string() + ": error: cannot read: larger than the limit of 67108864 bytes\n");
+  EXPECT_FALSE(XmlDocument::load_file(small, b, 3).ok());
+  EXPECT_TRUE(b.mentions("larger than the limit of 3 bytes")) << b.format();
+  EXPECT_TRUE(XmlDocument::load_file(small, c).ok()) << c.format();
+  std::filesystem::remove_all(dir);
+}
+
 TEST(XmlDocument, LoadsTheRascalReferenceModel) {
   LoadReport report;
-  XmlDocument doc = XmlDocument::load_file(
-      std::string(AERIE_SHARED_DIR) + "/reference/rascal110-jsbsim/Rascal110-JSBSim.xml", report);
+  XmlDocument doc = XmlDocument::load_file(testing::reference_model_path(), report);
   ASSERT_TRUE(doc.ok()) << report.format();
   EXPECT_STREQ(doc.root().name(), "fdm_config");
   EXPECT_GT(doc.line_of(doc.root().child("flight_control")), 100);
@@ -96,6 +131,32 @@ TEST(Units, BadNumbersAreErrors) {
   EXPECT_EQ(report.error_count(), 2U);
   EXPECT_EQ(number(doc.root().child("c"), doc, report), 2000.0);
   EXPECT_EQ(report.error_count(), 2U);
+}
+
+TEST(Units, NonFiniteNumbersAreErrorsAtTheirElement) {
+  LoadReport report;
+  XmlDocument doc = parse(
+      "<r>\n<a>nan</a>\n<b>-inf</b>\n<c>1e999</c>\n<d>infinity</d>\n<e unit=\"M\">1e308</e>\n"
+      "<f unit=\"IN\"><x>1</x><y>NaN</y></f></r>",
+      report);
+  for (const char* name : {"a", "b", "c", "d"}) {
+    EXPECT_EQ(number(doc.root().child(name), doc, report), 0.0) << name;
+  }
+  EXPECT_EQ(number_as(doc.root().child("e"), "IN", doc, report), 0.0);  // 1e308 m is no double
+  EXPECT_EQ(triplet_as(doc.root().child("f"), "FT", doc, report).y, 0.0);
+  ASSERT_EQ(report.error_count(), 6U) << report.format();
+  EXPECT_EQ(report.diagnostics()[0].where, "u.xml:2: <a>");
+  EXPECT_EQ(report.diagnostics()[0].message, "expected a finite number, but got \"nan\"");
+  EXPECT_EQ(report.diagnostics()[2].where, "u.xml:4: <c>");
+  EXPECT_EQ(report.diagnostics()[4].where, "u.xml:6: <e>");
+  EXPECT_TRUE(report.mentions("out of the range of a double"));
+  EXPECT_EQ(report.diagnostics()[5].where, "u.xml:7: <y>");
+  double v = 0.0;
+  EXPECT_EQ(parse_number_text("+2.5e1", v), NumberText::kFinite);
+  EXPECT_EQ(v, 25.0);
+  EXPECT_EQ(parse_number_text("inf", v), NumberText::kNotFinite);
+  EXPECT_EQ(parse_number_text("1e-999", v), NumberText::kNotFinite);
+  EXPECT_EQ(parse_number_text("fcs/x", v), NumberText::kNotANumber);
 }
 
 TEST(Units, TripletsWithFallbackAxes) {
