@@ -62,8 +62,10 @@ endif()
 
 # Install: the aerie executable (apps/aerie), the headers, the data (aircraft, scenarios,
 # tools) and a CMake package so plugins build with find_package(aerie) (examples/custom_agent).
+# io's channel headers are its internals (they include Boost.Asio); no public header needs them.
 install(DIRECTORY src/aerie DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.hpp" PATTERN "test" EXCLUDE)
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "test" EXCLUDE
+        PATTERN "channel.hpp" EXCLUDE PATTERN "stream_channel.hpp" EXCLUDE)
 install(DIRECTORY aircraft scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/aerie)
 install(PROGRAMS tools/plot_frames.py DESTINATION ${CMAKE_INSTALL_DATADIR}/aerie/tools)
 include(CMakePackageConfigHelpers)

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
 base=${TIDY_BASE:-}
 if [ -n "$base" ]; then
-  files=$(git diff --name-only --diff-filter=AM "$base" -- '*.cpp' | grep -v '/fuzz/' || true)
+  files=$(git diff --name-only --diff-filter=AM "$base" -- '*.cpp' | grep -v '^fuzz/' || true)
 else
   files=$(git ls-files '*.cpp' | grep -v '^fuzz/' || true)
 fi
