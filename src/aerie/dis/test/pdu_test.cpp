@@ -7,7 +7,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace aerie::dis {
@@ -297,6 +300,49 @@ TEST(Marking, TruncatesToElevenCharacters) {
   const Marking m = make_marking("ABCDEFGHIJKLMNOP");
   EXPECT_EQ(marking_text(m), "ABCDEFGHIJK");
   EXPECT_EQ(m.character_set, 1);
+}
+
+// The fuzz seeds were written by hand (Python struct, big-endian) from the standard's layout,
+// so decoding them checks the layout against a second, independent writer.
+std::vector<std::uint8_t> seed(const std::string& name) {
+  std::ifstream in(std::string(AERIE_SOURCE_DIR) + "/fuzz/corpus/dis_pdu/" + name,
+                   std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(Seeds, HandWrittenPdusDecodeToTheirValues) {
+  DecodeResult r = decode(seed("entity_state_v7"));
+  ASSERT_TRUE(r) << r.error;
+  const auto& es = std::get<EntityStatePdu>(*r.pdu);
+  EXPECT_EQ(es.header.pdu_status, 0x10);
+  EXPECT_EQ(es.header.timestamp, 0x101U);
+  EXPECT_EQ(es.entity_id, (EntityId{1, 3101, 7}));
+  EXPECT_EQ(es.entity_type, (EntityType{1, 2, 225, 50, 1, 0, 0}));
+  EXPECT_EQ(es.linear_velocity_ecef_mps, (Vec3{-10.5, 20.25, 3.0}));
+  EXPECT_EQ(es.location_ecef_m, (Vec3{-1283000.5, -4728000.25, 3992000.125}));
+  EXPECT_EQ(es.orientation, (EulerAngles{0.5, -0.75, 1.25}));
+  EXPECT_EQ(es.dead_reckoning.algorithm, 4);
+  EXPECT_EQ(es.dead_reckoning.angular_velocity_body_rad_s.z, static_cast<double>(0.2F));
+  EXPECT_EQ(marking_text(es.marking), "UAV-01");
+  // Re-encoding gives the same bytes.
+  const std::vector<std::uint8_t> original = seed("entity_state_v7");
+  EXPECT_EQ(encoded(es), original);
+
+  r = decode(seed("entity_state_v6_articulated"));
+  ASSERT_TRUE(r) << r.error;
+  EXPECT_EQ(std::get<EntityStatePdu>(*r.pdu).articulation_parameter_count, 1);
+  EXPECT_EQ(std::get<EntityStatePdu>(*r.pdu).header.length_bytes, 160);
+
+  for (const char* name : {"remove_entity_v6", "remove_entity_v7"}) {
+    const std::vector<std::uint8_t> bytes = seed(name);
+    r = decode(bytes);
+    ASSERT_TRUE(r) << name << ": " << r.error;
+    const auto& re = std::get<RemoveEntityPdu>(*r.pdu);
+    EXPECT_EQ(re.originating_id, (EntityId{1, 3101, 0}));
+    EXPECT_EQ(re.receiving_id, (EntityId{0xFFFF, 0xFFFF, 0xFFFF}));
+    EXPECT_EQ(re.request_id, 42U);
+    EXPECT_EQ(encoded(re), bytes) << name;
+  }
 }
 
 }  // namespace
