@@ -143,9 +143,6 @@ class IoHub final {
   // Returns the handlers' errors ("" when all went well). Idempotent.
   std::vector<std::string> finish(const RunReport& report);
 
-  const std::vector<IoHandler*>& handlers() const { return handlers_; }
-  bool empty() const { return handlers_.empty(); }
-
  private:
   friend class IoHandler;
   struct Channel;

@@ -22,7 +22,6 @@ void OutputFile::open(const std::filesystem::path& path) {
   close();
   path_ = path;
   error_.clear();
-  written_ = 0;
   // NOLINTNEXTLINE(cppcoreguidelines-pro-type-vararg): open(2) is variadic
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) {
@@ -51,7 +50,6 @@ bool OutputFile::flush() {
       record_error(errno);
     } else {
       done += static_cast<std::size_t>(n);
-      written_ += static_cast<std::uint64_t>(n);
     }
   }
   buffer_.clear();

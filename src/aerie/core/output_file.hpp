@@ -29,7 +29,6 @@ class OutputFile final {
   // Flushes and closes; returns error() (empty when every byte reached the file).
   std::string close();
   const std::string& error() const { return error_; }
-  std::uint64_t bytes_written() const { return written_; }
 
  private:
   void record_error(int err);
@@ -38,7 +37,6 @@ class OutputFile final {
   int fd_ = -1;
   std::string buffer_;
   std::string error_;
-  std::uint64_t written_ = 0;
 };
 
 }  // namespace aerie::core

@@ -36,13 +36,8 @@ class SummaryWriter final : public core::IoHandler {
 
   void set_file(std::string file) { file_ = std::move(file); }
   void set_print(bool print) { print_ = print; }
-  void set_settings(const SummarySettings& s) {
-    settings_ = s;
-    near_miss_m_ = s.near_miss_m;
-  }
   // After the run (the handler's thread has ended).
   const SwarmSummary& summary() const { return summary_; }
-  bool has_uavs() const { return any_uav_; }
 
  private:
   std::string file_;
