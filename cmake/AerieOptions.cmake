@@ -95,3 +95,23 @@ function(aerie_expect name code pattern)
   set_tests_properties(${name} PROPERTIES
     PASS_REGULAR_EXPRESSION "${pattern}.*exit code ${code}\n" TIMEOUT 300)
 endfunction()
+
+# aerie_node_test(NAME SCRIPT [ARGS...]): a ctest entry that runs a Node.js script against the
+# test-only npm packages of interop/ (installed by scripts/install-deps.sh from the committed
+# lock file). The script exits non-zero on any failed check; a missing package is a failure,
+# never a skip. NODE_PATH serves require() only: write the scripts as CommonJS (.cjs), or use
+# createRequire in an ES module. ARGS may name built programs with generator expressions ($<TARGET_FILE:x>).
+find_program(AERIE_NODE node)
+function(aerie_node_test name script)
+  if(NOT AERIE_BUILD_TESTS)
+    return()
+  endif()
+  if(NOT AERIE_NODE)
+    message(FATAL_ERROR "aerie_node_test(${name}): node not found (scripts/install-deps.sh installs it)")
+  endif()
+  add_test(NAME ${name} COMMAND ${AERIE_NODE} ${script} ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "NODE_PATH=${CMAKE_SOURCE_DIR}/interop/node_modules;AERIE_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    TIMEOUT 300)
+endfunction()
