@@ -24,6 +24,9 @@ struct FrameRecord {
   std::int64_t update_ns = 0;
   std::int64_t lag_ns = 0;
   bool late = false;
+  // Frames 1..frame whose update took at most the period: P_rt so far is
+  // frames_on_time / frame, known to a handler that sees only some frames.
+  std::uint64_t frames_on_time = 0;
 };
 
 struct StatsSummary {

@@ -80,6 +80,11 @@ void Player::validate(edl::Diagnostics& diags) const {
   }
 }
 
+std::string Player::callsign() const {
+  if (!label().empty()) return label();
+  return (type_.empty() ? std::string(type_name()) : type_) + "-" + std::to_string(id_);
+}
+
 void Player::reset(Simulation& sim, std::size_t index, std::uint16_t type_index) {
   simulation_ = &sim;
   index_ = index;

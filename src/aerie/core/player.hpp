@@ -11,7 +11,9 @@
 // Derived players (e.g. a UAV whose flight model system writes the state) override update_tc.
 // A player writes only its own state(); other players are seen through ctx.previous.
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,19 @@ class Player : public Component {
   // Called once by Simulation::initialize: links the player and its systems to the tree and
   // sets the state from the initial conditions. Overrides call the base first.
   virtual void reset(Simulation& sim, std::size_t index, std::uint16_t type_index);
+
+  // Fills this player's detail record in the snapshot being written (detail.size() bytes, as
+  // reserved with Simulation::reserve_player_detail): called by the scheduler right after
+  // step_tc, on the same thread, so it may read what the player's own update wrote; never
+  // what background work writes at the same time (stage it and publish it in apply_staged).
+  // Called only when some player reserved a detail; the default leaves the bytes as they are
+  // (zero). Write all of them or none, so the published bytes never depend on the frame.
+  virtual void write_detail(std::span<std::byte> /*detail*/) const {}
+  // What the player does, in a word or two, for the views (e.g. "navigator"); the core's
+  // default is its type name.
+  virtual std::string role() const { return std::string(type_name()); }
+  // How the views name it: its label in the scenario (`uav7:`), else its type and id.
+  std::string callsign() const;
 
   // The scheduler's entry point for frame k.
   void step_tc(const FrameContext& ctx) {

@@ -32,7 +32,7 @@ FrameScheduler::FrameScheduler(Simulation& sim, std::vector<Player*> players, un
   for (std::size_t i = 0; i < players_.size(); ++i) {
     id_index_[players_[i]->id()] = static_cast<std::int32_t>(i);
   }
-  for (auto& b : buffers_) b.reset(players_.size(), &id_index_);
+  for (auto& b : buffers_) b.reset(players_.size(), &id_index_, sim.player_detail_size());
 
   const double rate = sim.frame_rate_hz();
   for (std::size_t i = 0; i < players_.size(); ++i) {
@@ -65,7 +65,10 @@ FrameScheduler::~FrameScheduler() {
 
 void FrameScheduler::publish_initial() {
   Snapshot& s = buffers_[published_];
-  for (std::size_t i = 0; i < players_.size(); ++i) s.data()[i] = players_[i]->state();
+  for (std::size_t i = 0; i < players_.size(); ++i) {
+    s.data()[i] = players_[i]->state();
+    if (s.detail_size() > 0) players_[i]->write_detail(s.detail_data(i));
+  }
   s.stamp(0, 0.0);
 }
 
@@ -144,7 +147,9 @@ void FrameScheduler::bg_job(void* self, unsigned worker) {
 
 void FrameScheduler::run_tc(unsigned worker) {
   const Snapshot& previous = buffers_[published_];
-  PlayerState* out = buffers_[1 - published_].data();
+  Snapshot& write = buffers_[1 - published_];
+  PlayerState* out = write.data();
+  const bool details = write.detail_size() > 0;
   const FrameContext ctx{frame_, time_s_, dt_s_, previous, sim_, worker};
   const std::size_t n = players_.size();
   const std::size_t end = chunk_begin(n, worker + 1, tc_threads_);
@@ -153,6 +158,7 @@ void FrameScheduler::run_tc(unsigned worker) {
     Player* p = players_[i];
     p->step_tc(ctx);
     out[i] = p->state();
+    if (details) p->write_detail(write.detail_data(i));
     worker_of_player_[i] = w16;
   }
 }

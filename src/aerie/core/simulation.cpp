@@ -146,6 +146,11 @@ bool Simulation::initialize(std::uint64_t seed, edl::Diagnostics& diags) {
   return true;
 }
 
+void Simulation::reserve_player_detail(std::size_t bytes) {
+  if (initialized()) throw std::logic_error("Simulation::reserve_player_detail after initialize");
+  player_detail_size_ = std::max(player_detail_size_, (bytes + 7) / 8 * 8);
+}
+
 const Snapshot& Simulation::snapshot() const {
   if (!scheduler_) throw std::logic_error("Simulation not initialised");
   return scheduler_->published();
@@ -158,6 +163,8 @@ FrameRecord Simulation::step(Clock& clock) {
   r.sim_time_s = time_s();
   r.update_ns = (t.end - t.start).count();
   r.late = static_cast<double>(r.update_ns) > frame_period_s() * 1e9;
+  if (static_cast<double>(r.update_ns) <= frame_period_s() * 1e9) ++frames_on_time_;
+  r.frames_on_time = frames_on_time_;
   if (io_ != nullptr) io_->publish(snapshot(), r);
   return r;
 }
@@ -194,6 +201,8 @@ RunResult Simulation::run(const RunOptions& options, Clock& clock, FrameStats& s
     r.lag_ns = lag.count();
     r.late = options.realtime ? t.end > pacer.scheduled_end(i)
                               : static_cast<double>(r.update_ns) > frame_period_s() * 1e9;
+    if (static_cast<double>(r.update_ns) <= frame_period_s() * 1e9) ++frames_on_time_;
+    r.frames_on_time = frames_on_time_;
     stats.record(r);
     if (io_ != nullptr) io_->publish(snapshot(), r);
     ++result.frames;

@@ -64,6 +64,11 @@ class Simulation final : public Component {
   Station* station() const;
   const geo::LocalFrame& reference() const { return reference_; }
   std::uint64_t seed() const { return seed_; }
+  // Asks for a detail record of at least `bytes` bytes beside every player's state in the
+  // snapshots (snapshot.hpp): during initialize only (a player's or system's reset); the
+  // largest request wins, rounded up to 8 bytes.
+  void reserve_player_detail(std::size_t bytes);
+  std::size_t player_detail_size() const { return player_detail_size_; }
   // Distinct values of the players' `type` slot; PlayerState::type_index points in here.
   const std::vector<std::string>& player_types() const { return player_types_; }
 
@@ -124,6 +129,8 @@ class Simulation final : public Component {
   geo::LocalFrame reference_;
   std::uint64_t seed_ = 0;
   std::vector<std::string> player_types_;
+  std::size_t player_detail_size_ = 0;
+  std::uint64_t frames_on_time_ = 0;  // frames whose update took at most the period
   std::unique_ptr<FrameScheduler> scheduler_;
   IoHub* io_ = nullptr;
   std::vector<std::pair<std::type_index, std::unique_ptr<Service>>> services_;

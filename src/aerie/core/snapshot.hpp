@@ -5,6 +5,12 @@
 // so a run gives the same result with any number of threads. The snapshot is a flat array of
 // PlayerState in player order (the order of the scenario), plus an id -> index lookup; agents,
 // DIS, the viewer and statistics all read it.
+//
+// Beside each state the snapshot may carry a fixed-size "detail" record: bytes whose meaning
+// the layer above defines (flight's UavDetail: autopilot mode, dynamic waypoint, Reynolds
+// vectors), sized once during Simulation::initialize (reserve_player_detail) and written by
+// each player right after its time-critical step (Player::write_detail). The core only copies
+// these bytes; they are what the views need of a player beyond its PlayerState.
 
 #include <cstddef>
 #include <cstdint>
@@ -73,9 +79,19 @@ class Snapshot final {
     return i == npos ? nullptr : &states_[i];
   }
 
-  // For the scheduler: size the buffer, share the id lookup, stamp and fill it.
-  void reset(std::size_t players, const std::vector<std::int32_t>* id_index) {
+  // Bytes of each player's detail record (0: none; a multiple of 8).
+  std::size_t detail_size() const { return detail_size_; }
+  // Player `index`'s detail record: detail_size() bytes, all zero until the player writes it.
+  std::span<const std::byte> detail(std::size_t index) const {
+    return {details_.data() + index * detail_size_, detail_size_};
+  }
+
+  // For the scheduler: size the buffers, share the id lookup, stamp and fill them.
+  void reset(std::size_t players, const std::vector<std::int32_t>* id_index,
+             std::size_t detail_size = 0) {
     states_.assign(players, PlayerState{});
+    detail_size_ = detail_size;
+    details_.assign(players * detail_size, std::byte{0});
     index_ = id_index;
   }
   void stamp(std::uint64_t frame, double time_s) {
@@ -83,9 +99,16 @@ class Snapshot final {
     time_s_ = time_s;
   }
   PlayerState* data() { return states_.data(); }
+  std::span<std::byte> detail_data(std::size_t index) {
+    return {details_.data() + index * detail_size_, detail_size_};
+  }
 
  private:
+  // Copying a snapshot into one of the same size reuses both vectors' capacity: the handler
+  // mailboxes (io_handler.cpp) allocate nothing once warm.
   std::vector<PlayerState> states_;
+  std::vector<std::byte> details_;  // players * detail_size_
+  std::size_t detail_size_ = 0;
   const std::vector<std::int32_t>* index_ = nullptr;  // id -> index, -1 for unused ids
   std::uint64_t frame_ = 0;
   double time_s_ = 0.0;

@@ -63,6 +63,7 @@ void OnboardControlAgent::update_data(const core::FrameContext& ctx) {
 void OnboardControlAgent::apply_staged(const core::FrameContext& /*ctx*/) {
   if (!staged_valid_) return;
   staged_valid_ = false;
+  publish_staged();
   if (SwarmAutopilot* ap = uav_->pilot()) {
     ap->set_waypoint_ned(staged_);
     applied_ = true;

@@ -27,6 +27,7 @@ namespace aerie::flight {
 
 class SwarmWorld;
 class UAV;
+struct UavDetail;
 
 struct AgentView {
   const core::PlayerState& own;
@@ -64,10 +65,19 @@ class OnboardControlAgent : public core::System {
   const Vec3& last_waypoint_ned_m() const { return last_; }
   std::uint64_t decisions() const { return decisions_; }
 
+  // Adds what the agent publishes for the views to its UAV's detail record (uav_detail.hpp),
+  // e.g. the Reynolds vectors. Called from the time-critical pass while the background pass
+  // may be running decide(): read only what publish_staged() copied, never what decide()
+  // writes. The default adds nothing.
+  virtual void write_detail(UavDetail& /*detail*/) const {}
+
  protected:
   // The algorithm: from the view, set `waypoint_ned_m` and return true, or return false to
   // leave the autopilot's waypoint as it is.
   virtual bool decide(const AgentView& view, Vec3& waypoint_ned_m) = 0;
+  // Main thread, at the start of the frame where a decision takes effect (no background work
+  // runs then): publish what decide() staged beside the waypoint, for write_detail.
+  virtual void publish_staged() {}
   // The shortest range the agent queries, used as the index's cell size (0: no preference).
   virtual double preferred_cell_m() const { return 0.0; }
 

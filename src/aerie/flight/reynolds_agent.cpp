@@ -1,6 +1,7 @@
 #include "aerie/flight/reynolds_agent.hpp"
 
 #include "aerie/core/factory.hpp"
+#include "aerie/flight/uav_detail.hpp"
 
 namespace aerie::flight {
 
@@ -30,9 +31,34 @@ void ReynoldsAgent::declare_slots(core::SlotTable<ReynoldsAgent>& t) {
 
 bool ReynoldsAgent::decide(const AgentView& view, Vec3& waypoint_ned_m) {
   filter.uavs_only = uavs_only_;
-  vectors_ = reynolds(view.index, view.self, params());
-  waypoint_ned_m = vectors_.waypoint_ned_m;
+  staged_vectors_ = reynolds(view.index, view.self, params());
+  staged_result_m_ = staged_vectors_.waypoint_ned_m - view.own.pos_ned_m;
+  waypoint_ned_m = staged_vectors_.waypoint_ned_m;
   return true;
+}
+
+void ReynoldsAgent::reset(core::Simulation& sim) {
+  OnboardControlAgent::reset(sim);
+  vectors_ = {};
+  result_m_ = {};
+  has_vectors_ = false;
+}
+
+void ReynoldsAgent::publish_staged() {
+  vectors_ = staged_vectors_;
+  result_m_ = staged_result_m_;
+  has_vectors_ = true;
+}
+
+void ReynoldsAgent::write_detail(UavDetail& detail) const {
+  if (!has_vectors_) return;
+  detail.flags |= detail_flags::kVectorsValid;
+  detail.neighbours = vectors_.neighbours;
+  detail.separation_neighbours = vectors_.separation_neighbours;
+  detail.separation_m = vectors_.separation_m;
+  detail.alignment_mps = vectors_.alignment_mps;
+  detail.cohesion_m = vectors_.cohesion_m;
+  detail.result_m = result_m_;
 }
 
 }  // namespace aerie::flight

@@ -3,7 +3,9 @@
 // maths and its signs are in reynolds.hpp). Slots: desiredSeparation (DS, 1000 m),
 // neighbourRange (10 km, so the navigators across the waypoint field are in range),
 // separationWeight / alignmentWeight / cohesionWeight (0.5 / 10 / 1), uavsOnly.
-// The last vectors are kept for the views (S, A, C and the dynamic waypoint).
+// The vectors of the decision the autopilot flies are published for the views (S, A, C and
+// the dynamic waypoint, uav_detail.hpp): decide() writes them to a staging copy in the
+// background pass, publish_staged() makes them current when the waypoint takes effect.
 
 #include "aerie/flight/onboard_control_agent.hpp"
 #include "aerie/flight/reynolds.hpp"
@@ -15,16 +17,26 @@ class ReynoldsAgent final : public OnboardControlAgent, private ReynoldsParams {
  public:
   static void declare_slots(core::SlotTable<ReynoldsAgent>& t);
 
+  // The vectors of the waypoint in effect (zero before the first one); main thread or the
+  // UAV's own time-critical step.
   const ReynoldsVectors& vectors() const { return vectors_; }
+  bool has_vectors() const { return has_vectors_; }
   const ReynoldsParams& params() const { return *this; }
+  void write_detail(UavDetail& detail) const override;
+  void reset(core::Simulation& sim) override;
 
  protected:
   bool decide(const AgentView& view, Vec3& waypoint_ned_m) override;
+  void publish_staged() override;
   double preferred_cell_m() const override { return desired_separation_m; }
 
  private:
   bool uavs_only_ = false;
-  ReynoldsVectors vectors_;
+  ReynoldsVectors staged_vectors_;  // background pass only
+  Vec3 staged_result_m_;
+  ReynoldsVectors vectors_;  // published: main thread writes, time-critical pass reads
+  Vec3 result_m_;
+  bool has_vectors_ = false;
 };
 
 }  // namespace aerie::flight

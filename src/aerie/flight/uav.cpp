@@ -1,11 +1,14 @@
 #include "aerie/flight/uav.hpp"
 
+#include <cstring>
+
 #include "aerie/core/factory.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/flight/navigation.hpp"
 #include "aerie/flight/onboard_control_agent.hpp"
 #include "aerie/flight/swarm_autopilot.hpp"
 #include "aerie/flight/tags.hpp"
+#include "aerie/flight/uav_detail.hpp"
 #include "aerie/flight/vehicle.hpp"
 
 namespace aerie::flight {
@@ -15,6 +18,10 @@ const core::Registration<UAV, core::Player> kUavType{
     "UAV",
     "An unmanned air vehicle: dynamicsModel (FlightModel), pilot (a SwarmAutopilot such as "
     "SimAP), oca (an OnboardControlAgent such as ReynoldsAgent) and nav (a Navigation route)."};
+static_assert(static_cast<int>(AutopilotMode::Waypoint) + 1 ==
+                  static_cast<int>(PublishedMode::Waypoint) &&
+              static_cast<int>(AutopilotMode::Loiter) + 1 ==
+                  static_cast<int>(PublishedMode::Loiter));
 }  // namespace
 
 void UAV::declare_slots(core::SlotTable<UAV>& t) {
@@ -30,7 +37,29 @@ std::uint8_t UAV::tags() const {
   return kUavTag;
 }
 
+std::string UAV::role() const {
+  if (oca_ != nullptr) return std::string(oca_->type_name());
+  if (nav_ != nullptr) return "navigator";
+  return "UAV";
+}
+
+void UAV::write_detail(std::span<std::byte> detail) const {
+  if (detail.size() < sizeof(UavDetail)) return;
+  UavDetail d;
+  if (pilot_ != nullptr) {
+    d.mode = static_cast<PublishedMode>(static_cast<std::uint8_t>(pilot_->mode()) + 1U);
+    const DynamicWaypoint& wp = pilot_->waypoint();
+    if (wp.valid) {
+      d.flags |= detail_flags::kWaypointValid;
+      d.waypoint_ned_m = wp.ned_m;
+    }
+  }
+  if (oca_ != nullptr) oca_->write_detail(d);
+  std::memcpy(detail.data(), &d, sizeof d);
+}
+
 void UAV::reset(core::Simulation& sim, std::size_t index, std::uint16_t type_index) {
+  sim.reserve_player_detail(sizeof(UavDetail));
   core::Player::reset(sim, index, type_index);  // resets every system (trims the dynamics)
   before_dynamics_.clear();
   after_dynamics_.clear();

@@ -29,6 +29,10 @@ class UAV final : public core::Player {
   static void declare_slots(core::SlotTable<UAV>& t);
 
   std::uint8_t tags() const override;
+  // The autopilot's mode and waypoint and the agent's vectors (uav_detail.hpp).
+  void write_detail(std::span<std::byte> detail) const override;
+  // The agent's type (e.g. "ReynoldsAgent"), "navigator" for a UAV flying a route, else "UAV".
+  std::string role() const override;
   void reset(core::Simulation& sim, std::size_t index, std::uint16_t type_index) override;
 
   VehicleDynamics* dynamics() const { return dynamics_; }

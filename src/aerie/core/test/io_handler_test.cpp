@@ -7,6 +7,7 @@
 #include <future>
 #include <sstream>
 
+#include "aerie/core/factory.hpp"
 #include "aerie/core/output_handlers.hpp"
 #include "aerie/core/player.hpp"
 #include "aerie/core/test/test_util.hpp"
@@ -215,6 +216,69 @@ TEST(IoHandler, OutputsAreCheckedBeforeAnyIsOpened) {
     }
   }
   EXPECT_TRUE(load_scenario(scenario, {})->ok());  // the scenario is intact
+}
+
+// ---- the per-player detail record --------------------------------------------------------------
+
+// Reserves 12 bytes of detail (rounded up to 16) and writes its id and the frame time there.
+class DetailPlayer final : public Player {
+ public:
+  void reset(Simulation& sim, std::size_t index, std::uint16_t type_index) override {
+    sim.reserve_player_detail(12);
+    Player::reset(sim, index, type_index);
+  }
+  void write_detail(std::span<std::byte> detail) const override {
+    const std::uint32_t id = state().id;
+    const double t = state().time_s;
+    std::memcpy(detail.data(), &id, sizeof id);
+    std::memcpy(detail.data() + 4, &t, sizeof t);
+  }
+};
+const Registration<DetailPlayer, Player> kDetailPlayer{"TestDetailPlayer", "test"};
+
+class DetailKeeper final : public IoHandler {
+ public:
+  Delivery delivery() const override { return Delivery::Every; }
+  void on_snapshot(const Snapshot& s, const FrameRecord& r) override {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      std::uint32_t id = 0;
+      double t = 0.0;
+      std::memcpy(&id, s.detail(i).data(), sizeof id);
+      std::memcpy(&t, s.detail(i).data() + 4, sizeof t);
+      // The plain Player (id 4) writes nothing: its record stays zero.
+      const bool right = s[i].id == 4 ? id == 0 : id == s[i].id && t == s.time_s();
+      ok = ok && s.detail(i).size() == 16 && right;
+    }
+    seen_on_time = r.frames_on_time;
+  }
+  bool ok = true;
+  std::uint64_t seen_on_time = 0;
+};
+
+TEST(IoHandler, PlayersDetailRecordsReachTheHandlersWithTheirSnapshot) {
+  auto l = testing::load_text(
+      "( Simulation latitude: 39 longitude: -105 players: {\n"
+      "  ( TestDetailPlayer id: 3 initAlt: 100 ) ( Player id: 4 ) ( TestDetailPlayer id: 9 ) } )");
+  ASSERT_TRUE(l->ok()) << l->messages();
+  l->sim().set_threads(2, 0);
+  l->sim().initialize(1);
+  EXPECT_EQ(l->sim().player_detail_size(), 16U);
+  EXPECT_THROW(l->sim().reserve_player_detail(8), std::logic_error);
+  DetailKeeper keeper;
+  IoHub hub({&keeper}, {});
+  hub.start(l->sim());
+  l->sim().attach_io(&hub);
+  ManualClock clock;
+  for (int k = 0; k < 30; ++k) l->sim().step(clock);
+  l->sim().attach_io(nullptr);
+  hub.finish({});
+  EXPECT_TRUE(keeper.ok);
+  EXPECT_EQ(keeper.delivered(), 30U);
+  // A player that writes none keeps zeros.
+  const Snapshot& s = l->sim().snapshot();
+  for (const std::byte b : s.detail(1)) EXPECT_EQ(b, std::byte{0});
+  // The manual clock makes every update take 0 ns: all frames on time.
+  EXPECT_EQ(keeper.seen_on_time, 30U);
 }
 
 }  // namespace
