@@ -8,6 +8,8 @@
 
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
+#include "aerie/core/station.hpp"
+#include "aerie/record/recorder.hpp"
 #include "command.hpp"
 #include "number_options.hpp"
 #include "run_outputs.hpp"
@@ -36,6 +38,8 @@ struct RunArgs {
   std::uint64_t seed = 1;
   bool quiet = false;
   OutputFlags outputs;
+  std::string record;  // --record FILE: an McapRecorder
+  int record_every = 1;
 };
 
 // The closing lines say in words what P_rt and the late frames mean when they disagree.
@@ -75,6 +79,15 @@ CommandRun add_run(CLI::App& sub) {
       ->check(whole_number_u64())
       ->type_name("N");
   add_output_options(sub, a->outputs);
+  auto* record = sub.add_option("--record", a->record,
+                                "Record the run into FILE (MCAP with zstd chunks: players, states, "
+                                "autopilot modes, waypoints, Reynolds vectors, frame statistics; "
+                                "an McapRecorder, docs/views.md)")
+                     ->type_name("FILE");
+  sub.add_option("--record-every", a->record_every, "Record every Nth frame (default 1: all)")
+      ->check(CLI::Range(1, 1000000))
+      ->needs(record)
+      ->type_name("N");
   sub.add_flag("--quiet", a->quiet, "Do not print the end-of-run report");
   sub.footer(
       "Statistics (thesis eq. 1): the update duration of a frame is all its time-critical "
@@ -92,6 +105,12 @@ CommandRun add_run(CLI::App& sub) {
     }
     core::Simulation& sim = s->sim();
     add_output_handlers(*s->station, a->outputs, !a->quiet);
+    if (!a->record.empty()) {
+      auto h = std::make_unique<record::McapRecorder>();
+      h->set_file(a->record);
+      h->set_every(a->record_every);
+      s->station->add_io_handler(std::move(h), "--record");
+    }
     try {
       start_handlers(*s);
     } catch (const core::BadInput& e) {
