@@ -1,6 +1,7 @@
 # Recording and replay: the per-frame messages (CDR with ROS 2 .msg schemas), shared with the
 # viewer's stream. On core and flight (the UAV detail record).
-set(AERIE_RECORD_SOURCES frame_message.cpp mcap.cpp recorder.cpp)
+set(AERIE_RECORD_SOURCES frame_message.cpp mcap.cpp recorder.cpp replay.cpp
+  export_csv.cpp)
 # OBJECT, as flight is: the recorder handler registers with the Factory from a static
 # initialiser that nothing references.
 add_library(aerie_record OBJECT ${AERIE_RECORD_SOURCES})
@@ -11,7 +12,7 @@ target_link_libraries(aerie_record PUBLIC aerie_base aerie_core aerie_flight
   PRIVATE zstd::libzstd_shared aerie_options)
 
 aerie_add_test(aerie_record_tests SOURCES test/frame_message_test.cpp test/mcap_test.cpp
-  test/recorder_test.cpp
+  test/recorder_test.cpp test/replay_test.cpp
   DEPS aerie_record aerie_flight PREFIX record)
 
 # The independent reader: @mcap/core (interop/) reads a complete recording with its indexed
@@ -38,4 +39,18 @@ block()
   aerie_expect(record.run_reports_a_failed_recording_write 1
     "aerie: cannot write /dev/full: No space left on device"
     $<TARGET_FILE:aerie> run --fast --duration 2 --quiet ${demo2} --record /dev/full)
+  aerie_expect(record.replay_refuses_a_file_that_is_not_mcap 2
+    "demo2.epp: byte 0: not an MCAP file \\(bad magic\\)"
+    $<TARGET_FILE:aerie> replay ${demo2} --fast)
+  aerie_expect(record.export_refuses_a_missing_recording 2
+    "aerie: cannot read /nonexistent/r.mcap: No such file or directory"
+    $<TARGET_FILE:aerie> export /nonexistent/r.mcap --csv ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
+  aerie_expect(record.replay_plays_a_seed_recording 0
+    "replaying .*demo2_one_uav.mcap: 4 players at 50 Hz.*replayed 6 frames, t = 0 to 0.1 s"
+    $<TARGET_FILE:aerie> replay ${CMAKE_SOURCE_DIR}/fuzz/corpus/record_mcap/demo2_one_uav.mcap
+    --speed 16)
+  aerie_expect(record.export_says_a_recording_is_cut_short 0
+    "wrote 0 rows \\(0 frames\\).*note: .*demo2_cut.mcap is cut short"
+    $<TARGET_FILE:aerie> export ${CMAKE_SOURCE_DIR}/fuzz/corpus/record_mcap/demo2_cut.mcap
+    --csv ${CMAKE_CURRENT_BINARY_DIR}/cut.csv)
 endblock()

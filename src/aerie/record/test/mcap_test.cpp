@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -171,6 +173,38 @@ TEST(Mcap, CorruptFilesAreRefusedWithTheirPlace) {
   long_len[chunk + 1 + 7] = 0x40;
   bool truncated = false;
   EXPECT_NO_THROW(read_all(long_len, &truncated));  // as a cut file: it runs past the end
+  EXPECT_TRUE(truncated);
+}
+
+// The fuzz target's seeds (fuzz/corpus/record_mcap) are what they say they are.
+TEST(Mcap, FuzzSeedsDecode) {
+  const std::string dir = AERIE_SOURCE_DIR "/fuzz/corpus/record_mcap/";
+  const auto read = [&](const std::string& name, bool& truncated) {
+    std::ifstream in(dir + name, std::ios::binary);
+    EXPECT_TRUE(in) << name;
+    McapReader r(in, name);
+    std::vector<std::string> topics;
+    McapMessage m;
+    while (r.next(m)) {
+      topics.push_back(r.channels().at(m.channel_id).topic);
+      if (topics.back() == kStatsTopic) {
+        EXPECT_GT(decode_stats(m.data).frame, 0U);
+      }
+      if (topics.back() == kFrameTopic) {
+        EXPECT_EQ(decode_frame(m.data).players.size(), 4U);
+      }
+    }
+    truncated = r.truncated();
+    return topics;
+  };
+  bool truncated = false;
+  const auto raw = read("raw_chunk_stats.mcap", truncated);
+  ASSERT_EQ(raw.size(), 1U);
+  EXPECT_FALSE(truncated);
+  const auto demo = read("demo2_one_uav.mcap", truncated);
+  EXPECT_EQ(std::count(demo.begin(), demo.end(), std::string(kFrameTopic)), 6);
+  EXPECT_FALSE(truncated);
+  read("demo2_cut.mcap", truncated);
   EXPECT_TRUE(truncated);
 }
 
