@@ -1,5 +1,6 @@
 #include "aerie/record/frame_message.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -94,27 +95,54 @@ constexpr std::uint8_t kHeader[4] = {0x00, 0x01, 0x00, 0x00};
 
 class CdrWriter {
  public:
+  // Writes into `out` from its start; the destructor trims it to what was written. Space is
+  // taken from the vector's capacity (kept from the last message), so a message of the same
+  // size allocates nothing.
   explicit CdrWriter(std::vector<std::uint8_t>& out) : out_(out) {
-    out_.clear();
-    for (const std::uint8_t b : kHeader) out_.push_back(b);
+    out_.resize(std::max<std::size_t>(out_.capacity(), 64));
+    std::memcpy(out_.data(), kHeader, sizeof kHeader);
+    size_ = sizeof kHeader;
   }
-  void u8(std::uint8_t v) { out_.push_back(v); }
+  CdrWriter(const CdrWriter&) = delete;
+  CdrWriter& operator=(const CdrWriter&) = delete;
+  ~CdrWriter() { out_.resize(size_); }
+
+  void u8(std::uint8_t v) {
+    room(1);
+    out_[size_++] = v;
+  }
   void u32(std::uint32_t v) { uint(v, 4); }
   void u64(std::uint64_t v) { uint(v, 8); }
   void f32(double v) { u32(std::bit_cast<std::uint32_t>(static_cast<float>(v))); }
   void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
   void str(const std::string& s) {
     u32(static_cast<std::uint32_t>(s.size() + 1));
-    out_.insert(out_.end(), s.begin(), s.end());
-    out_.push_back(0);
+    room(s.size() + 1);
+    std::memcpy(out_.data() + size_, s.data(), s.size());
+    size_ += s.size();
+    out_[size_++] = 0;
   }
 
  private:
+  void room(std::size_t n) {
+    if (size_ + n > out_.size()) out_.resize(std::max(2 * out_.size(), size_ + n));
+  }
+  // Padding to the field's alignment, then its bytes, least significant first (the frame
+  // encoder's hot path: 1,000 players x 35 fields).
   void uint(std::uint64_t v, std::size_t size) {
-    while ((out_.size() - sizeof kHeader) % size != 0) out_.push_back(0);
-    for (std::size_t i = 0; i < size; ++i) out_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    const std::size_t pad = (size - (size_ - sizeof kHeader) % size) % size;
+    room(pad + size);
+    std::uint8_t* p = out_.data() + size_;
+    for (std::size_t i = 0; i < pad; ++i) p[i] = 0;
+    if constexpr (std::endian::native == std::endian::little) {
+      std::memcpy(p + pad, &v, size);  // the low `size` bytes of v
+    } else {
+      for (std::size_t i = 0; i < size; ++i) p[pad + i] = static_cast<std::uint8_t>(v >> (8 * i));
+    }
+    size_ += pad + size;
   }
   std::vector<std::uint8_t>& out_;
+  std::size_t size_ = 0;
 };
 
 class CdrReader {
