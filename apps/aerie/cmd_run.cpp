@@ -8,6 +8,7 @@
 
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
+#include "aerie/disnet/dis_net_io.hpp"
 #include "command.hpp"
 #include "number_options.hpp"
 #include "run_outputs.hpp"
@@ -36,6 +37,7 @@ struct RunArgs {
   std::uint64_t seed = 1;
   bool quiet = false;
   OutputFlags outputs;
+  std::string dis;  // --dis ADDR: one DisNetIO with its defaults
 };
 
 // The closing lines say in words what P_rt and the late frames mean when they disagree.
@@ -75,6 +77,11 @@ CommandRun add_run(CLI::App& sub) {
       ->check(whole_number_u64())
       ->type_name("N");
   add_output_options(sub, a->outputs);
+  sub.add_option("--dis", a->dis,
+                 "Send the players as DIS Entity State PDUs (version 7, exercise 1, site 1, "
+                 "application 1) to ADDR: HOST:PORT or udp://HOST:PORT, e.g. 127.0.0.1:3000; "
+                 "a broadcast or multicast address works too (a DisNetIO with its defaults)")
+      ->type_name("ADDR");
   sub.add_flag("--quiet", a->quiet, "Do not print the end-of-run report");
   sub.footer(
       "Statistics (thesis eq. 1): the update duration of a frame is all its time-critical "
@@ -92,6 +99,16 @@ CommandRun add_run(CLI::App& sub) {
     }
     core::Simulation& sim = s->sim();
     add_output_handlers(*s->station, a->outputs, !a->quiet);
+    if (!a->dis.empty()) {
+      const disnet::DisOutput dis = disnet::parse_dis_output(a->dis);
+      if (!dis) {
+        std::cerr << "aerie: --dis: " << dis.error << '\n';
+        return kExitBadInput;
+      }
+      auto h = std::make_unique<disnet::DisNetIO>();
+      h->set_output(a->dis);
+      s->station->add_io_handler(std::move(h), "--dis");
+    }
     try {
       start_handlers(*s);
     } catch (const core::BadInput& e) {
@@ -112,6 +129,11 @@ CommandRun add_run(CLI::App& sub) {
         std::cout << ", " << opt.duration_s << " s\n";
       } else {
         std::cout << ", until Ctrl-C\n";
+      }
+      for (const core::IoHandler* h : s->station->all_io_handlers()) {
+        if (const auto* d = dynamic_cast<const disnet::DisNetIO*>(h)) {
+          std::cout << d->describe_output() << '\n';
+        }
       }
     }
     g_stop_requested.store(false);

@@ -1,0 +1,381 @@
+#include "aerie/disnet/dis_net_io.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "aerie/core/factory.hpp"
+#include "aerie/core/player.hpp"
+#include "aerie/core/simulation.hpp"
+#include "aerie/dis/pdu.hpp"
+#include "aerie/edl/source.hpp"
+#include "aerie/io/io_service.hpp"
+#include "aerie/io/transport.hpp"
+
+namespace aerie::disnet {
+
+namespace {
+const core::Registration<DisNetIO, core::IoHandler> kDisNetIOType{
+    "DisNetIO",
+    "Sends the players as DIS Entity State PDUs (IEEE 1278.1, version 6 or 7) over UDP when "
+    "their dead-reckoned estimate drifts past a threshold or on a heartbeat, and a Remove "
+    "Entity PDU when a player leaves; for the Station's `networks` list."};
+
+constexpr std::string_view kUdp = "udp://";
+constexpr std::string_view kUdpOut = "udpout://";
+
+// The dotted-quad IPv4 address in `host`, if it is one.
+std::optional<std::array<unsigned, 4>> ipv4(std::string_view host) {
+  std::array<unsigned, 4> octets{};
+  std::size_t i = 0;
+  for (unsigned& o : octets) {
+    if (i >= host.size() || host[i] < '0' || host[i] > '9') return std::nullopt;
+    unsigned v = 0;
+    std::size_t digits = 0;
+    while (i < host.size() && host[i] >= '0' && host[i] <= '9' && digits < 4) {
+      v = v * 10 + static_cast<unsigned>(host[i] - '0');
+      ++i;
+      ++digits;
+    }
+    if (v > 255) return std::nullopt;
+    o = v;
+    if (&o != &octets.back()) {
+      if (i >= host.size() || host[i] != '.') return std::nullopt;
+      ++i;
+    }
+  }
+  if (i != host.size()) return std::nullopt;
+  return octets;
+}
+
+std::string single_quoted(std::string_view text) {
+  constexpr std::size_t kMax = 48;
+  std::string t(text.substr(0, kMax));
+  if (text.size() > kMax) t += "...";
+  return "'" + t + "'";
+}
+}  // namespace
+
+DisOutput parse_dis_output(std::string_view text) {
+  DisOutput out;
+  std::string url;
+  if (text.starts_with(kUdp)) {
+    url = std::string(kUdpOut) + std::string(text.substr(kUdp.size()));
+  } else if (text.starts_with(kUdpOut)) {
+    url = std::string(text);
+  } else if (text.find("://") != std::string_view::npos) {
+    out.error = "DIS output " + single_quoted(text) +
+                ": DIS goes out as UDP datagrams; give udp://HOST:PORT (e.g. "
+                "udp://127.0.0.1:3000; a broadcast or multicast address works too)";
+    return out;
+  } else {
+    url = std::string(kUdpOut) + std::string(text);  // HOST:PORT
+  }
+  const io::ParsedUrl parsed = io::parse_url(url);
+  if (!parsed) {
+    out.error = "DIS output " + single_quoted(text) + ": " + parsed.error;
+    return out;
+  }
+  out.endpoint = *parsed.endpoint;
+  if (out.endpoint.host == "0.0.0.0" || out.endpoint.host == "::") {
+    out.error = "DIS output " + single_quoted(text) + ": " + out.endpoint.host +
+                " is no destination (127.0.0.1 for this machine, a broadcast address such "
+                "as 255.255.255.255 for the local network)";
+  }
+  return out;
+}
+
+std::string_view address_kind(const io::Endpoint& endpoint) {
+  const auto v4 = ipv4(endpoint.host);
+  if (!v4) return "unicast";
+  if ((*v4)[0] >= 224 && (*v4)[0] <= 239) return "multicast";
+  if ((*v4)[3] == 255) return "broadcast";
+  return "unicast";
+}
+
+// ---- DisNetIO ----------------------------------------------------------------------------------
+
+void DisNetIO::declare_slots(core::SlotTable<DisNetIO>& t) {
+  using units::kDegToRad;
+  t.integer("version", &DisNetIO::version_,
+            "DIS protocol version: 6 (IEEE 1278.1-1995) or 7 (1278.1-2012)")
+      .range(6, 7);
+  t.integer("siteID", &DisNetIO::site_id_, "Site of the entity ids").range(1, 65534);
+  t.integer("applicationID", &DisNetIO::application_id_, "Application of the entity ids")
+      .range(1, 65534);
+  t.integer("exerciseID", &DisNetIO::exercise_id_, "Exercise id in every PDU header").range(1, 255);
+  t.string("output", &DisNetIO::output_,
+           "Where the PDUs go: udp://HOST:PORT (also udpout://HOST:PORT or HOST:PORT); a "
+           "broadcast address or a multicast group works too");
+  t.integer("multicastTTL", &DisNetIO::multicast_ttl_,
+            "Routers a multicast datagram may cross (output to a multicast group)")
+      .range(0, 255);
+  t.string("multicastInterface", &DisNetIO::multicast_interface_,
+           "IPv4 address of the interface to send multicast on (empty: the kernel's routes)");
+  t.integer("kind", &DisNetIO::kind_, "Entity type: kind (1 platform)").range(0, 255);
+  t.integer("domain", &DisNetIO::domain_, "Entity type: domain (2 air)").range(0, 255);
+  t.integer("country", &DisNetIO::country_, "Entity type: country (225 United States)")
+      .range(0, 65535);
+  t.integer("category", &DisNetIO::category_,
+            "Entity type: category (air platform 50: Unmanned, SISO-REF-010)")
+      .range(0, 255);
+  t.integer("subcategory", &DisNetIO::subcategory_, "Entity type: subcategory").range(0, 255);
+  t.integer("specific", &DisNetIO::specific_, "Entity type: specific").range(0, 255);
+  t.integer("extra", &DisNetIO::extra_, "Entity type: extra").range(0, 255);
+  t.distance("positionThreshold", &DisNetIO::position_threshold_m_,
+             "Send when the dead-reckoned position is this far from the true one")
+      .range(1e-3, 1e6);
+  t.angle("orientationThreshold", &DisNetIO::orientation_threshold_rad_,
+          "Send when the dead-reckoned orientation is this far from the true one (angle of "
+          "the rotation between them); a bare number is in degrees")
+      .range(1e-5, units::kPi)
+      .bare("Degrees", kDegToRad);
+  t.time("heartbeat", &DisNetIO::heartbeat_s_,
+         "Send at least this often (simulated time) even when nothing changes")
+      .range(1e-3, 3600);
+  t.identifier("deadReckoning", &DisNetIO::dead_reckoning_,
+               {{"DRM_STATIC", DrAlgorithm::Static},
+                {"DRM_FPW", DrAlgorithm::Fpw},
+                {"DRM_RPW", DrAlgorithm::Rpw},
+                {"DRM_RVW", DrAlgorithm::Rvw},
+                {"DRM_FVW", DrAlgorithm::Fvw}},
+               "Dead-reckoning algorithm the PDUs name, and the sender extrapolates with");
+  t.frequency("checkRate", &DisNetIO::check_rate_hz_,
+              "Times per simulated second the thresholds are checked (at most every frame)")
+      .range(1e-3, 1e4);
+}
+
+DisNetIO::DisNetIO() = default;
+
+DisNetIO::~DisNetIO() {
+  transport_.reset();
+  if (io_) io_->stop();
+}
+
+bool DisNetIO::build_slot(const edl::Node& /*form*/, const edl::Slot& slot,
+                          core::Builder& /*builder*/) {
+  if (slot.name == "output" && slot.value) output_location_ = slot.value->location;
+  return false;  // the usual conversion sets it
+}
+
+void DisNetIO::validate(edl::Diagnostics& diags) const {
+  const edl::Location where = output_location_.line != 0 ? output_location_ : location();
+  const DisOutput out = parse_dis_output(output_);
+  if (!out) diags.error(where, out.error);
+  if (!multicast_interface_.empty() && !ipv4(multicast_interface_)) {
+    diags.error(location(), "DisNetIO: multicastInterface " + single_quoted(multicast_interface_) +
+                                " is not an IPv4 address");
+  }
+}
+
+void DisNetIO::open(const core::Simulation& sim) {
+  const DisOutput out = parse_dis_output(output_);
+  if (!out) throw core::BadInput(out.error);
+  endpoint_ = out.endpoint;
+
+  settings_.protocol_version = static_cast<std::uint8_t>(version_);
+  settings_.exercise_id = static_cast<std::uint8_t>(exercise_id_);
+  settings_.site_id = static_cast<std::uint16_t>(site_id_);
+  settings_.application_id = static_cast<std::uint16_t>(application_id_);
+  settings_.entity_type = {
+      static_cast<std::uint8_t>(kind_),        static_cast<std::uint8_t>(domain_),
+      static_cast<std::uint16_t>(country_),    static_cast<std::uint8_t>(category_),
+      static_cast<std::uint8_t>(subcategory_), static_cast<std::uint8_t>(specific_),
+      static_cast<std::uint8_t>(extra_)};
+  settings_.dead_reckoning = dead_reckoning_;
+  thresholds_ = {position_threshold_m_, orientation_threshold_rad_, heartbeat_s_};
+  stride_ = static_cast<std::uint64_t>(
+      std::max(1.0, std::round(sim.frame_rate_hz() / std::max(check_rate_hz_, 1e-9))));
+
+  entities_.clear();
+  ids_.clear();
+  for (const core::Player* p : sim.players()) {
+    Entity e;
+    e.marking = marking_text(p->label(), p->player_type(), p->id());
+    entities_.push_back(std::move(e));
+    ids_.push_back(p->id());
+  }
+
+  io::TransportOptions options;
+  options.multicast_ttl = multicast_ttl_;
+  options.multicast_interface = multicast_interface_;
+  // One Entity State per player may be queued in one check: room for all of them.
+  options.send_queue_packets = std::max<std::size_t>(256, 2 * entities_.size() + 16);
+  io_ = std::make_unique<io::IoService>();
+  transport_ = io_->open(endpoint_, options);
+  io_->start();
+  // The socket opens (and a host name resolves) on the I/O thread; the first PDUs go out in
+  // on_start, so wait for it here, before the first frame, and refuse the run if it fails.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (transport_->state() != io::LinkState::Connected &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (transport_->state() != io::LinkState::Connected) {
+    std::string why = transport_->last_error();
+    if (why.empty()) why = "the socket did not open within 3 s";
+    transport_.reset();
+    io_->stop();
+    throw core::BadInput("DIS output " + to_url(endpoint_) + ": " + why);
+  }
+}
+
+std::string DisNetIO::describe_output() const {
+  const DisOutput out = parse_dis_output(output_);
+  std::ostringstream s;
+  s << "DIS v" << version_ << " to ";
+  if (!out) {
+    s << output_;
+  } else {
+    s << out.endpoint.host << ':' << out.endpoint.port << " (UDP " << address_kind(out.endpoint);
+    if (address_kind(out.endpoint) == "multicast") s << ", TTL " << multicast_ttl_;
+    s << ')';
+  }
+  s << ", exercise " << exercise_id_ << ", site " << site_id_ << ", application " << application_id_
+    << ", " << dr_algorithm_name(dead_reckoning_) << ", thresholds " << position_threshold_m_
+    << " m / " << orientation_threshold_rad_ * units::kRadToDeg << " deg, heartbeat "
+    << heartbeat_s_ << " s";
+  return s.str();
+}
+
+void DisNetIO::on_start(const core::Snapshot& initial) {
+  process(initial);
+}
+
+void DisNetIO::on_snapshot(const core::Snapshot& published, const core::FrameRecord& /*t*/) {
+  process(published);
+}
+
+void DisNetIO::process(const core::Snapshot& snapshot) {
+  last_time_s_ = snapshot.time_s();
+  const std::size_t n = std::min(snapshot.size(), entities_.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::PlayerState& state = snapshot[i];
+    Entity& e = entities_[i];
+    if (!state.alive()) {
+      if (e.present) {
+        // Shown destroyed, then gone: a viewer may keep the wreck until the Remove arrives.
+        Kinematics k = kinematics_of(state);
+        e.rates.update(k);
+        send_entity_state(state, k, e);
+        change_.fetch_add(1, std::memory_order_relaxed);
+        send_remove(static_cast<std::uint16_t>(state.id), state.time_s);
+        e.present = false;
+        e.network.forget();
+        e.rates.reset();
+      }
+      continue;
+    }
+    Kinematics k = kinematics_of(state);
+    e.rates.update(k);
+    SendReason reason = e.network.check(k, dead_reckoning_, thresholds_);
+    const bool changed = e.present && appearance(state) != e.appearance;
+    if (reason == SendReason::None && !changed) continue;
+    send_entity_state(state, k, e);
+    switch (reason) {
+      case SendReason::First:
+        first_.fetch_add(1, std::memory_order_relaxed);
+        break;
+      case SendReason::Threshold:
+        threshold_.fetch_add(1, std::memory_order_relaxed);
+        break;
+      case SendReason::Heartbeat:
+        heartbeat_.fetch_add(1, std::memory_order_relaxed);
+        break;
+      case SendReason::None:
+        change_.fetch_add(1, std::memory_order_relaxed);
+        break;
+    }
+    e.present = true;
+  }
+}
+
+void DisNetIO::send_entity_state(const core::PlayerState& state, const Kinematics& k, Entity& e) {
+  const dis::EntityStatePdu pdu = entity_state_pdu(settings_, state, k, e.marking);
+  std::array<std::uint8_t, dis::kEntityStateSize> buffer{};
+  const std::size_t size = dis::encode(pdu, buffer);
+  e.appearance = pdu.appearance;
+  if (size == 0) {
+    refused_.fetch_add(1, std::memory_order_relaxed);  // a value no float32 holds
+    return;
+  }
+  if (send(std::span<const std::uint8_t>(buffer.data(), size))) {
+    e.network.sent(as_received(pdu, k.time_s));
+  }
+}
+
+void DisNetIO::send_remove(std::uint16_t entity, double time_s) {
+  const dis::RemoveEntityPdu pdu = remove_entity_pdu(settings_, entity, ++request_id_, time_s);
+  std::array<std::uint8_t, dis::kRemoveEntitySize> buffer{};
+  const std::size_t size = dis::encode(pdu, buffer);
+  if (size != 0 && send(std::span<const std::uint8_t>(buffer.data(), size))) {
+    remove_.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+bool DisNetIO::send(std::span<const std::uint8_t> bytes) {
+  if (!transport_ || !transport_->send(bytes)) {
+    refused_.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  pdus_.fetch_add(1, std::memory_order_relaxed);
+  bytes_.fetch_add(bytes.size(), std::memory_order_relaxed);
+  return true;
+}
+
+void DisNetIO::on_finish(const core::RunReport& /*report*/) {
+  for (std::size_t i = 0; i < entities_.size(); ++i) {
+    if (!entities_[i].present) continue;
+    send_remove(static_cast<std::uint16_t>(ids_[i]), last_time_s_);
+    entities_[i].present = false;
+  }
+  if (!transport_) return;
+  // Let the I/O thread write what is queued before the service closes the socket; bounded,
+  // since a link that cannot send drops and counts instead.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  for (;;) {
+    const io::Counters c = transport_->counters();
+    if (c.packets_sent + c.dropped_no_peer + c.errors >= pdus_.load() ||
+        std::chrono::steady_clock::now() > deadline) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const io::Counters c = transport_->counters();
+  lost_.store(pdus_.load() > c.packets_sent ? pdus_.load() - c.packets_sent : 0);
+  if (pdus_.load() > 0 && c.packets_sent == 0) {
+    std::string why = transport_->last_error();
+    if (why.empty()) why = "nothing could be sent";
+    fail("DIS output " + to_url(endpoint_) + ": " + why);
+  }
+  transport_.reset();
+  io_->stop();
+}
+
+DisNetCounters DisNetIO::counters() const {
+  DisNetCounters c;
+  c.pdus = pdus_.load();
+  c.bytes = bytes_.load();
+  c.first = first_.load();
+  c.threshold = threshold_.load();
+  c.heartbeat = heartbeat_.load();
+  c.change = change_.load();
+  c.remove = remove_.load();
+  c.drops = refused_.load() + lost_.load();
+  return c;
+}
+
+std::string DisNetIO::console_report() const {
+  const DisNetCounters c = counters();
+  std::ostringstream s;
+  s << "DIS to " << endpoint_.host << ':' << endpoint_.port << ": " << c.pdus << " PDUs, "
+    << c.bytes << " bytes (entity state: " << c.first << " first, " << c.threshold << " threshold, "
+    << c.heartbeat << " heartbeat, " << c.change << " change; " << c.remove << " remove entity), "
+    << c.drops << " send drops\n";
+  return s.str();
+}
+
+}  // namespace aerie::disnet

@@ -1,0 +1,156 @@
+#pragma once
+// DisNetIO: the simulation's players on a DIS network (IEEE 1278.1), as OpenEaagles's
+// NetIO is set up in a Station's `networks` list:
+//
+//   networks: { ( DisNetIO version: 7 siteID: 1 applicationID: 1 exerciseID: 1
+//                 output: "udp://127.0.0.1:3000" ) }
+//
+// It sends an Entity State PDU for each living player when the dead-reckoned estimate of
+// what it last sent drifts past positionThreshold or orientationThreshold, when the
+// heartbeat is due, and when its appearance changes (it stops being alive); a Remove Entity
+// PDU when a player leaves (is no longer alive) and for every player still there at the end
+// of the run (dead_reckoning.hpp, entity_state.hpp say what goes into them).
+//
+// Threads: an I/O handler (core/io_handler.hpp) with Delivery::Every and a stride of
+// frameRate / checkRate: the decisions and the encoding run on the handler's own thread,
+// from every stride-th snapshot in order, so the PDUs sent are the same for a seed whatever
+// the thread counts or the machine's speed (Latest would skip snapshots as the load goes and
+// estimate accelerations over uneven gaps). The datagrams go out through an io transport
+// (udpout) on its I/O thread; nothing here runs on a time-critical thread.
+//
+// Output: `udp://HOST:PORT` (OpenEaagles's form), `udpout://HOST:PORT`, or HOST:PORT.
+// A broadcast address (255.255.255.255, a subnet's) or a multicast group (224.0.0.0/4, with
+// multicastTTL and multicastInterface) works as well. Checked by validate(), so a bad
+// address is a scenario error at its place (file:line:col) before anything runs.
+//
+// Issue 9 will add the input side here (remote entities as players); the names leave room.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "aerie/base/units.hpp"
+#include "aerie/core/io_handler.hpp"
+#include "aerie/disnet/dead_reckoning.hpp"
+#include "aerie/disnet/entity_state.hpp"
+#include "aerie/edl/syntax.hpp"
+#include "aerie/io/url.hpp"
+
+namespace aerie::io {
+class IoService;
+class Transport;
+}  // namespace aerie::io
+
+namespace aerie::disnet {
+
+// The udpout endpoint of a DIS output text, or a one-line error naming what is wrong.
+struct DisOutput {
+  io::Endpoint endpoint;
+  std::string error;
+  explicit operator bool() const { return error.empty(); }
+};
+DisOutput parse_dis_output(std::string_view text);
+// "unicast", "broadcast" or "multicast" (IPv4 address classes; names count as unicast).
+std::string_view address_kind(const io::Endpoint& endpoint);
+
+// What was sent, counted on the handler's thread, read from any thread.
+struct DisNetCounters {
+  std::uint64_t pdus = 0;   // queued for the network
+  std::uint64_t bytes = 0;  // their bytes
+  std::uint64_t first = 0;  // Entity State: a player's first
+  std::uint64_t threshold = 0;
+  std::uint64_t heartbeat = 0;
+  std::uint64_t change = 0;  // Entity State: the appearance changed (destroyed)
+  std::uint64_t remove = 0;  // Remove Entity
+  std::uint64_t drops = 0;   // refused by the transport's queue, or lost without a peer
+};
+
+class DisNetIO final : public core::IoHandler {
+ public:
+  static void declare_slots(core::SlotTable<DisNetIO>& t);
+
+  DisNetIO();
+  ~DisNetIO() override;
+
+  Delivery delivery() const override { return Delivery::Every; }
+  std::uint64_t stride() const override { return stride_; }
+  void validate(edl::Diagnostics& diags) const override;
+  bool build_slot(const edl::Node& form, const edl::Slot& slot, core::Builder& builder) override;
+
+  void open(const core::Simulation& sim) override;
+  void on_start(const core::Snapshot& initial) override;
+  void on_snapshot(const core::Snapshot& published, const core::FrameRecord& timing) override;
+  void on_finish(const core::RunReport& report) override;
+  std::string console_report() const override;
+
+  // For code and the command line (before open()).
+  void set_output(std::string output) { output_ = std::move(output); }
+  const std::string& output() const { return output_; }
+  // One line for the console: where the PDUs go and as what.
+  std::string describe_output() const;
+  DisNetCounters counters() const;
+  const EntitySettings& settings() const { return settings_; }
+
+ private:
+  struct Entity {
+    std::string marking;
+    RateEstimator rates;
+    DeadReckonedEntity network;
+    bool present = false;  // an Entity State went out and no Remove Entity since
+    std::uint32_t appearance = 0;
+  };
+  void process(const core::Snapshot& snapshot);
+  void send_entity_state(const core::PlayerState& state, const Kinematics& k, Entity& e);
+  void send_remove(std::uint16_t entity, double time_s);
+  bool send(std::span<const std::uint8_t> bytes);
+
+  // Slots.
+  int version_ = 7;
+  int site_id_ = 1;
+  int application_id_ = 1;
+  int exercise_id_ = 1;
+  std::string output_ = "udp://127.0.0.1:3000";
+  int multicast_ttl_ = 1;
+  std::string multicast_interface_;
+  int kind_ = 1;         // platform
+  int domain_ = 2;       // air
+  int country_ = 225;    // United States of America
+  int category_ = 50;    // air platform: Unmanned (SISO-REF-010)
+  int subcategory_ = 0;  // not given
+  int specific_ = 0;
+  int extra_ = 0;
+  double position_threshold_m_ = 1.0;
+  double orientation_threshold_rad_ = 3.0 * units::kDegToRad;
+  double heartbeat_s_ = 5.0;
+  DrAlgorithm dead_reckoning_ = DrAlgorithm::Fvw;
+  double check_rate_hz_ = 50.0;
+  edl::Location output_location_{};
+
+  // Run state.
+  std::uint64_t stride_ = 1;
+  EntitySettings settings_;
+  SendThresholds thresholds_;
+  io::Endpoint endpoint_;
+  std::vector<Entity> entities_;  // by snapshot index
+  std::vector<std::uint32_t> ids_;
+  double last_time_s_ = 0.0;
+  std::uint32_t request_id_ = 0;
+  std::unique_ptr<io::IoService> io_;
+  std::unique_ptr<io::Transport> transport_;
+
+  std::atomic<std::uint64_t> pdus_{0};
+  std::atomic<std::uint64_t> bytes_{0};
+  std::atomic<std::uint64_t> first_{0};
+  std::atomic<std::uint64_t> threshold_{0};
+  std::atomic<std::uint64_t> heartbeat_{0};
+  std::atomic<std::uint64_t> change_{0};
+  std::atomic<std::uint64_t> remove_{0};
+  std::atomic<std::uint64_t> refused_{0};  // not queued: queue full, no peer, not encodable
+  std::atomic<std::uint64_t> lost_{0};     // queued but never written (set at the end)
+};
+
+}  // namespace aerie::disnet

@@ -1,0 +1,203 @@
+#include "aerie/disnet/dis_net_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "aerie/base/geodesy.hpp"
+#include "aerie/base/units.hpp"
+#include "aerie/core/scenario.hpp"
+#include "aerie/core/simulation.hpp"
+#include "aerie/core/station.hpp"
+#include "aerie/dis/pdu.hpp"
+
+namespace aerie::disnet {
+namespace {
+
+using units::kDegToRad;
+
+TEST(Output, TakesTheOpenEaaglesFormAndItsVariants) {
+  for (const char* text : {"udp://127.0.0.1:3000", "udpout://127.0.0.1:3000", "127.0.0.1:3000"}) {
+    const DisOutput o = parse_dis_output(text);
+    ASSERT_TRUE(o) << text << ": " << o.error;
+    EXPECT_EQ(o.endpoint.scheme, io::Scheme::UdpOut);
+    EXPECT_EQ(o.endpoint.host, "127.0.0.1");
+    EXPECT_EQ(o.endpoint.port, 3000);
+    EXPECT_EQ(address_kind(o.endpoint), "unicast");
+  }
+  EXPECT_EQ(address_kind(parse_dis_output("udp://255.255.255.255:3000").endpoint), "broadcast");
+  EXPECT_EQ(address_kind(parse_dis_output("udp://192.168.1.255:3000").endpoint), "broadcast");
+  EXPECT_EQ(address_kind(parse_dis_output("udp://239.1.2.3:3000").endpoint), "multicast");
+  EXPECT_EQ(address_kind(parse_dis_output("udp://224.0.0.1:3000").endpoint), "multicast");
+  EXPECT_EQ(address_kind(parse_dis_output("udp://dis.example:3000").endpoint), "unicast");
+  EXPECT_TRUE(parse_dis_output("udp://[::1]:3000"));
+}
+
+TEST(Output, RefusesWhatIsNoDestinationWithTheReason) {
+  EXPECT_EQ(parse_dis_output("tcpout://127.0.0.1:3000").error,
+            "DIS output 'tcpout://127.0.0.1:3000': DIS goes out as UDP datagrams; give "
+            "udp://HOST:PORT (e.g. udp://127.0.0.1:3000; a broadcast or multicast address "
+            "works too)");
+  EXPECT_EQ(parse_dis_output("udp://127.0.0.1:70000").error,
+            "DIS output 'udp://127.0.0.1:70000': port 70000 out of range (1 to 65535)");
+  EXPECT_NE(parse_dis_output("udp://127.0.0.1").error.find("missing port"), std::string::npos);
+  EXPECT_NE(parse_dis_output("udp://0.0.0.0:3000").error.find("0.0.0.0 is no destination"),
+            std::string::npos);
+  EXPECT_NE(parse_dis_output("udp://300.1.2.3:3000").error.find("bad IPv4 address '300.1.2.3'"),
+            std::string::npos);
+  EXPECT_FALSE(parse_dis_output("udpin://0.0.0.0:3000"));
+  EXPECT_FALSE(parse_dis_output(""));
+}
+
+TEST(Scenario, ABadOutputIsAnErrorAtItsPlace) {
+  const auto l = core::load_scenario_text(
+      "( Station simulation: ( Simulation players: { } )\n"
+      "  networks: { ( DisNetIO version: 7\n"
+      "                output: \"udp://127.0.0.1:0\" ) } )\n",
+      "dis.edl");
+  EXPECT_FALSE(l->ok());
+  EXPECT_NE(l->messages().find("dis.edl:3:25: error: DIS output 'udp://127.0.0.1:0': port 0"),
+            std::string::npos)
+      << l->messages();
+}
+
+TEST(Scenario, TheSlotsAndTheirDefaults) {
+  const auto l = core::load_scenario_text(
+      "( Station simulation: ( Simulation players: { } )\n"
+      "  networks: { ( DisNetIO version: 6 siteID: 3 applicationID: 4 exerciseID: 5\n"
+      "                output: \"udp://239.1.2.3:3000\" multicastTTL: 4 category: 7\n"
+      "                orientationThreshold: 5 deadReckoning: DRM_RVW ) } )\n",
+      "dis.edl");
+  ASSERT_TRUE(l->ok()) << l->messages();
+  const auto* d = dynamic_cast<const DisNetIO*>(l->station->networks().at(0));
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->describe_output(),
+            "DIS v6 to 239.1.2.3:3000 (UDP multicast, TTL 4), exercise 5, site 3, application "
+            "4, DRM_RVW, thresholds 1 m / 5 deg, heartbeat 5 s");
+}
+
+// A plain UDP socket on 127.0.0.1 that collects what arrives.
+class Receiver {
+ public:
+  Receiver() {
+    fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = 0;
+    int big = 4 << 20;
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    socklen_t len = sizeof a;
+    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
+    port_ = ntohs(a.sin_port);
+  }
+  Receiver(const Receiver&) = delete;
+  Receiver& operator=(const Receiver&) = delete;
+  ~Receiver() { ::close(fd_); }
+  std::uint16_t port() const { return port_; }
+  // Every datagram until none comes for `quiet_ms`.
+  std::vector<std::vector<std::uint8_t>> receive(int quiet_ms = 300) {
+    std::vector<std::vector<std::uint8_t>> out;
+    for (;;) {
+      pollfd p{fd_, POLLIN, 0};
+      if (::poll(&p, 1, quiet_ms) <= 0) break;
+      std::vector<std::uint8_t> buf(2048);
+      const ssize_t n = ::recv(fd_, buf.data(), buf.size(), 0);
+      if (n < 0) break;
+      buf.resize(static_cast<std::size_t>(n));
+      out.push_back(std::move(buf));
+    }
+    return out;
+  }
+
+ private:
+  int fd_ = -1;
+  std::uint16_t port_ = 0;
+};
+
+TEST(Network, PlayersArriveOverLoopbackAndLeaveAtTheEnd) {
+  Receiver rx;
+  const std::string text =
+      "( Station simulation: ( Simulation latitude: 39 longitude: -105 frameRate: ( Hertz 50 )\n"
+      "  players: {\n"
+      "    north1: ( Player id: 1 side: blue initLatitude: 39.01 initLongitude: -105 initAlt: "
+      "3000 initHeading: 0 initVelocity: 20 )\n"
+      "    ( Player id: 2 type: \"Rascal110\" side: red initLatitude: 39 initLongitude: -105.01 "
+      "initAlt: 3100 initHeading: 90 initVelocity: 25 )\n"
+      "  } )\n"
+      "  networks: { ( DisNetIO version: 7 siteID: 5 applicationID: 6 exerciseID: 7 output: "
+      "\"udp://127.0.0.1:" +
+      std::to_string(rx.port()) + "\" ) } )\n";
+  const auto l = core::load_scenario_text(text, "net.edl");
+  ASSERT_TRUE(l->ok()) << l->messages();
+  l->sim().initialize(1);
+  l->station->start_io({});
+  core::RunOptions opt;
+  opt.duration_s = 12;
+  opt.realtime = false;
+  core::ManualClock clock;
+  core::FrameStats stats(l->sim().frame_period_s());
+  l->sim().run(opt, clock, stats);
+  EXPECT_TRUE(l->station->finish_io({}).empty());
+  const auto* d = dynamic_cast<const DisNetIO*>(l->station->networks().at(0));
+  const DisNetCounters c = d->counters();
+
+  const auto datagrams = rx.receive();
+  ASSERT_EQ(datagrams.size(), c.pdus);
+  // Straight steady flight: the first state, heartbeats at 5 and 10 s, the Remove at the end.
+  EXPECT_EQ(c.first, 2U);
+  EXPECT_EQ(c.threshold, 0U);
+  EXPECT_EQ(c.heartbeat, 4U);
+  EXPECT_EQ(c.remove, 2U);
+  EXPECT_EQ(c.drops, 0U);
+  std::map<int, std::vector<dis::EntityStatePdu>> states;
+  std::vector<dis::RemoveEntityPdu> removes;
+  std::uint64_t bytes = 0;
+  for (const auto& d8 : datagrams) {
+    bytes += d8.size();
+    const dis::DecodeResult r = dis::decode(d8);
+    ASSERT_TRUE(r) << r.error;
+    if (const auto* es = std::get_if<dis::EntityStatePdu>(&*r.pdu)) {
+      states[es->entity_id.entity].push_back(*es);
+    } else {
+      removes.push_back(std::get<dis::RemoveEntityPdu>(*r.pdu));
+    }
+  }
+  EXPECT_EQ(bytes, c.bytes);
+  ASSERT_EQ(states[1].size(), 3U);
+  ASSERT_EQ(states[2].size(), 3U);
+  const dis::EntityStatePdu& n = states[1].front();
+  EXPECT_EQ(n.header.protocol_version, 7);
+  EXPECT_EQ(n.header.exercise_id, 7);
+  EXPECT_EQ(n.entity_id, (dis::EntityId{5, 6, 1}));
+  EXPECT_EQ(n.force_id, 1);
+  EXPECT_EQ(n.entity_type, (dis::EntityType{1, 2, 225, 50, 0, 0, 0}));
+  EXPECT_EQ(dis::marking_text(n.marking), "north1");
+  EXPECT_EQ(dis::marking_text(states[2].front().marking), "Rascal110-2");
+  EXPECT_EQ(states[2].front().force_id, 2);
+  const Vec3 start = geo::geodetic_to_ecef({39.01 * kDegToRad, -105 * kDegToRad, 3000});
+  EXPECT_NEAR(norm(n.location_ecef_m - start), 0.0, 1e-6);
+  // Heartbeats 5 s apart, each where the player has got to by then (20 m/s north).
+  EXPECT_NEAR(norm(states[1][1].location_ecef_m - start), 100.0, 0.01);
+  EXPECT_NEAR(norm(states[1][2].location_ecef_m - start), 200.0, 0.01);
+  ASSERT_EQ(removes.size(), 2U);
+  EXPECT_EQ(removes[0].receiving_id.entity + removes[1].receiving_id.entity, 3);
+  EXPECT_EQ(removes[0].originating_id, (dis::EntityId{5, 6, 0}));
+  EXPECT_EQ(d->console_report(),
+            "DIS to 127.0.0.1:" + std::to_string(rx.port()) + ": 8 PDUs, " +
+                std::to_string(c.bytes) +
+                " bytes (entity state: 2 first, 0 threshold, 4 heartbeat, 0 change; 2 remove "
+                "entity), 0 send drops\n");
+}
+
+}  // namespace
+}  // namespace aerie::disnet
