@@ -24,3 +24,19 @@ if(AERIE_BUILD_TESTS)
   aerie_node_test(disnet.open_dis.aerie_run ${check} run $<TARGET_FILE:aerie>
                   ${CMAKE_CURRENT_SOURCE_DIR}/test/dis_players.edl)
 endif()
+
+# The command line: a bad address is refused before anything runs, exit code 2.
+aerie_expect(disnet.cli.check_refuses_a_bad_output 2
+  "bad_output.edl:5:25: error: DIS output 'udp://127.0.0.1:99999': port 99999 out of range \\(1 to 65535\\)"
+  $<TARGET_FILE:aerie> check ${CMAKE_CURRENT_SOURCE_DIR}/test/bad_output.edl)
+aerie_expect(disnet.cli.run_refuses_a_bad_output 2
+  "bad_output.edl:5:25: error: DIS output 'udp://127.0.0.1:99999'"
+  $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_CURRENT_SOURCE_DIR}/test/bad_output.edl)
+aerie_expect(disnet.cli.dis_refuses_a_stream_address 2
+  "aerie: --dis: DIS output 'tcpout://127.0.0.1:3000': DIS goes out as UDP datagrams; give udp://HOST:PORT"
+  $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --dis tcpout://127.0.0.1:3000)
+aerie_expect(disnet.cli.dis_refuses_a_port_out_of_range 2
+  "aerie: --dis: DIS output '127.0.0.1:0': port 0 out of range for udpout"
+  $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --dis 127.0.0.1:0)

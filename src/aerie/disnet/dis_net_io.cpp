@@ -208,9 +208,10 @@ void DisNetIO::open(const core::Simulation& sim) {
   transport_ = io_->open(endpoint_, options);
   io_->start();
   // The socket opens (and a host name resolves) on the I/O thread; the first PDUs go out in
-  // on_start, so wait for it here, before the first frame, and refuse the run if it fails.
+  // on_start, so wait for it here, before the first frame, and refuse the run at its first
+  // failure (a name that does not resolve, an interface that is not there).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
-  while (transport_->state() != io::LinkState::Connected &&
+  while (transport_->state() != io::LinkState::Connected && transport_->counters().errors == 0 &&
          std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }

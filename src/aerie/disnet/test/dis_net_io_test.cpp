@@ -16,6 +16,7 @@
 #include "aerie/base/units.hpp"
 #include "aerie/core/scenario.hpp"
 #include "aerie/core/simulation.hpp"
+#include "aerie/core/snapshot.hpp"
 #include "aerie/core/station.hpp"
 #include "aerie/dis/pdu.hpp"
 
@@ -87,12 +88,20 @@ TEST(Scenario, TheSlotsAndTheirDefaults) {
 // A plain UDP socket on 127.0.0.1 that collects what arrives.
 class Receiver {
  public:
-  Receiver() {
+  // Bound to `address` (127.255.255.255 receives the loopback broadcast), joined to
+  // `group` on the loopback interface if one is given.
+  explicit Receiver(const char* address = "127.0.0.1", const char* group = nullptr) {
     fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
     sockaddr_in a{};
     a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::inet_pton(AF_INET, address, &a.sin_addr);
     a.sin_port = 0;
+    if (group != nullptr) {
+      ip_mreq m{};
+      ::inet_pton(AF_INET, group, &m.imr_multiaddr);
+      ::inet_pton(AF_INET, "127.0.0.1", &m.imr_interface);
+      EXPECT_EQ(::setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &m, sizeof m), 0);
+    }
     int big = 4 << 20;
     ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
     EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
@@ -197,6 +206,143 @@ TEST(Network, PlayersArriveOverLoopbackAndLeaveAtTheEnd) {
                 std::to_string(c.bytes) +
                 " bytes (entity state: 2 first, 0 threshold, 4 heartbeat, 0 change; 2 remove "
                 "entity), 0 send drops\n");
+}
+
+// One DisNetIO fed snapshots by hand (as the handler thread would), sending to `output`.
+struct HandFed {
+  explicit HandFed(const std::string& output) {
+    loaded = core::load_scenario_text(
+        "( Simulation latitude: 39 longitude: -105 players: {\n"
+        "  a: ( Player id: 1 ) b: ( Player id: 2 side: red ) } )\n",
+        "hand.edl");
+    EXPECT_TRUE(loaded->ok()) << loaded->messages();
+    loaded->sim().initialize(1);
+    dis.set_output(output);
+    dis.open(loaded->sim());
+    snapshot.reset(2, nullptr);
+    for (std::uint32_t i = 0; i < 2; ++i) {
+      core::PlayerState& p = snapshot.data()[i];
+      p.id = i + 1;
+      p.lat_rad = 39 * kDegToRad;
+      p.lon_rad = (-105 + 0.01 * i) * kDegToRad;
+      p.alt_m = 3000;
+      p.vel_ned_mps = {25, 0, 0};
+    }
+  }
+  // Moves time on by dt_s along the velocity (north), as the frame loop would publish it.
+  void step(std::uint64_t frame, double dt_s) {
+    snapshot.stamp(frame, snapshot.time_s() + dt_s);
+    for (std::size_t i = 0; i < snapshot.size(); ++i) {
+      core::PlayerState& p = snapshot.data()[i];
+      p.time_s = snapshot.time_s();
+      p.lat_rad += p.vel_ned_mps.x * dt_s / 6371000.0;
+    }
+  }
+  std::unique_ptr<core::LoadedScenario> loaded;
+  DisNetIO dis;
+  core::Snapshot snapshot;
+};
+
+std::vector<dis::Pdu> decoded(const std::vector<std::vector<std::uint8_t>>& datagrams) {
+  std::vector<dis::Pdu> out;
+  for (const auto& d : datagrams) {
+    dis::DecodeResult r = dis::decode(d);
+    EXPECT_TRUE(r) << r.error;
+    if (r) out.push_back(std::move(*r.pdu));
+  }
+  return out;
+}
+
+TEST(Network, APlayerThatDiesIsShownDestroyedThenRemoved) {
+  Receiver rx;
+  HandFed h("udp://127.0.0.1:" + std::to_string(rx.port()));
+  h.dis.on_start(h.snapshot);
+  h.step(1, 0.02);
+  h.dis.on_snapshot(h.snapshot, {});
+  h.step(2, 0.02);
+  h.snapshot.data()[1].flags = 0;  // player 2 crashed
+  h.dis.on_snapshot(h.snapshot, {});
+  h.step(3, 0.02);
+  h.dis.on_snapshot(h.snapshot, {});
+  h.dis.on_finish({});
+  const auto pdus = decoded(rx.receive());
+  // First states of both, player 2 destroyed then removed, player 1 removed at the end.
+  ASSERT_EQ(pdus.size(), 5U);
+  const auto& destroyed = std::get<dis::EntityStatePdu>(pdus[2]);
+  EXPECT_EQ(destroyed.entity_id.entity, 2);
+  EXPECT_EQ(destroyed.appearance, kAppearanceDestroyed);
+  EXPECT_EQ(std::get<dis::EntityStatePdu>(pdus[0]).appearance, kAppearancePowerPlantOn);
+  EXPECT_EQ(std::get<dis::RemoveEntityPdu>(pdus[3]).receiving_id.entity, 2);
+  EXPECT_EQ(std::get<dis::RemoveEntityPdu>(pdus[4]).receiving_id.entity, 1);
+  const DisNetCounters c = h.dis.counters();
+  EXPECT_EQ(c.first, 2U);
+  EXPECT_EQ(c.change, 1U);
+  EXPECT_EQ(c.remove, 2U);
+  EXPECT_EQ(c.pdus, 5U);
+}
+
+TEST(Network, ABroadcastAddressWorks) {
+  // The loopback network's broadcast address: it needs SO_BROADCAST, and stays on this machine.
+  Receiver rx("127.255.255.255");
+  HandFed h("udp://127.255.255.255:" + std::to_string(rx.port()));
+  h.dis.on_start(h.snapshot);
+  h.dis.on_finish({});
+  const auto pdus = decoded(rx.receive());
+  ASSERT_EQ(pdus.size(), 4U);
+  EXPECT_EQ(std::get<dis::EntityStatePdu>(pdus[0]).entity_id.entity, 1);
+  EXPECT_EQ(h.dis.counters().drops, 0U);
+}
+
+TEST(Network, AMulticastGroupWorks) {
+  Receiver rx("0.0.0.0", "239.255.77.3");
+  const auto l = core::load_scenario_text(
+      "( Station simulation: ( Simulation latitude: 39 longitude: -105 players: {\n"
+      "  a: ( Player id: 1 initVelocity: 20 ) } )\n"
+      "  networks: { ( DisNetIO output: \"udp://239.255.77.3:" +
+          std::to_string(rx.port()) +
+          "\" multicastInterface: \"127.0.0.1\" multicastTTL: 0 ) } )\n",
+      "mc.edl");
+  ASSERT_TRUE(l->ok()) << l->messages();
+  l->sim().initialize(1);
+  l->station->start_io({});
+  core::ManualClock clock;
+  for (int k = 0; k < 10; ++k) l->sim().step(clock);
+  EXPECT_TRUE(l->station->finish_io({}).empty());
+  const auto pdus = decoded(rx.receive());
+  ASSERT_EQ(pdus.size(), 2U);
+  EXPECT_EQ(std::get<dis::EntityStatePdu>(pdus[0]).entity_id.entity, 1);
+  EXPECT_EQ(std::get<dis::RemoveEntityPdu>(pdus[1]).receiving_id.entity, 1);
+}
+
+TEST(Network, ASocketThatCannotOpenRefusesTheRun) {
+  // A multicast interface that is no local address: the socket cannot be set up.
+  const auto l = core::load_scenario_text(
+      "( Station simulation: ( Simulation players: { a: ( Player id: 1 ) } )\n"
+      "  networks: { ( DisNetIO output: \"udp://239.255.77.4:3000\"\n"
+      "                multicastInterface: \"192.0.2.1\" ) } )\n",
+      "nosock.edl");
+  ASSERT_TRUE(l->ok()) << l->messages();
+  l->sim().initialize(1);
+  try {
+    l->station->start_io({});
+    FAIL() << "start_io accepted a socket that cannot open";
+  } catch (const core::BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("DisNetIO at nosock.edl:2:15: DIS output "
+                                         "udpout://239.255.77.4:3000: "),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Scenario, AMulticastInterfaceMustBeAnAddress) {
+  const auto l = core::load_scenario_text(
+      "( Station simulation: ( Simulation players: { } )\n"
+      "  networks: { ( DisNetIO multicastInterface: \"eth0\" ) } )\n",
+      "if.edl");
+  EXPECT_NE(l->messages().find("if.edl:2:15: error: DisNetIO: multicastInterface 'eth0' is not "
+                               "an IPv4 address"),
+            std::string::npos)
+      << l->messages();
 }
 
 }  // namespace
