@@ -248,7 +248,7 @@ std::vector<dis::Pdu> decoded(const std::vector<std::vector<std::uint8_t>>& data
   for (const auto& d : datagrams) {
     dis::DecodeResult r = dis::decode(d);
     EXPECT_TRUE(r) << r.error;
-    if (r) out.push_back(std::move(*r.pdu));
+    if (r) out.push_back(*r.pdu);
   }
   return out;
 }
