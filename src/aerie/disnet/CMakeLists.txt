@@ -13,6 +13,9 @@ target_link_libraries(aerie_disnet PUBLIC aerie_core aerie_dis aerie_io aerie_ba
 aerie_add_test(aerie_disnet_tests
   SOURCES test/dead_reckoning_test.cpp test/entity_state_test.cpp test/dis_net_io_test.cpp
   DEPS aerie_disnet PREFIX disnet)
+# On a real swarm: the flight layer flies the UAVs (a test-only dependency).
+aerie_add_test(aerie_disnet_swarm_tests SOURCES test/swarm_dis_test.cpp
+  DEPS aerie_disnet aerie_flight PREFIX disnet)
 
 # The independent check: open-dis (interop/) decodes what DisNetIO sends, field by field.
 if(AERIE_BUILD_TESTS)
