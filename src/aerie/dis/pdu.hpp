@@ -77,7 +77,7 @@ struct EulerAngles {
 };
 
 struct DeadReckoning {
-  std::uint8_t algorithm = 4;  // DRM_FVW (4): the default the issue asks for
+  std::uint8_t algorithm = 5;  // DRM_FVW (5 in 1278.1 table E.1; 4 is DRM_RVW): the issue's default
   std::array<std::uint8_t, 15> other_parameters{};
   Vec3 linear_acceleration_mps2{};     // float32 on the wire
   Vec3 angular_velocity_body_rad_s{};  // float32 on the wire
