@@ -16,7 +16,10 @@
 // from every stride-th snapshot in order, so the PDUs sent are the same for a seed whatever
 // the thread counts or the machine's speed (Latest would skip snapshots as the load goes and
 // estimate accelerations over uneven gaps). The datagrams go out through an io transport
-// (udpout) on its I/O thread; nothing here runs on a time-critical thread.
+// (udpout) on its I/O thread; nothing here runs on a time-critical thread. open() (main
+// thread, before the first frame) waits until the socket is open and refuses the run with
+// the reason if it cannot be. Each DisNetIO has its own io::IoService for now; it moves to a
+// run-wide one once there is one to share with the hardware links.
 //
 // Output: `udp://HOST:PORT` (OpenEaagles's form), `udpout://HOST:PORT`, or HOST:PORT.
 // A broadcast address (255.255.255.255, a subnet's) or a multicast group (224.0.0.0/4, with
