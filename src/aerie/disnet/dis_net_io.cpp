@@ -51,11 +51,24 @@ std::optional<std::array<unsigned, 4>> ipv4(std::string_view host) {
   return octets;
 }
 
+// The text in quotes as one line of a message: printable ASCII kept, other bytes as \xNN,
+// at most 48 bytes of it (an output may come from a file).
 std::string single_quoted(std::string_view text) {
   constexpr std::size_t kMax = 48;
-  std::string t(text.substr(0, kMax));
+  constexpr std::string_view kHex = "0123456789abcdef";
+  std::string t = "'";
+  for (const char ch : text.substr(0, kMax)) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7f) {
+      t += ch;
+    } else {
+      t += "\\x";
+      t += kHex[c >> 4U];
+      t += kHex[c & 0xfU];
+    }
+  }
   if (text.size() > kMax) t += "...";
-  return "'" + t + "'";
+  return t + "'";
 }
 }  // namespace
 

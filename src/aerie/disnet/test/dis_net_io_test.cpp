@@ -54,6 +54,8 @@ TEST(Output, RefusesWhatIsNoDestinationWithTheReason) {
             std::string::npos);
   EXPECT_NE(parse_dis_output("udp://300.1.2.3:3000").error.find("bad IPv4 address '300.1.2.3'"),
             std::string::npos);
+  // Bytes that are not printable are shown as \xNN: a message stays one line.
+  EXPECT_EQ(parse_dis_output("a\nb://x").error.substr(0, 23), "DIS output 'a\\x0ab://x'");
   EXPECT_FALSE(parse_dis_output("udpin://0.0.0.0:3000"));
   EXPECT_FALSE(parse_dis_output(""));
 }
