@@ -16,7 +16,8 @@ build: deps
 	@cmake --build --preset release -j $(JOBS)
 
 demo: build
-	build/bin/aerie run $(SCENARIO) --duration $(DURATION) --realtime --stats build/demo-stats.json --summary build/demo-summary.json
+	build/bin/aerie run $(SCENARIO) --duration $(DURATION) --realtime --stats build/demo-stats.json --summary build/demo-summary.json --trajectories build/demo-tracks.csv
+	@tools/plot_run.py build/demo-tracks.csv build/demo-summary.json -o build/demo
 
 test: build format-check
 	ctest --preset release -j $(JOBS)

@@ -97,6 +97,18 @@ if(AERIE_BUILD_TESTS)
                  "bad_players.edl:51:20: error: unknown slot 'tyep' in Player; did you mean 'type'\\?\n[^\n]*bad_players.edl:51:3: note: too many errors; stopping here\n[^\n]*bad_players.edl: 50 error\\(s\\)\nexit code 2"
                  check ${CMAKE_CURRENT_BINARY_DIR}/bad_players.edl)
 
+  # Pictures of a run (tools/plot_run.py) from its trajectories and summary.
+  add_test(NAME cli.plot_run_pictures
+           COMMAND sh ${cli_tests}/plot_run.sh $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_plot_run)
+  set_tests_properties(cli.plot_run_pictures PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
+    "run-tracks.png \\(3 navigator, 8 swarm. 26 route waypoints\\).*run-cohesion.png \\(31 samples\\).*png: run-tracks.png\npng: run-altitude.png\npng: run-cohesion.png")
+  add_test(NAME cli.plot_run_refuses_other_csv
+           COMMAND sh ${CMAKE_SOURCE_DIR}/cmake/exit_code.sh ${CMAKE_SOURCE_DIR}/tools/plot_run.py
+                   ${cli_tests}/not_tracks.csv -o ${CMAKE_CURRENT_BINARY_DIR}/cli_plot_run_bad)
+  set_tests_properties(cli.plot_run_refuses_other_csv PROPERTIES PASS_REGULAR_EXPRESSION
+    "not_tracks.csv: not an aerie trajectory CSV \\(no column time_s, id, role, north_m, east_m, alt_m\\)\nexit code 1")
+
   # File names are bytes: outputs are written, as valid JSON, whatever bytes the name holds.
   add_test(NAME cli.non_utf8_file_name
            COMMAND sh ${cli_tests}/non_utf8_name.sh $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}

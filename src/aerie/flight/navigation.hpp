@@ -30,6 +30,7 @@ class Navigation final : public core::System {
   std::size_t leg() const { return leg_; }
   std::size_t laps() const { return laps_; }
   const DynamicWaypoint& current() const { return resolved_[leg_]; }
+  const std::vector<DynamicWaypoint>& route() const { return resolved_; }  // after reset
   double capture_radius_m() const { return capture_m_; }
 
   void validate(edl::Diagnostics& diags) const override;

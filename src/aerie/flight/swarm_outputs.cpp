@@ -9,6 +9,7 @@
 #include "aerie/core/factory.hpp"
 #include "aerie/core/player.hpp"
 #include "aerie/core/simulation.hpp"
+#include "aerie/flight/navigation.hpp"
 #include "aerie/flight/tags.hpp"
 #include "aerie/flight/uav.hpp"
 
@@ -43,11 +44,19 @@ void SummaryWriter::open(const core::Simulation& sim) {
   settings_.near_miss_m = near_miss_m_;
   summary_ = SwarmSummary(settings_);
   swarming_.clear();
+  routes_ = nlohmann::json::array();
   any_uav_ = false;
   for (const core::Player* p : sim.players()) {
     const auto* uav = dynamic_cast<const UAV*>(p);
     any_uav_ = any_uav_ || uav != nullptr;
     swarming_.push_back(uav != nullptr && uav->agent() != nullptr ? 1 : 0);
+    if (uav == nullptr || uav->navigation() == nullptr) continue;
+    // The routes, so that a plot can mark the waypoints the navigators fly to.
+    nlohmann::json points = nlohmann::json::array();
+    for (const DynamicWaypoint& w : uav->navigation()->route()) {
+      points.push_back({w.ned_m.x, w.ned_m.y, w.geodetic.alt_m});
+    }
+    routes_.push_back({{"id", uav->id()}, {"north_east_alt_m", std::move(points)}});
   }
   if (!file_.empty()) out_.open(file_);
 }
@@ -75,7 +84,9 @@ void SummaryWriter::on_snapshot(const core::Snapshot& snap, const core::FrameRec
 
 void SummaryWriter::on_finish(const core::RunReport& /*report*/) {
   if (!out_.is_open()) return;
-  out_.write(json_text(summary_.to_json()) + "\n");
+  nlohmann::json j = summary_.to_json();
+  j["routes"] = routes_;
+  out_.write(json_text(j) + "\n");
   const std::string e = out_.close();
   if (!e.empty()) fail(e);
 }
@@ -96,22 +107,40 @@ void TrajectoryWriter::open(const core::Simulation& sim) {
   stride_ = static_cast<std::uint64_t>(
       std::max(1.0, std::round(sim.frame_rate_hz() / std::max(rate_hz_, 1e-9))));
   rows_ = 0;
+  roles_.clear();
+  for (const core::Player* p : sim.players()) {
+    const auto* uav = dynamic_cast<const UAV*>(p);
+    roles_.push_back(uav != nullptr ? uav->role() : std::string("player"));
+  }
   out_.open(file_);
   out_.write(
-      "time_s,id,lat_deg,lon_deg,alt_m,north_m,east_m,down_m,phi_deg,theta_deg,psi_deg,"
+      "time_s,id,role,lat_deg,lon_deg,alt_m,north_m,east_m,down_m,phi_deg,theta_deg,psi_deg,"
       "tas_mps\n");
 }
+
+namespace {
+// A heading as printed with 4 decimals, in [0, 360): -0.00001 is 0.0000, not 360.0000.
+double heading_deg_0_360(double psi_rad) {
+  double h = std::fmod(units::rad_to_deg(psi_rad), 360.0);
+  if (h < 0.0) h += 360.0;
+  h = std::round(h * 1e4) / 1e4;
+  return h >= 360.0 ? h - 360.0 : h;
+}
+}  // namespace
 
 void TrajectoryWriter::on_snapshot(const core::Snapshot& snap, const core::FrameRecord& /*t*/) {
   using units::rad_to_deg;
   std::array<char, 320> line{};
-  for (const core::PlayerState& p : snap.players()) {
+  for (std::size_t i = 0; i < snap.size(); ++i) {
+    const core::PlayerState& p = snap[i];
     if (!is_uav(p)) continue;
+    const char* role = i < roles_.size() ? roles_[i].c_str() : "uav";
     const int len = std::snprintf(
-        line.data(), line.size(), "%.3f,%u,%.9f,%.9f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.3f\n",
-        snap.time_s(), p.id, rad_to_deg(p.lat_rad), rad_to_deg(p.lon_rad), p.alt_m, p.pos_ned_m.x,
-        p.pos_ned_m.y, p.pos_ned_m.z, rad_to_deg(p.phi_rad), rad_to_deg(p.theta_rad),
-        rad_to_deg(p.psi_rad), p.tas_mps);
+        line.data(), line.size(), "%.3f,%u,%s,%.9f,%.9f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.3f\n",
+        snap.time_s(), p.id, role, rad_to_deg(p.lat_rad), rad_to_deg(p.lon_rad), p.alt_m,
+        p.pos_ned_m.x, p.pos_ned_m.y, p.pos_ned_m.z, rad_to_deg(p.phi_rad), rad_to_deg(p.theta_rad),
+        heading_deg_0_360(p.psi_rad), p.tas_mps);
+    if (len < 0 || static_cast<std::size_t>(len) >= line.size()) continue;  // a role too long
     out_.write(std::string_view(line.data(), static_cast<std::size_t>(len)));
     ++rows_;
   }

@@ -46,6 +46,7 @@ class SummaryWriter final : public core::IoHandler {
   SummarySettings settings_;
   SwarmSummary summary_;
   std::vector<std::uint8_t> swarming_;  // by snapshot index
+  nlohmann::json routes_;               // navigators' waypoints, written with the summary
   SummaryFrame frame_;
   bool any_uav_ = false;
   core::OutputFile out_;
@@ -68,6 +69,7 @@ class TrajectoryWriter final : public core::FileHandler {
  private:
   double rate_hz_ = 1.0;
   std::uint64_t stride_ = 1;
+  std::vector<std::string> roles_;  // by snapshot index (UAV::role)
   std::uint64_t rows_ = 0;
   core::OutputFile out_;
 };

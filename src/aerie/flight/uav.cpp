@@ -30,6 +30,14 @@ std::uint8_t UAV::tags() const {
   return kUavTag;
 }
 
+std::string UAV::role() const {
+  if (oca_ != nullptr) {
+    const std::string_view type = oca_->type_name();
+    return type == "ReynoldsAgent" ? std::string("swarm") : std::string(type);
+  }
+  return nav_ != nullptr ? "navigator" : "uav";
+}
+
 void UAV::reset(core::Simulation& sim, std::size_t index, std::uint16_t type_index) {
   core::Player::reset(sim, index, type_index);  // resets every system (trims the dynamics)
   before_dynamics_.clear();

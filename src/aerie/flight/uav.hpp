@@ -13,6 +13,7 @@
 // dynamics model the UAV moves at constant velocity.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "aerie/core/player.hpp"
@@ -35,6 +36,9 @@ class UAV final : public core::Player {
   SwarmAutopilot* pilot() const { return pilot_; }
   OnboardControlAgent* agent() const { return oca_; }
   Navigation* navigation() const { return nav_; }
+  // What the UAV is in a swarm run, for outputs and plots: "swarm" (a ReynoldsAgent), the
+  // type of any other agent, "navigator" (a route and no agent), or "uav".
+  std::string role() const;
 
  protected:
   void update_tc(const core::FrameContext& ctx) override;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -233,13 +234,28 @@ TEST(SwarmScenario, TrajectoriesHaveARowPerUavPerSample) {
   std::ifstream in(file);
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
-  EXPECT_EQ(line.rfind("time_s,id,lat_deg,lon_deg,alt_m", 0), 0U);
+  EXPECT_EQ(line.rfind("time_s,id,role,lat_deg,lon_deg,alt_m", 0), 0U);
+  EXPECT_NE(line.find(",psi_deg,"), std::string::npos);
   std::size_t rows = 0;
+  std::size_t navigator_rows = 0;
+  std::size_t swarm_rows = 0;
   double last_t = -1.0;
   while (std::getline(in, line)) {
     ++rows;
-    last_t = std::stod(line.substr(0, line.find(',')));
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 13U) << line;
+    last_t = std::stod(cells[0]);
+    navigator_rows += cells[2] == "navigator" ? 1 : 0;
+    swarm_rows += cells[2] == "swarm" ? 1 : 0;
+    const double heading_deg = std::stod(cells[11]);
+    EXPECT_GE(heading_deg, 0.0) << line;
+    EXPECT_LT(heading_deg, 360.0) << line;
   }
+  // Demo 2: three navigators on routes and the Reynolds swarm.
+  EXPECT_EQ(navigator_rows, 21U * 3U);
+  EXPECT_EQ(swarm_rows, 21U * 5U);
   // t = 0, 0.1, ..., 2.0 s: 21 samples of 8 UAVs.
   EXPECT_EQ(rows, 21U * 8U);
   EXPECT_DOUBLE_EQ(last_t, 2.0);
