@@ -37,7 +37,7 @@ endif()
 set(AERIE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Read-only shared reference folder")
 
 # Modules, bottom layer first; each folder is one library and dependencies only point down.
-foreach(module base io edl fdm mavlink core flight hil dis view)
+foreach(module base io edl fdm mavlink core flight hil dis view experiment)
   if(EXISTS ${CMAKE_SOURCE_DIR}/src/aerie/${module}/CMakeLists.txt)
     add_subdirectory(src/aerie/${module})
   endif()

@@ -4,7 +4,7 @@ add_executable(aerie main.cpp ${AERIE_COMMAND_SOURCES})
 target_include_directories(aerie PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} /usr/include)
 target_link_libraries(aerie PRIVATE aerie_options)
 # Link every module library that exists (apps sit on top of all layers).
-foreach(module base io edl fdm mavlink core flight hil dis view)
+foreach(module base io edl fdm mavlink core flight hil dis view experiment)
   if(TARGET aerie_${module})
     target_link_libraries(aerie PRIVATE aerie_${module})
   endif()

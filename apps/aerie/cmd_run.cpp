@@ -91,8 +91,8 @@ CommandRun add_run(CLI::App& sub) {
       return kExitBadInput;
     }
     core::Simulation& sim = s->sim();
-    add_output_handlers(*s->station, a->outputs, !a->quiet);
     try {
+      add_output_handlers(*s->station, a->outputs, !a->quiet);
       start_handlers(*s);
     } catch (const core::BadInput& e) {
       std::cerr << "aerie: " << e.what() << '\n';

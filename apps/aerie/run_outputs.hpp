@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aerie/core/errors.hpp"
+#include "aerie/core/factory.hpp"
 #include "aerie/core/output_handlers.hpp"
 #include "aerie/core/scenario.hpp"
 #include "aerie/core/simulation.hpp"
@@ -27,6 +28,8 @@ struct OutputFlags {
   std::string summary;       // SummaryWriter file
   std::string trajectories;  // TrajectoryWriter
   double trajectory_rate_hz = 1.0;
+  std::string metrics;                    // SummaryWriter metrics file
+  std::vector<std::string> metric_types;  // RunMetric types to add to it
 };
 
 inline void add_output_options(CLI::App& sub, OutputFlags& f) {
@@ -48,6 +51,33 @@ inline void add_output_options(CLI::App& sub, OutputFlags& f) {
                  "Rows per UAV per simulated second in --trajectories (default 1)")
       ->check(finite_positive())
       ->type_name("HZ");
+  sub.add_option("--metrics", f.metrics,
+                 "Write the run's behaviour metrics as JSON to FILE when the run ends "
+                 "(docs/experiments.md)")
+      ->type_name("FILE");
+  sub.add_option(
+         "--metric", f.metric_types,
+         "Add a user metric (a RunMetric type, e.g. from --plugin) to --metrics; repeatable")
+      ->type_name("TYPE")
+      ->allow_extra_args(false);
+}
+
+// The RunMetric a --metric names, or BadInput naming the registered ones.
+inline std::unique_ptr<flight::RunMetric> make_run_metric(const std::string& type) {
+  const core::Factory& f = core::Factory::instance();
+  const core::TypeInfo* base = f.find("RunMetric");
+  const core::TypeInfo* t = f.find(type);
+  if (t == nullptr || !f.is_a(*t, base) || !t->create) {
+    std::vector<std::string> known;
+    for (const core::TypeInfo* i : f.types()) {
+      if (i != base && f.is_a(*i, base) && i->create) known.push_back(i->name);
+    }
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw core::BadInput("--metric " + type + ": not a RunMetric type (known: " +
+                         (list.empty() ? std::string("none; load one with --plugin") : list) + ")");
+  }
+  return std::unique_ptr<flight::RunMetric>(static_cast<flight::RunMetric*>(t->create().release()));
 }
 
 // Adds the handlers the flags ask for; with `print_summary`, a SummaryWriter prints the swarm
@@ -63,10 +93,15 @@ inline void add_output_handlers(core::Station& station, const OutputFlags& f, bo
     h->set_file(f.frames_csv);
     station.add_io_handler(std::move(h), "--frames-csv");
   }
-  if (print_summary || !f.summary.empty()) {
+  if (!f.metric_types.empty() && f.metrics.empty()) {
+    throw core::BadInput("--metric needs --metrics FILE to write its values to");
+  }
+  if (print_summary || !f.summary.empty() || !f.metrics.empty()) {
     auto h = std::make_unique<flight::SummaryWriter>();
     h->set_file(f.summary);
     h->set_print(print_summary);
+    h->set_metrics_file(f.metrics);
+    for (const std::string& type : f.metric_types) h->add_metric(make_run_metric(type));
     station.add_io_handler(std::move(h), "--summary");
   }
   if (!f.trajectories.empty()) {

@@ -1,8 +1,11 @@
 #include "aerie/flight/swarm_outputs.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "aerie/base/json_text.hpp"
 #include "aerie/base/units.hpp"
@@ -16,6 +19,10 @@
 namespace aerie::flight {
 
 namespace {
+const core::Registration<RunMetric, core::Component> kRunMetricType{
+    "RunMetric",
+    "A user's behaviour metric of a run (run_metric.hpp): fed every frame, its values join the "
+    "run's metrics file and aerie experiment's CSVs."};
 const core::Registration<SummaryWriter, core::IoHandler> kSummaryWriterType{
     "SummaryWriter",
     "The swarm summary (minimum separation, near misses, radius, groups, losses) from every "
@@ -30,14 +37,25 @@ const core::Registration<TrajectoryWriter, core::FileHandler> kTrajectoryWriterT
 void SummaryWriter::declare_slots(core::SlotTable<SummaryWriter>& t) {
   t.string("file", &SummaryWriter::file_, "JSON file for the summary (none: printed only)");
   t.boolean("print", &SummaryWriter::print_, "Print the summary at the end of the run");
+  t.string("metricsFile", &SummaryWriter::metrics_file_,
+           "JSON file for the run's metrics, written only when the run ends (aerie experiment)");
+  t.list("metrics", &SummaryWriter::metrics_,
+         "User metrics (RunMetric types) fed every frame; their values join the metrics file");
   t.distance("nearMiss", &SummaryWriter::near_miss_m_,
              "Separation below which two UAVs count as a near miss")
       .range(0.1, 1e4);
 }
 
 std::vector<std::filesystem::path> SummaryWriter::output_paths() const {
-  if (file_.empty()) return {};
-  return {std::filesystem::path(file_)};
+  std::vector<std::filesystem::path> paths;
+  if (!file_.empty()) paths.emplace_back(file_);
+  if (!metrics_file_.empty()) paths.emplace_back(metrics_file_);
+  return paths;
+}
+
+void SummaryWriter::add_metric(std::unique_ptr<RunMetric> metric) {
+  const std::string label(metric->type_name());
+  metrics_.push_back(static_cast<RunMetric*>(adopt(std::move(metric), "metrics", label)));
 }
 
 void SummaryWriter::open(const core::Simulation& sim) {
@@ -58,10 +76,12 @@ void SummaryWriter::open(const core::Simulation& sim) {
     }
     routes_.push_back({{"id", uav->id()}, {"north_east_alt_m", std::move(points)}});
   }
+  for (RunMetric* m : metrics_) m->begin(sim);
   if (!file_.empty()) out_.open(file_);
 }
 
 void SummaryWriter::on_snapshot(const core::Snapshot& snap, const core::FrameRecord& /*t*/) {
+  for (RunMetric* m : metrics_) m->observe(snap);
   if (!any_uav_) return;
   frame_.time_s = snap.time_s();
   std::size_t n = 0;
@@ -82,13 +102,53 @@ void SummaryWriter::on_snapshot(const core::Snapshot& snap, const core::FrameRec
   summary_.observe(frame_);
 }
 
-void SummaryWriter::on_finish(const core::RunReport& /*report*/) {
+void SummaryWriter::on_finish(const core::RunReport& report) {
+  // An interrupted run has no metrics file: an experiment that resumes runs it again.
+  if (!metrics_file_.empty() && !report.info.interrupted) {
+    const std::string e = write_metrics();
+    if (!e.empty()) fail(e);
+  }
   if (!out_.is_open()) return;
   nlohmann::json j = summary_.to_json();
   j["routes"] = routes_;
   out_.write(json_text(j) + "\n");
   const std::string e = out_.close();
   if (!e.empty()) fail(e);
+}
+
+std::string SummaryWriter::write_metrics() const {
+  nlohmann::json values = nlohmann::json::object();
+  auto put = [&values](const std::string& name, double v) {
+    values[name] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  for (const auto& [name, v] : summary_.metrics()) put(name, v);
+  for (const RunMetric* m : metrics_) {
+    for (const auto& [name, v] : m->values()) {
+      const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+      });
+      if (!word) {
+        return "metric " + std::string(m->type_name()) + ": '" + name +
+               "' is not a metric name (letters, digits and '_' only)";
+      }
+      if (values.contains(name)) {
+        return "metric " + std::string(m->type_name()) + ": '" + name +
+               "' is already a metric of this run";
+      }
+      put(name, v);
+    }
+  }
+  const std::filesystem::path final_path(metrics_file_);
+  std::filesystem::path part = final_path;
+  part += ".part";
+  core::OutputFile out;
+  out.open(part);
+  out.write(json_text(nlohmann::json{{"metrics", values}}) + "\n");
+  std::string e = out.close();
+  if (!e.empty()) return e;
+  std::error_code ec;
+  std::filesystem::rename(part, final_path, ec);
+  return ec ? metrics_file_ + ": " + ec.message() : std::string();
 }
 
 std::string SummaryWriter::console_report() const {

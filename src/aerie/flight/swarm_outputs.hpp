@@ -13,11 +13,13 @@
 //    simulated time, as the run goes (an interrupted run keeps what was published).
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "aerie/core/io_handler.hpp"
 #include "aerie/core/output_file.hpp"
+#include "aerie/flight/run_metric.hpp"
 #include "aerie/flight/swarm_summary.hpp"
 
 namespace aerie::flight {
@@ -35,12 +37,22 @@ class SummaryWriter final : public core::IoHandler {
   std::string console_report() const override;
 
   void set_file(std::string file) { file_ = std::move(file); }
+  // The run's metrics (SwarmSummary::metrics and every RunMetric's values) as flat JSON,
+  // written whole at the end under a temporary name and renamed: the file exists only for a
+  // run that finished, which is how `aerie experiment` knows what to skip when it resumes.
+  void set_metrics_file(std::string file) { metrics_file_ = std::move(file); }
+  // Adopts a user metric (a RunMetric built by the factory from --metric TYPE).
+  void add_metric(std::unique_ptr<RunMetric> metric);
   void set_print(bool print) { print_ = print; }
   // After the run (the handler's thread has ended).
   const SwarmSummary& summary() const { return summary_; }
 
  private:
+  std::string write_metrics() const;
+
   std::string file_;
+  std::string metrics_file_;
+  std::vector<RunMetric*> metrics_;  // the `metrics` slot and add_metric, children of this
   bool print_ = true;
   double near_miss_m_ = SummarySettings{}.near_miss_m;
   SummarySettings settings_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -161,6 +162,10 @@ void SwarmSummary::sample(const SummaryFrame& f) {
     double sum2 = 0.0;
     for (const Vec3& p : swarm_pos_) sum2 += norm_squared(p - s.centroid_ned_m);
     s.swarm_radius_m = std::sqrt(sum2 / static_cast<double>(swarm_pos_.size()));
+    double alt2 = 0.0;
+    for (const Vec3& p : swarm_pos_)
+      alt2 += (p.z - s.centroid_ned_m.z) * (p.z - s.centroid_ned_m.z);
+    s.altitude_spread_m = std::sqrt(alt2 / static_cast<double>(swarm_pos_.size()));
     s.groups = count_groups(f);
   }
   for (std::int64_t id : navigator_ids_) {
@@ -294,6 +299,7 @@ nlohmann::json SwarmSummary::to_json() const {
         {{"time_s", s.time_s},
          {"swarm_radius_m", s.swarm_radius_m},
          {"groups", s.groups},
+         {"altitude_spread_m", s.altitude_spread_m},
          {"centroid_ned_m", {s.centroid_ned_m.x, s.centroid_ned_m.y, s.centroid_ned_m.z}},
          {"navigator_distance_m", s.navigator_distance_m}});
   }
@@ -304,6 +310,56 @@ nlohmann::json SwarmSummary::to_json() const {
     j["groups_end"] = samples_.back().groups;
   }
   return j;
+}
+
+std::vector<std::pair<std::string, double>> SwarmSummary::metrics() const {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::pair<std::string, double>> m;
+  const bool pair = min_sep_m_ >= 0.0;
+  m.emplace_back("swarm_size", static_cast<double>(swarm_size_));
+  m.emplace_back("frames", static_cast<double>(frames_));
+  m.emplace_back("min_separation_m", pair ? min_sep_m_ : kNone);
+  m.emplace_back("min_separation_time_s", pair ? min_sep_time_s_ : kNone);
+  m.emplace_back("min_separation_uav_a", pair ? static_cast<double>(min_a_) : kNone);
+  m.emplace_back("min_separation_uav_b", pair ? static_cast<double>(min_b_) : kNone);
+  m.emplace_back("near_misses", static_cast<double>(near_miss_count_));
+  m.emplace_back("uavs_lost", static_cast<double>(lost_.size()));
+  const SummarySample* first = samples_.empty() ? nullptr : &samples_.front();
+  const SummarySample* last = samples_.empty() ? nullptr : &samples_.back();
+  m.emplace_back("radius_start_m", first ? first->swarm_radius_m : kNone);
+  m.emplace_back("radius_end_m", last ? last->swarm_radius_m : kNone);
+  m.emplace_back("groups_start", first ? first->groups : kNone);
+  m.emplace_back("groups_end", last ? last->groups : kNone);
+  // Converged: one group from this sample to the end of the run.
+  double converge = kNone;
+  for (auto it = samples_.rbegin(); it != samples_.rend() && it->groups == 1; ++it) {
+    converge = it->time_s;
+  }
+  m.emplace_back("converge_time_s", converge);
+  m.emplace_back("altitude_spread_end_m", last ? last->altitude_spread_m : kNone);
+  double max_spread = last ? 0.0 : kNone;
+  for (const SummarySample& s : samples_) max_spread = std::max(max_spread, s.altitude_spread_m);
+  m.emplace_back("altitude_spread_max_m", max_spread);
+  for (std::size_t k = 0; k < navigator_ids_.size(); ++k) {
+    // Mean over the run of the centroid's distance to navigator k, and at the end.
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (const SummarySample& s : samples_) {
+      if (k < s.navigator_distance_m.size() && s.navigator_distance_m[k] >= 0.0) {
+        sum += s.navigator_distance_m[k];
+        ++n;
+      }
+    }
+    const std::string id = std::to_string(navigator_ids_[k]);
+    const double end = last != nullptr && k < last->navigator_distance_m.size() &&
+                               last->navigator_distance_m[k] >= 0.0
+                           ? last->navigator_distance_m[k]
+                           : kNone;
+    m.emplace_back("navigator_" + id + "_distance_end_m", end);
+    m.emplace_back("navigator_" + id + "_distance_mean_m",
+                   n > 0 ? sum / static_cast<double>(n) : kNone);
+  }
+  return m;
 }
 
 std::string SwarmSummary::to_text() const {

@@ -58,6 +58,7 @@ struct SummarySample {
   double swarm_radius_m = 0.0;
   int groups = 0;
   Vec3 centroid_ned_m;
+  double altitude_spread_m = 0.0;            // standard deviation of the swarm's altitudes
   std::vector<double> navigator_distance_m;  // in the order of navigator_ids()
 };
 
@@ -80,6 +81,9 @@ class SwarmSummary final {
   std::size_t lost() const { return lost_.size(); }
 
   nlohmann::json to_json() const;
+  // The run's behaviour in named numbers, for experiments (docs/experiments.md lists them);
+  // NaN where there is no value (no sample, never converged).
+  std::vector<std::pair<std::string, double>> metrics() const;
   // A few lines for the terminal.
   std::string to_text() const;
 
