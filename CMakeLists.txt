@@ -67,7 +67,7 @@ install(DIRECTORY src/aerie DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp" PATTERN "test" EXCLUDE
         PATTERN "channel.hpp" EXCLUDE PATTERN "stream_channel.hpp" EXCLUDE)
 install(DIRECTORY aircraft scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/aerie)
-install(PROGRAMS tools/plot_frames.py tools/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/aerie/tools)
+install(PROGRAMS tools/plot_frames.py tools/plot_run.py tools/plot_experiment.py DESTINATION ${CMAKE_INSTALL_DATADIR}/aerie/tools)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/aerieConfig.cmake.in
   ${CMAKE_BINARY_DIR}/aerieConfig.cmake

@@ -109,6 +109,22 @@ if(AERIE_BUILD_TESTS)
   set_tests_properties(cli.plot_run_refuses_other_csv PROPERTIES PASS_REGULAR_EXPRESSION
     "not_tracks.csv: not an aerie trajectory CSV \\(no column time_s, id, role, north_m, east_m, alt_m\\)\nexit code 1")
 
+  # aerie experiment: built-in runner, resume after an interruption, a GNU parallel plan, and a
+  # user metric from a plugin.
+  add_library(aerie_metric_test_plugin MODULE test/metric_plugin.cpp)
+  target_include_directories(aerie_metric_test_plugin PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(aerie_metric_test_plugin PRIVATE aerie_options)
+  add_dependencies(aerie aerie_metric_test_plugin)
+  add_test(NAME cli.experiment_grid_resume_plan_metric
+           COMMAND sh ${cli_tests}/experiment.sh $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_experiment $<TARGET_FILE:aerie_metric_test_plugin>)
+  set_tests_properties(cli.experiment_grid_resume_plan_metric PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "built-in runner: 4 rows\nuser metric column: max_altitude_m\nframes seen: 1001\n4 already finished\ninterrupted with some runs left\ninterrupted. [123] of 4 runs finished\n[123] already finished\nresumed: same CSVs\nwrote 4 runs\n4 runs collected, 0 not finished\nparallel plan: same CSVs")
+  aerie_cli_test(experiment_refuses_bad_vary "aerie experiment: --vary SIZE: expected NAME=V1,V2,...\nexit code 2"
+                 experiment ${thesis}/demo2.epp --vary SIZE)
+  aerie_cli_test(experiment_checks_the_scenario_first "navigators.epp:[0-9]+:1: error: #error NAVIGATORS must be from 0 to 3.*grid point runs/NAVIGATORS=7\nexit code 2"
+                 experiment ${thesis}/demo2.epp --vary NAVIGATORS=2,7 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_exp_bad)
+
   # File names are bytes: outputs are written, as valid JSON, whatever bytes the name holds.
   add_test(NAME cli.non_utf8_file_name
            COMMAND sh ${cli_tests}/non_utf8_name.sh $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}

@@ -24,6 +24,7 @@
 #include "number_options.hpp"
 #include "run_outputs.hpp"
 #include "scenario_options.hpp"
+#include "tool_path.hpp"
 
 namespace aerie::app {
 namespace {
@@ -70,23 +71,6 @@ std::vector<long long> parse_sizes(const std::string& text) {
   }
   if (out.empty()) throw std::invalid_argument("--sizes: no sizes given");
   return out;
-}
-
-// tools/plot_frames.py beside the source tree the executable was built in, or installed.
-fs::path find_plot_tool() {
-  if (const char* env = std::getenv("AERIE_PLOT_TOOL")) return env;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path();
-         dir = dir.parent_path()) {
-      for (const fs::path& c :
-           {dir / "tools/plot_frames.py", dir / "share/aerie/tools/plot_frames.py"}) {
-        if (fs::exists(c, ec)) return c;
-      }
-    }
-  }
-  return {};
 }
 
 std::string shell_quote(const std::string& s) {
@@ -218,17 +202,14 @@ CommandRun add_sweep(CLI::App& sub) {
     std::signal(SIGTERM, SIG_DFL);
     csv.close();
     if (a->plots && !results.empty()) {
-      const fs::path tool = find_plot_tool();
+      const fs::path tool = find_tool("plot_frames.py", "AERIE_PLOT_TOOL");
       if (tool.empty()) {
         std::cerr
             << "aerie sweep: tools/plot_frames.py not found (set AERIE_PLOT_TOOL); no plots\n";
       } else {
         std::string files;
         for (const SizeResult& r : results) files += " " + shell_quote(r.json.string());
-        // Run the tool itself when it is executable, so its #!/usr/bin/python3 (Debian's,
-        // with python3-matplotlib) is used rather than whatever python3 is first on PATH.
-        const bool executable = access(tool.c_str(), X_OK) == 0;
-        const std::string base = (executable ? "" : "python3 ") + shell_quote(tool.string());
+        const std::string base = tool_command(tool, shell_quote(tool.string()));
         const fs::path out(a->out);
         const int rc1 = std::system(
             (base + " sizes" + files + " -o " + shell_quote((out / "sizes.png").string())).c_str());
