@@ -9,3 +9,11 @@ if(AERIE_BUILD_TESTS)
   aerie_node_test(mavlink.interop.mappings ${CMAKE_CURRENT_SOURCE_DIR}/test/check_mappings.cjs
                   $<TARGET_FILE:mavlink_describe>)
 endif()
+
+if(AERIE_BUILD_TESTS)
+  # Test-only: both directions of the round trip with node-mavlink.
+  add_executable(mavlink_roundtrip test/mavlink_roundtrip.cpp)
+  target_link_libraries(mavlink_roundtrip PRIVATE aerie_mavlink nlohmann_json::nlohmann_json aerie_options)
+  aerie_node_test(mavlink.interop.roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/test/roundtrip.cjs
+                  $<TARGET_FILE:mavlink_roundtrip> $<TARGET_FILE:mavlink_describe>)
+endif()

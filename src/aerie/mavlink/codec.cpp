@@ -165,7 +165,9 @@ std::size_t Parser::parse(Callback callback, void* context) {
       ++counters_.signed_frames;
       continue;
     }
-    if (!v2 && length != frame.info->base_length) {
+    // v1 frames carry no extensions by the spec; some senders add them anyway (as MAVLink's C
+    // library accepts, so do we). Shorter than the base fields is broken.
+    if (!v2 && (length < frame.info->base_length || length > frame.info->length)) {
       ++counters_.bad_length;
       continue;
     }

@@ -15,8 +15,9 @@
 //   after garbage or a bad CRC by searching again from the byte after the rejected magic.
 //   Frames it cannot use are skipped whole and counted: v2 frames with incompatibility flags
 //   other than signing; signed frames (flag 0x01, 13 signature bytes), since signing is not
-//   supported yet; v1 frames whose length is not the message's; frames of ids it does not
-//   know (taken as frames only when a magic byte follows them, else as garbage).
+//   supported yet; v1 frames shorter than the message's base fields or longer than all of
+//   its fields; frames of ids it does not know (taken as frames only when a magic byte follows
+//   them, else as garbage).
 // - decode() zero-extends a short (truncated) v2 payload, ignores bytes past the fields it
 //   knows (a newer peer's extensions) and gives the raw values: floats may be NaN or infinite
 //   on a hostile link, the caller checks what it uses.
@@ -242,13 +243,33 @@ bool decode(const Frame& frame, M& out) {
   return true;
 }
 
+namespace detail {
+template <class F, class... M>
+bool dispatch(const Frame& frame, F& on_message, MessageList<M...> /*unused*/) {
+  return ([&] {
+    if (frame.message_id != M::kId) return false;
+    M message{};
+    decode(frame, message);
+    on_message(message);
+    return true;
+  }() || ...);
+}
+}  // namespace detail
+
+// Decodes `frame` into its message type and calls on_message(const M&); false for an id that
+// is not in AllMessages.
+template <class F>
+bool dispatch(const Frame& frame, F&& on_message) {
+  return detail::dispatch(frame, on_message, AllMessages{});
+}
+
 struct ParserCounters {
   std::uint64_t bytes = 0;   // fed
   std::uint64_t frames = 0;  // delivered: known message, CRC good, usable
   std::uint64_t frames_v1 = 0;
   std::uint64_t bad_crc = 0;            // a known message's frame whose CRC did not match
   std::uint64_t unknown_id = 0;         // well-formed frames of messages not in messages.hpp
-  std::uint64_t bad_length = 0;         // v1 frames whose length is not the message's
+  std::uint64_t bad_length = 0;         // v1 frames shorter than the base fields, or too long
   std::uint64_t unsupported_flags = 0;  // v2 frames with unknown incompatibility flags
   std::uint64_t signed_frames = 0;      // signed v2 frames: signing is not supported yet
   std::uint64_t dropped_bytes = 0;      // skipped outside any frame (garbage, rejected magics)

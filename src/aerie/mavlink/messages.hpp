@@ -1,8 +1,10 @@
 #pragma once
 // MAVLink messages of the common set that aerie speaks, one struct each, with the facts of
-// common.xml (id, CRC_EXTRA, payload lengths) and the fields in wire order: MAVLink sorts the
-// base fields by type size (largest first, stable) and appends the extension fields in
+// common.xml as of 2025-08 (id, CRC_EXTRA, payload lengths) and the fields in wire order: MAVLink
+// sorts the base fields by type size (largest first, stable) and appends the extension fields in
 // declaration order. A test compares every fact here with the npm package mavlink-mappings.
+// Extensions newer than a peer's common.xml are harmless: it does not send them (we read
+// zeros) and ignores them when we do.
 //
 // Each struct's static fields(m, f) calls f(name, member) for every field in wire order; the
 // codec (codec.hpp) encodes and decodes through it, so the order is written once. Fields at
@@ -240,7 +242,7 @@ struct SysStatus {
   static constexpr std::string_view kName = "SYS_STATUS";
   static constexpr std::uint8_t kCrcExtra = 124;
   static constexpr std::size_t kBaseLength = 31;
-  static constexpr std::size_t kLength = 31;
+  static constexpr std::size_t kLength = 43;
   std::uint32_t onboard_control_sensors_present = 0;
   std::uint32_t onboard_control_sensors_enabled = 0;
   std::uint32_t onboard_control_sensors_health = 0;
@@ -253,7 +255,10 @@ struct SysStatus {
   std::uint16_t errors_count2 = 0;
   std::uint16_t errors_count3 = 0;
   std::uint16_t errors_count4 = 0;
-  std::int8_t battery_remaining = 0;  // %, -1 unknown
+  std::int8_t battery_remaining = 0;                           // %, -1 unknown
+  std::uint32_t onboard_control_sensors_present_extended = 0;  // extension
+  std::uint32_t onboard_control_sensors_enabled_extended = 0;  // extension
+  std::uint32_t onboard_control_sensors_health_extended = 0;   // extension
   template <class M, class F>
   static constexpr void fields(M& m, F&& f) {
     f("onboard_control_sensors_present", m.onboard_control_sensors_present);
@@ -269,6 +274,9 @@ struct SysStatus {
     f("errors_count3", m.errors_count3);
     f("errors_count4", m.errors_count4);
     f("battery_remaining", m.battery_remaining);
+    f("onboard_control_sensors_present_extended", m.onboard_control_sensors_present_extended);
+    f("onboard_control_sensors_enabled_extended", m.onboard_control_sensors_enabled_extended);
+    f("onboard_control_sensors_health_extended", m.onboard_control_sensors_health_extended);
   }
 };
 
@@ -484,11 +492,23 @@ struct MissionCurrent {
   static constexpr std::string_view kName = "MISSION_CURRENT";
   static constexpr std::uint8_t kCrcExtra = 28;
   static constexpr std::size_t kBaseLength = 2;
-  static constexpr std::size_t kLength = 2;
+  static constexpr std::size_t kLength = 18;
   std::uint16_t seq = 0;
+  std::uint16_t total = 0;            // extension: items in the mission, 65535 none
+  std::uint8_t mission_state = 0;     // extension: MISSION_STATE, 0 unknown
+  std::uint8_t mission_mode = 0;      // extension: 1 in mission mode, 2 suspended, 0 unknown
+  std::uint32_t mission_id = 0;       // extension
+  std::uint32_t fence_id = 0;         // extension
+  std::uint32_t rally_points_id = 0;  // extension
   template <class M, class F>
   static constexpr void fields(M& m, F&& f) {
     f("seq", m.seq);
+    f("total", m.total);
+    f("mission_state", m.mission_state);
+    f("mission_mode", m.mission_mode);
+    f("mission_id", m.mission_id);
+    f("fence_id", m.fence_id);
+    f("rally_points_id", m.rally_points_id);
   }
 };
 
@@ -497,17 +517,19 @@ struct MissionCount {
   static constexpr std::string_view kName = "MISSION_COUNT";
   static constexpr std::uint8_t kCrcExtra = 221;
   static constexpr std::size_t kBaseLength = 4;
-  static constexpr std::size_t kLength = 5;
+  static constexpr std::size_t kLength = 9;
   std::uint16_t count = 0;
   std::uint8_t target_system = 0;
   std::uint8_t target_component = 0;
   std::uint8_t mission_type = 0;  // extension
+  std::uint32_t opaque_id = 0;    // extension: 0 unknown
   template <class M, class F>
   static constexpr void fields(M& m, F&& f) {
     f("count", m.count);
     f("target_system", m.target_system);
     f("target_component", m.target_component);
     f("mission_type", m.mission_type);
+    f("opaque_id", m.opaque_id);
   }
 };
 
@@ -546,17 +568,19 @@ struct MissionAck {
   static constexpr std::string_view kName = "MISSION_ACK";
   static constexpr std::uint8_t kCrcExtra = 153;
   static constexpr std::size_t kBaseLength = 3;
-  static constexpr std::size_t kLength = 4;
+  static constexpr std::size_t kLength = 8;
   std::uint8_t target_system = 0;
   std::uint8_t target_component = 0;
   std::uint8_t type = 0;          // mav_mission_result
   std::uint8_t mission_type = 0;  // extension
+  std::uint32_t opaque_id = 0;    // extension: 0 unknown
   template <class M, class F>
   static constexpr void fields(M& m, F&& f) {
     f("target_system", m.target_system);
     f("target_component", m.target_component);
     f("type", m.type);
     f("mission_type", m.mission_type);
+    f("opaque_id", m.opaque_id);
   }
 };
 
@@ -856,13 +880,17 @@ struct Timesync {
   static constexpr std::string_view kName = "TIMESYNC";
   static constexpr std::uint8_t kCrcExtra = 34;
   static constexpr std::size_t kBaseLength = 16;
-  static constexpr std::size_t kLength = 16;
-  std::int64_t tc1 = 0;  // ns; 0 in a request
-  std::int64_t ts1 = 0;  // ns
+  static constexpr std::size_t kLength = 18;
+  std::int64_t tc1 = 0;               // ns; 0 in a request
+  std::int64_t ts1 = 0;               // ns
+  std::uint8_t target_system = 0;     // extension: 0 broadcast
+  std::uint8_t target_component = 0;  // extension
   template <class M, class F>
   static constexpr void fields(M& m, F&& f) {
     f("tc1", m.tc1);
     f("ts1", m.ts1);
+    f("target_system", m.target_system);
+    f("target_component", m.target_component);
   }
 };
 

@@ -1,10 +1,19 @@
 // Compares the codec's message facts (printed by mavlink_describe) with mavlink-mappings, an
 // independent generation from MAVLink's common.xml: id, name, CRC_EXTRA, payload lengths
 // (base and with extensions), and every field's name, wire offset, type, array length and
-// extension flag; then the constants. Usage: node check_mappings.cjs path/to/mavlink_describe
+// extension flag; then the constants.
+//   - strictly with the mavlink-mappings node-mavlink uses (generated from common.xml of
+//     2025-08): any difference fails;
+//   - with interop's own mavlink-mappings 1.0.0 (an older common.xml): everything it has must
+//     be the same; only extension fields newer than it may follow.
+// Usage: node check_mappings.cjs path/to/mavlink_describe
 'use strict';
 const { execFileSync } = require('child_process');
-const { minimal, common } = require('mavlink-mappings');
+const path = require('path');
+const { sameName } = require('./mavlink_names.cjs');
+
+const newer = require(path.join(path.dirname(require.resolve('node-mavlink')), '..', 'node_modules', 'mavlink-mappings'));
+const older = require('mavlink-mappings');
 
 const REQUIRED = [
   'HEARTBEAT', 'SYS_STATUS', 'SYSTEM_TIME', 'STATUSTEXT', 'PARAM_SET', 'PARAM_VALUE',
@@ -16,10 +25,8 @@ const REQUIRED = [
 ];
 
 const ours = JSON.parse(execFileSync(process.argv[2], { encoding: 'utf8' }));
-const registry = { ...minimal.REGISTRY, ...common.REGISTRY };
 const failures = [];
 const fail = (what) => failures.push(what);
-const camel = (snake) => snake.replace(/_([a-z0-9])/g, (_, c) => c.toUpperCase());
 
 // mavlink-mappings writes 'char[]' with a length, and HEARTBEAT's version as a special type.
 function theirType(field) {
@@ -27,34 +34,56 @@ function theirType(field) {
   return { base, length: field.type.endsWith('[]') ? field.length : 0 };
 }
 
-let fieldsChecked = 0;
-for (const msg of ours.messages) {
-  const where = `${msg.name} (id ${msg.id})`;
-  const cls = registry[msg.id];
-  if (!cls) { fail(`${where}: no such id in mavlink-mappings`); continue; }
-  if (cls.MSG_NAME !== msg.name) fail(`${where}: mavlink-mappings names id ${msg.id} ${cls.MSG_NAME}`);
-  if (cls.MAGIC_NUMBER !== msg.crc_extra) fail(`${where}: CRC_EXTRA ${msg.crc_extra}, mavlink-mappings ${cls.MAGIC_NUMBER}`);
-  if (cls.PAYLOAD_LENGTH !== msg.length) fail(`${where}: length ${msg.length}, mavlink-mappings ${cls.PAYLOAD_LENGTH}`);
-  const firstExtension = cls.FIELDS.find((f) => f.extension);
-  const theirBase = firstExtension ? firstExtension.offset : cls.PAYLOAD_LENGTH;
-  if (theirBase !== msg.base_length) fail(`${where}: base length ${msg.base_length}, mavlink-mappings ${theirBase}`);
-  if (cls.FIELDS.length !== msg.fields.length) {
-    fail(`${where}: ${msg.fields.length} fields, mavlink-mappings ${cls.FIELDS.length}`);
+function compare(mappings, label, strict) {
+  const registry = { ...mappings.minimal.REGISTRY, ...mappings.common.REGISTRY };
+  let fields = 0;
+  let newerFields = 0;
+  for (const msg of ours.messages) {
+    const where = `${label}: ${msg.name} (id ${msg.id})`;
+    const cls = registry[msg.id];
+    if (!cls) { fail(`${where}: no such id`); continue; }
+    if (cls.MSG_NAME !== msg.name) fail(`${where}: it names id ${msg.id} ${cls.MSG_NAME}`);
+    if (cls.MAGIC_NUMBER !== msg.crc_extra) fail(`${where}: CRC_EXTRA ${msg.crc_extra}, it says ${cls.MAGIC_NUMBER}`);
+    const firstExtension = cls.FIELDS.find((f) => f.extension);
+    const theirBase = firstExtension ? firstExtension.offset : cls.PAYLOAD_LENGTH;
+    if (theirBase !== msg.base_length) fail(`${where}: base length ${msg.base_length}, it says ${theirBase}`);
+    if (strict ? cls.PAYLOAD_LENGTH !== msg.length : cls.PAYLOAD_LENGTH > msg.length) {
+      fail(`${where}: length ${msg.length}, it says ${cls.PAYLOAD_LENGTH}`);
+    }
+    if (strict ? cls.FIELDS.length !== msg.fields.length : cls.FIELDS.length > msg.fields.length) {
+      fail(`${where}: ${msg.fields.length} fields, it has ${cls.FIELDS.length}`);
+    }
+    for (let i = 0; i < msg.fields.length; ++i) {
+      const a = msg.fields[i];
+      const at = `${where} field ${i} ${a.name}`;
+      const b = cls.FIELDS[i];
+      if (!b) {
+        if (!a.extension) fail(`${at}: not an extension, and ${label} does not have it`);
+        ++newerFields;
+        continue;
+      }
+      const t = theirType(b);
+      if (!sameName(msg.name, a.name, b.name)) fail(`${at}: it has ${b.name} there`);
+      if (a.offset !== b.offset) fail(`${at}: offset ${a.offset}, it says ${b.offset}`);
+      if (a.type !== t.base) fail(`${at}: type ${a.type}, it says ${t.base}`);
+      if (a.array_length !== t.length) fail(`${at}: array length ${a.array_length}, it says ${t.length}`);
+      if (a.extension !== b.extension) fail(`${at}: extension ${a.extension}, it says ${b.extension}`);
+      ++fields;
+    }
   }
-  const n = Math.min(cls.FIELDS.length, msg.fields.length);
-  for (let i = 0; i < n; ++i) {
-    const a = msg.fields[i];
-    const b = cls.FIELDS[i];
-    const t = theirType(b);
-    const at = `${where} field ${i} ${a.name}`;
-    if (camel(a.name) !== b.name) fail(`${at}: mavlink-mappings has ${b.name} there`);
-    if (a.offset !== b.offset) fail(`${at}: offset ${a.offset}, mavlink-mappings ${b.offset}`);
-    if (a.type !== t.base) fail(`${at}: type ${a.type}, mavlink-mappings ${t.base}`);
-    if (a.array_length !== t.length) fail(`${at}: array length ${a.array_length}, mavlink-mappings ${t.length}`);
-    if (a.extension !== b.extension) fail(`${at}: extension ${a.extension}, mavlink-mappings ${b.extension}`);
-    ++fieldsChecked;
+  for (const c of ours.constants) {
+    const theirs = mappings[c.module][c.enum];
+    if (!theirs) { fail(`${label}: ${c.enum}: no such enum in ${c.module}`); continue; }
+    if (theirs[c.name] !== c.value) fail(`${label}: ${c.enum}.${c.name}: ${c.value}, it says ${theirs[c.name]}`);
   }
+  return `${label} agrees: ${ours.messages.length} messages, ${fields} fields` +
+    (strict ? '' : ` (${newerFields} newer extension fields it lacks)`) + `, ${ours.constants.length} constants`;
 }
+
+const lines = [
+  compare(newer, `node-mavlink's mavlink-mappings ${require(path.join(path.dirname(require.resolve('node-mavlink')), '..', 'node_modules', 'mavlink-mappings', 'package.json')).version}`, true),
+  compare(older, `mavlink-mappings ${require('mavlink-mappings/package.json').version}`, false),
+];
 
 // The parser's runtime table says the same as the structs.
 if (ours.table.length !== ours.messages.length) fail(`table has ${ours.table.length} entries, structs ${ours.messages.length}`);
@@ -65,20 +94,12 @@ for (const entry of ours.table) {
     if (entry[key] !== msg[key]) fail(`table ${entry.name}: ${key} ${entry[key]}, struct ${msg[key]}`);
   }
 }
-
 const names = new Set(ours.messages.map((m) => m.name));
 for (const name of REQUIRED) if (!names.has(name)) fail(`${name}: missing from the codec`);
-
-const modules = { minimal, common };
-for (const c of ours.constants) {
-  const theirs = modules[c.module][c.enum];
-  if (!theirs) { fail(`${c.enum}: no such enum in mavlink-mappings ${c.module}`); continue; }
-  if (theirs[c.name] !== c.value) fail(`${c.enum}.${c.name}: ${c.value}, mavlink-mappings ${theirs[c.name]}`);
-}
 
 if (failures.length > 0) {
   for (const f of failures) console.error(`MISMATCH ${f}`);
   console.error(`${failures.length} mismatches`);
   process.exit(1);
 }
-console.log(`mavlink-mappings agrees: ${ours.messages.length} messages, ${fieldsChecked} fields, ${ours.constants.length} constants`);
+for (const line of lines) console.log(line);
