@@ -1,6 +1,9 @@
 # MAVLink v1/v2 codec for the common messages aerie speaks; no links (those are io
 # transports), no simulation. Depends on base only.
-aerie_add_library(mavlink SOURCES codec.cpp DEPS aerie_base)
+aerie_add_library(mavlink SOURCES codec.cpp known_messages.cpp DEPS aerie_base)
+
+aerie_add_test(aerie_mavlink_tests SOURCES test/codec_test.cpp
+               DEPS aerie_mavlink nlohmann_json::nlohmann_json PREFIX mavlink)
 
 if(AERIE_BUILD_TESTS)
   # Test-only: the codec's table as JSON, compared with mavlink-mappings.

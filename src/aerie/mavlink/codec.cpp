@@ -134,16 +134,15 @@ std::size_t Parser::parse(Callback callback, void* context) {
     const bool is_signed = v2 && (frame.incompat_flags & kIncompatSigned) != 0;
     const std::size_t frame_size =
         header_size + length + kChecksumSize + (is_signed ? kSignatureSize : 0);
-    frame.info = find_message(frame.message_id);
+    frame.info = find_known_message(frame.message_id);
     if (frame.info == nullptr) {
-      // No CRC_EXTRA to check it by: a frame only if the next byte starts another one.
-      if (available < frame_size + 1) break;
-      if (is_magic(start[frame_size])) {
+      // No CRC_EXTRA to check it by, so it is never skipped whole: that could swallow a good
+      // frame behind a false start. Counted when it looks like a frame (no dialect has ids
+      // past 16 bits), then searched through like garbage.
+      if (!v2 || (frame.message_id <= 0xFFFFU && (frame.incompat_flags & ~kIncompatSigned) == 0)) {
         ++counters_.unknown_id;
-        pos += frame_size;
-      } else {
-        skip_garbage(1);
       }
+      skip_garbage(1);
       continue;
     }
     if (available < frame_size) break;
@@ -174,6 +173,7 @@ std::size_t Parser::parse(Callback callback, void* context) {
     frame.payload = std::span<const std::uint8_t>(start + header_size, length);
     ++counters_.frames;
     if (!v2) ++counters_.frames_v1;
+    if (find_message(frame.message_id) == nullptr) ++counters_.frames_undecoded;
     count_peer(frame);
     callback(context, frame);
   }

@@ -9,15 +9,19 @@
 //   frame after the magic byte, then the message's CRC_EXTRA. It returns 0 when `out` is
 //   shorter than max_frame_size<M>() or the version is not V1/V2. Nothing here signs frames.
 // - Parser::feed() takes any bytes in any chunking and calls back once for each well-formed
-//   frame of a known message whose CRC matches. It never throws, never reads outside what it
-//   was given, keeps at most one frame of bytes between calls and counts everything it drops
-//   (ParserCounters), globally and per peer (system id, component id). It resynchronises
-//   after garbage or a bad CRC by searching again from the byte after the rejected magic.
-//   Frames it cannot use are skipped whole and counted: v2 frames with incompatibility flags
+//   frame of a known message (any of minimal.xml and common.xml, find_known_message(); those
+//   of messages.hpp decode with decode() or dispatch()) whose CRC matches. It never throws, never
+//   reads outside what it was given, keeps at most one frame of bytes between calls and counts
+//   everything it drops (ParserCounters), globally and per peer (system id, component id). It
+//   resynchronises after garbage or a bad CRC by searching again from the byte after the rejected
+//   magic. Frames it cannot use are skipped whole and counted: v2 frames with incompatibility flags
 //   other than signing; signed frames (flag 0x01, 13 signature bytes), since signing is not
 //   supported yet; v1 frames shorter than the message's base fields or longer than all of
-//   its fields; frames of ids it does not know (taken as frames only when a magic byte follows
-//   them, else as garbage).
+//   its fields. A frame of an id it does not know cannot be checked: it is counted as
+//   unknown_id (when its header looks like one) and searched through like garbage, so that a
+//   false start never swallows a good frame behind it. A false start of a known id holds the
+//   bytes behind it until its claimed length has arrived (at most kMaxFrameSize), as in any
+//   MAVLink parser: on a link that carries garbage, frames may arrive that much late.
 // - decode() zero-extends a short (truncated) v2 payload, ignores bytes past the fields it
 //   knows (a newer peer's extensions) and gives the raw values: floats may be NaN or infinite
 //   on a hostile link, the caller checks what it uses.
@@ -28,6 +32,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <span>
 #include <string_view>
 #include <type_traits>
@@ -95,10 +100,15 @@ struct MessageInfo {
   std::uint8_t length = 0;       // payload bytes with extensions
 };
 
-// Every message of AllMessages, in id order.
+// Every message of AllMessages (those with a struct), in id order.
 std::span<const MessageInfo> all_messages();
-// The message with this id, or nullptr.
+// The message of AllMessages with this id, or nullptr.
 const MessageInfo* find_message(std::uint32_t id);
+// Every message of minimal.xml and common.xml, in id order: the parser checks frames of any of
+// them (known_messages.cpp).
+std::span<const MessageInfo> known_messages();
+// The message of minimal.xml / common.xml with this id, or nullptr.
+const MessageInfo* find_known_message(std::uint32_t id);
 
 // Payload bytes of all of M's fields, by walking them (checks M::kLength in a test).
 template <class M>
@@ -215,8 +225,8 @@ class Encoder {
 // ---------------------------------------------------------------------------------------------
 // Parsing.
 
-// A well-formed, CRC-checked frame of a known message. payload is as received (a v2 payload
-// may be truncated) and is valid only during the callback.
+// A well-formed, CRC-checked frame of a known message (info from find_known_message()). payload is
+// as received (a v2 payload may be truncated) and is valid only during the callback.
 struct Frame {
   Version version = Version::V2;
   std::uint8_t incompat_flags = 0;
@@ -264,16 +274,17 @@ bool dispatch(const Frame& frame, F&& on_message) {
 }
 
 struct ParserCounters {
-  std::uint64_t bytes = 0;   // fed
-  std::uint64_t frames = 0;  // delivered: known message, CRC good, usable
+  std::uint64_t bytes = 0;             // fed
+  std::uint64_t frames = 0;            // delivered: known message, CRC good, usable
+  std::uint64_t frames_undecoded = 0;  // of them, messages without a struct in messages.hpp
   std::uint64_t frames_v1 = 0;
   std::uint64_t bad_crc = 0;            // a known message's frame whose CRC did not match
-  std::uint64_t unknown_id = 0;         // well-formed frames of messages not in messages.hpp
+  std::uint64_t unknown_id = 0;         // frame starts of ids not in known_messages(), dropped
   std::uint64_t bad_length = 0;         // v1 frames shorter than the base fields, or too long
   std::uint64_t unsupported_flags = 0;  // v2 frames with unknown incompatibility flags
   std::uint64_t signed_frames = 0;      // signed v2 frames: signing is not supported yet
-  std::uint64_t dropped_bytes = 0;      // skipped outside any frame (garbage, rejected magics)
-  std::uint64_t lost = 0;               // frames missing by sequence number, all peers
+  std::uint64_t dropped_bytes = 0;  // outside any good frame: garbage, bad or unknown frames' bytes
+  std::uint64_t lost = 0;           // frames missing by sequence number, all peers
 };
 
 struct PeerStats {
@@ -292,10 +303,10 @@ class Parser {
   // frame, in order. on_frame must not call feed() on this parser.
   template <class F>
   void feed(std::span<const std::uint8_t> bytes, F&& on_frame) {
-    using Callable = std::remove_reference_t<F>;
+    using Callable = std::remove_reference_t<F>;  // may be const
     feed_bytes(
         bytes, [](void* context, const Frame& frame) { (*static_cast<Callable*>(context))(frame); },
-        static_cast<void*>(&on_frame));
+        const_cast<void*>(static_cast<const void*>(std::addressof(on_frame))));
   }
 
   const ParserCounters& counters() const { return counters_; }

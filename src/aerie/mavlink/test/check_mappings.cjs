@@ -94,6 +94,25 @@ for (const entry of ours.table) {
     if (entry[key] !== msg[key]) fail(`table ${entry.name}: ${key} ${entry[key]}, struct ${msg[key]}`);
   }
 }
+// The parser's table of every message it can check: all of minimal.xml and common.xml.
+{
+  const registry = { ...newer.minimal.REGISTRY, ...newer.common.REGISTRY };
+  const theirs = Object.values(registry);
+  if (ours.known.length !== theirs.length) fail(`known messages: ${ours.known.length}, mavlink-mappings has ${theirs.length}`);
+  for (const entry of ours.known) {
+    const cls = registry[entry.id];
+    if (!cls) { fail(`known ${entry.name} (id ${entry.id}): not in mavlink-mappings`); continue; }
+    const firstExtension = cls.FIELDS.find((f) => f.extension);
+    const base = firstExtension ? firstExtension.offset : cls.PAYLOAD_LENGTH;
+    if (cls.MSG_NAME !== entry.name || cls.MAGIC_NUMBER !== entry.crc_extra || base !== entry.base_length || cls.PAYLOAD_LENGTH !== entry.length) {
+      fail(`known ${entry.name} (id ${entry.id}): ${JSON.stringify(entry)}, mavlink-mappings ${cls.MSG_NAME} crc ${cls.MAGIC_NUMBER} base ${base} length ${cls.PAYLOAD_LENGTH}`);
+    }
+    const struct = ours.table.find((t) => t.id === entry.id);
+    if (struct && JSON.stringify(struct) !== JSON.stringify(entry)) fail(`known ${entry.name}: differs from the struct table`);
+  }
+  lines.push(`known_messages() agrees: ${ours.known.length} messages of minimal.xml and common.xml`);
+}
+
 const names = new Set(ours.messages.map((m) => m.name));
 for (const name of REQUIRED) if (!names.has(name)) fail(`${name}: missing from the codec`);
 

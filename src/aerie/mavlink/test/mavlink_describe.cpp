@@ -177,8 +177,18 @@ int main() {
                      {"base_length", info.base_length},
                      {"length", info.length}});
   }
-  const json out = {
-      {"messages", describe_all(AllMessages{})}, {"table", table}, {"constants", constants()}};
+  json known = json::array();
+  for (const MessageInfo& info : known_messages()) {
+    known.push_back({{"id", info.id},
+                     {"name", info.name},
+                     {"crc_extra", info.crc_extra},
+                     {"base_length", info.base_length},
+                     {"length", info.length}});
+  }
+  const json out = {{"messages", describe_all(AllMessages{})},
+                    {"table", table},
+                    {"known", known},
+                    {"constants", constants()}};
   std::cout << out.dump(1) << '\n';
   return 0;
 }
