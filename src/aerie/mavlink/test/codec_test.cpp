@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -481,6 +484,32 @@ TEST(Dispatch, DecodesIntoTheRightType) {
     }));
   });
   EXPECT_EQ(commands, 1);
+}
+
+// The fuzz target's seeds are what they say they are.
+Bytes seed(const std::string& name) {
+  std::ifstream in(std::string(AERIE_SOURCE_DIR) + "/fuzz/corpus/mavlink_parser/" + name,
+                   std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(FuzzSeeds, ParseAsNamed) {
+  const auto ids_of = [](const Bytes& bytes) {
+    Parser parser;
+    return parse_all(parser, bytes).ids;
+  };
+  EXPECT_EQ(ids_of(seed("hil_sensor_v2")), std::vector<std::uint32_t>{HilSensor::kId});
+  EXPECT_EQ(ids_of(seed("hil_gps_v2")), std::vector<std::uint32_t>{HilGps::kId});
+  EXPECT_EQ(ids_of(seed("heartbeat_v1")), std::vector<std::uint32_t>{Heartbeat::kId});
+  EXPECT_EQ(ids_of(seed("command_long_v2")), std::vector<std::uint32_t>{CommandLong::kId});
+  const Bytes ack = seed("command_ack_v2_truncated");
+  EXPECT_EQ(ids_of(ack), std::vector<std::uint32_t>{CommandAck::kId});
+  EXPECT_LT(ack.size(), kHeaderSizeV2 + CommandAck::kLength + kChecksumSize);
+  Parser parser;
+  EXPECT_EQ(parse_all(parser, seed("stream_with_garbage")).ids,
+            (std::vector<std::uint32_t>{HilActuatorControls::kId, Statustext::kId}));
+  EXPECT_GT(parser.counters().dropped_bytes, 0U);
+  EXPECT_GT(parser.pending_bytes(), 0U);  // a cut v1 MISSION_ITEM_INT at the end
 }
 
 }  // namespace
