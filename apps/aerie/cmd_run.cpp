@@ -98,18 +98,18 @@ CommandRun add_run(CLI::App& sub) {
       return kExitBadInput;
     }
     core::Simulation& sim = s->sim();
-    add_output_handlers(*s->station, a->outputs, !a->quiet);
-    if (!a->dis.empty()) {
-      const disnet::DisOutput dis = disnet::parse_dis_output(a->dis);
-      if (!dis) {
-        std::cerr << "aerie: --dis: " << dis.error << '\n';
-        return kExitBadInput;
-      }
-      auto h = std::make_unique<disnet::DisNetIO>();
-      h->set_output(a->dis);
-      s->station->add_io_handler(std::move(h), "--dis");
-    }
     try {
+      add_output_handlers(*s->station, a->outputs, !a->quiet);
+      if (!a->dis.empty()) {
+        const disnet::DisOutput dis = disnet::parse_dis_output(a->dis);
+        if (!dis) {
+          std::cerr << "aerie: --dis: " << dis.error << '\n';
+          return kExitBadInput;
+        }
+        auto h = std::make_unique<disnet::DisNetIO>();
+        h->set_output(a->dis);
+        s->station->add_io_handler(std::move(h), "--dis");
+      }
       start_handlers(*s);
     } catch (const core::BadInput& e) {
       std::cerr << "aerie: " << e.what() << '\n';
