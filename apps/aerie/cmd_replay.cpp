@@ -13,16 +13,11 @@
 #include "aerie/core/io_handler.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/core/station.hpp"
+#include "aerie/disnet/dis_net_io.hpp"
 #include "aerie/record/recorder.hpp"
 #include "aerie/record/replay.hpp"
 #include "command.hpp"
 #include "number_options.hpp"
-
-// The DIS and viewer handlers come from modules that may not be in this build yet.
-#if __has_include("aerie/disnet/dis_net_io.hpp")
-#include "aerie/disnet/dis_net_io.hpp"
-#define AERIE_REPLAY_HAS_DIS 1
-#endif
 
 namespace aerie::app {
 namespace {
@@ -80,7 +75,6 @@ CommandRun add_replay(CLI::App& sub) {
     }
     core::Station& station = *s->station;
     if (!a->dis.empty()) {
-#ifdef AERIE_REPLAY_HAS_DIS
       const disnet::DisOutput dis = disnet::parse_dis_output(a->dis);
       if (!dis) {
         std::cerr << "aerie: --dis: " << dis.error << '\n';
@@ -89,10 +83,6 @@ CommandRun add_replay(CLI::App& sub) {
       auto h = std::make_unique<disnet::DisNetIO>();
       h->set_output(a->dis);
       station.add_io_handler(std::move(h), "--dis");
-#else
-      std::cerr << "aerie: --dis: this aerie was built without the DIS network module\n";
-      return kExitBadInput;
-#endif
     }
     if (!a->record.empty()) {
       auto h = std::make_unique<record::McapRecorder>();

@@ -38,9 +38,11 @@ std::uint8_t UAV::tags() const {
 }
 
 std::string UAV::role() const {
-  if (oca_ != nullptr) return std::string(oca_->type_name());
-  if (nav_ != nullptr) return "navigator";
-  return "UAV";
+  if (oca_ != nullptr) {
+    const std::string_view type = oca_->type_name();
+    return type == "ReynoldsAgent" ? std::string("swarm") : std::string(type);
+  }
+  return nav_ != nullptr ? "navigator" : "uav";
 }
 
 void UAV::write_detail(std::span<std::byte> detail) const {

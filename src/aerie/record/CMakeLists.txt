@@ -54,3 +54,7 @@ block()
     $<TARGET_FILE:aerie> export ${CMAKE_SOURCE_DIR}/fuzz/corpus/record_mcap/demo2_cut.mcap
     --csv ${CMAKE_CURRENT_BINARY_DIR}/cut.csv)
 endblock()
+
+# aerie replay --dis, decoded by open-dis: every recorded player arrives with its callsign.
+aerie_node_test(record.replay_sends_the_recorded_players_as_dis test/replay_dis.cjs
+  $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp ${CMAKE_CURRENT_BINARY_DIR})

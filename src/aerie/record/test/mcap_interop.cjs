@@ -152,8 +152,8 @@ function checkFrames(frames, players, label) {
 function checkPlayers(players) {
   check(players.players.length === 8, `players: 3 navigators + 5 swarming (${players.players.length})`);
   check(players.players[0].role === "navigator", `players: n1 is a navigator (${players.players[0].role})`);
-  check(players.players[3].callsign === "uav100" && players.players[3].role === "ReynoldsAgent",
-    `players: uav100 is a ReynoldsAgent (${players.players[3].callsign}, ${players.players[3].role})`);
+  check(players.players[3].callsign === "uav100" && players.players[3].role === "swarm",
+    `players: uav100 is a swarming UAV (${players.players[3].callsign}, ${players.players[3].role})`);
   check(players.players[3].type === "Rascal110" && players.players[3].uav === true, "players: type and UAV flag");
 }
 

@@ -1,0 +1,45 @@
+# DIS on the network: DisNetIO sends the players as Entity State PDUs (and, with issue 9,
+# will take remote entities in). On core (the tree and I/O handlers), dis (the codec) and io
+# (the transports); the dead-reckoning and PDU-building parts are pure and tested alone.
+set(AERIE_DISNET_SOURCES dead_reckoning.cpp entity_state.cpp dis_net_io.cpp)
+# An OBJECT library, as flight: DisNetIO registers itself with the Factory from a static
+# initialiser that nothing references, which a static archive would drop at link time.
+add_library(aerie_disnet OBJECT ${AERIE_DISNET_SOURCES})
+add_library(aerie::disnet ALIAS aerie_disnet)
+aerie_module_includes(aerie_disnet disnet)
+target_link_libraries(aerie_disnet PUBLIC aerie_core aerie_dis aerie_io aerie_base
+                      PRIVATE aerie_options)
+
+aerie_add_test(aerie_disnet_tests
+  SOURCES test/dead_reckoning_test.cpp test/entity_state_test.cpp test/dis_net_io_test.cpp
+  DEPS aerie_disnet PREFIX disnet)
+# On a real swarm: the flight layer flies the UAVs (a test-only dependency).
+aerie_add_test(aerie_disnet_swarm_tests SOURCES test/swarm_dis_test.cpp
+  DEPS aerie_disnet aerie_flight PREFIX disnet)
+
+# The independent check: open-dis (interop/) decodes what DisNetIO sends, field by field.
+if(AERIE_BUILD_TESTS)
+  add_executable(disnet_synthetic_sender test/synthetic_sender.cpp)
+  target_link_libraries(disnet_synthetic_sender PRIVATE aerie_disnet aerie_options)
+  set(check ${CMAKE_CURRENT_SOURCE_DIR}/test/open_dis_check.cjs)
+  aerie_node_test(disnet.open_dis.attitudes ${check} synthetic
+                  $<TARGET_FILE:disnet_synthetic_sender>)
+  aerie_node_test(disnet.open_dis.aerie_run ${check} run $<TARGET_FILE:aerie>
+                  ${CMAKE_CURRENT_SOURCE_DIR}/test/dis_players.edl)
+endif()
+
+# The command line: a bad address is refused before anything runs, exit code 2.
+aerie_expect(disnet.cli.check_refuses_a_bad_output 2
+  "bad_output.edl:5:25: error: DIS output 'udp://127.0.0.1:99999': port 99999 out of range \\(1 to 65535\\)"
+  $<TARGET_FILE:aerie> check ${CMAKE_CURRENT_SOURCE_DIR}/test/bad_output.edl)
+aerie_expect(disnet.cli.run_refuses_a_bad_output 2
+  "bad_output.edl:5:25: error: DIS output 'udp://127.0.0.1:99999'"
+  $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_CURRENT_SOURCE_DIR}/test/bad_output.edl)
+aerie_expect(disnet.cli.dis_refuses_a_stream_address 2
+  "aerie: --dis: DIS output 'tcpout://127.0.0.1:3000': DIS goes out as UDP datagrams; give udp://HOST:PORT"
+  $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --dis tcpout://127.0.0.1:3000)
+aerie_expect(disnet.cli.dis_refuses_a_port_out_of_range 2
+  "aerie: --dis: DIS output '127.0.0.1:0': port 0 out of range for udpout"
+  $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --dis 127.0.0.1:0)
