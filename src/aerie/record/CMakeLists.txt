@@ -23,6 +23,9 @@ aerie_node_test(record.mcap_core_reads_a_recording test/mcap_interop.cjs $<TARGE
 aerie_node_test(record.a_killed_run_keeps_all_but_the_last_second test/mcap_interop.cjs
   $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp ${CMAKE_CURRENT_BINARY_DIR}
   killed)
+aerie_node_test(record.an_interrupted_run_closes_its_recording test/mcap_interop.cjs
+  $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp ${CMAKE_CURRENT_BINARY_DIR}
+  interrupted)
 
 # The command line: outputs are checked with the others, before the first frame.
 block()

@@ -6,6 +6,7 @@
 //
 // complete: a 4 s run of demo 2 with 5 swarming UAVs, read with McapIndexedReader (footer,
 //           summary, chunk indexes, CRCs): schemas, channels, message counts, decoded fields.
+// interrupted: the same in real time, stopped with SIGINT (Ctrl-C): a complete file.
 // killed:   the same scenario in real time, killed with SIGKILL 2.5 s after its first chunk
 //           reached the file; McapStreamReader reads what is there and the last frame must be
 //           within a second (plus scheduling slack) of the simulation time at the kill.
@@ -251,7 +252,40 @@ async function killed() {
   check(lost <= 1.0 + 0.35 && lost >= -0.2, `lost ${lost.toFixed(2)} s of simulated time (at most about 1 s)`);
 }
 
-(mode === "killed" ? killed() : complete()).then(
+// Ctrl-C: the run stops at a frame boundary and the recorder closes the file, so the indexed
+// reader (footer, summary) opens it and every frame up to the stop is there.
+async function interrupted() {
+  const file = path.join(workDir, "interrupted.mcap");
+  fs.rmSync(file, { force: true });
+  const child = spawn(aerie, ["run", scenario, "-D", "SWARM_SIZE=5", "--duration", "0", "--quiet",
+    "--record", file], { stdio: "inherit" });
+  const start = Date.now();
+  while (!(fs.existsSync(file) && fs.statSync(file).size > 0)) {
+    if (Date.now() - start > 60000) throw new Error("no chunk written within 60 s");
+    await new Promise((r) => setTimeout(r, 10));
+  }
+  await new Promise((r) => setTimeout(r, 1500));
+  child.kill("SIGINT");
+  const code = await new Promise((r) => child.on("exit", r));
+  check(code === 0, `an interrupted run exits with 0 (${code})`);
+  const bytes = fs.readFileSync(file);
+  const readable = {
+    size: async () => BigInt(bytes.length),
+    read: async (offset, size) => new Uint8Array(bytes.buffer, bytes.byteOffset + Number(offset), Number(size)),
+  };
+  const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
+  const frameChannel = [...reader.channelsById.values()].find((c) => c.topic === "/aerie/frame");
+  const decode = decoderFor(reader.schemasById.get(frameChannel.schemaId));
+  const frames = [];
+  for await (const m of reader.readMessages({ topics: ["/aerie/frame"] })) frames.push(decode(m.data));
+  const counted = reader.statistics.channelMessageCounts.get(frameChannel.id);
+  check(BigInt(frames.length) === counted, `the summary counts every frame (${counted})`);
+  check(frames.length > 100 && frames[frames.length - 1].frame === BigInt(frames.length - 1),
+    `frames 0..${frames.length - 1}, none missing, the last chunk included`);
+}
+
+const modes = { complete, killed, interrupted };
+modes[mode]().then(
   () => process.exit(failures === 0 ? 0 : 1),
   (e) => { console.error(e); process.exit(1); },
 );
