@@ -54,7 +54,11 @@ void Simulation::declare_slots(SlotTable<Simulation>& t) {
 }
 
 Simulation::Simulation() = default;
-Simulation::~Simulation() = default;
+// The scheduler goes first: its background threads may still be running the last frame's
+// agents, which read the services (the neighbour index) destroyed after it otherwise.
+Simulation::~Simulation() {
+  scheduler_.reset();
+}
 
 Station* Simulation::station() const {
   return dynamic_cast<Station*>(parent());
