@@ -11,7 +11,7 @@ add_custom_command(OUTPUT ${wmm_cpp}
 add_library(aerie_hil OBJECT magnetic_model.cpp sensors.cpp ${wmm_cpp})
 add_library(aerie::hil ALIAS aerie_hil)
 aerie_module_includes(aerie_hil hil)
-target_link_libraries(aerie_hil PUBLIC aerie_base aerie_fdm aerie_flight PRIVATE aerie_options)
+target_link_libraries(aerie_hil PUBLIC aerie_base aerie_fdm aerie_mavlink aerie_flight PRIVATE aerie_options)
 
 aerie_add_test(aerie_hil_tests SOURCES test/magnetic_model_test.cpp test/sensors_test.cpp
   DEPS aerie_hil PREFIX hil)

@@ -81,9 +81,9 @@ double SensorSynth::perturb(const SensorError& e, double& drift, double dt_s, do
   return value + e.bias + drift + noise;
 }
 
-HilSensorSample SensorSynth::sensor(const flight::VehicleState& state, std::uint64_t time_us,
-                                    std::uint32_t groups) {
-  HilSensorSample& s = last_;
+mavlink::HilSensor SensorSynth::sensor(const flight::VehicleState& state, std::uint64_t time_us,
+                                       std::uint32_t groups) {
+  mavlink::HilSensor& s = last_;
   s.time_usec = time_us;
   s.fields_updated = groups;
   const double now_s = static_cast<double>(time_us) * 1e-6;
@@ -93,19 +93,19 @@ HilSensorSample SensorSynth::sensor(const flight::VehicleState& state, std::uint
     return static_cast<float>(any_error_ ? perturb(e, drift_[slot], dt_s, v) : v);
   };
 
-  if ((groups & sensor_bits::kAccel) != 0U) {
+  if ((groups & mavlink::hil_sensor_updated::kAccel) != 0U) {
     const Vec3& f = state.specific_force_body_mps2;
     s.xacc = err(errors_.accel_mps2, 0, f.x);
     s.yacc = err(errors_.accel_mps2, 1, f.y);
     s.zacc = err(errors_.accel_mps2, 2, f.z);
   }
-  if ((groups & sensor_bits::kGyro) != 0U) {
+  if ((groups & mavlink::hil_sensor_updated::kGyro) != 0U) {
     const Vec3& w = state.body_rates_rad_s;
     s.xgyro = err(errors_.gyro_rad_s, 3, w.x);
     s.ygyro = err(errors_.gyro_rad_s, 4, w.y);
     s.zgyro = err(errors_.gyro_rad_s, 5, w.z);
   }
-  if ((groups & sensor_bits::kMag) != 0U) {
+  if ((groups & mavlink::hil_sensor_updated::kMag) != 0U) {
     if (!field_valid_ || norm(state.position_ned_m - field_at_ned_m_) > kFieldRefresh_m) {
       field_ned_gauss_ = model_->field(state.position, decimal_year_).ned_nT * kGaussPerNt;
       field_at_ned_m_ = state.position_ned_m;
@@ -117,25 +117,26 @@ HilSensorSample SensorSynth::sensor(const flight::VehicleState& state, std::uint
     s.ymag = err(errors_.mag_gauss, 7, b.y);
     s.zmag = err(errors_.mag_gauss, 8, b.z);
   }
-  if ((groups & (sensor_bits::kBaro | sensor_bits::kDiffPressure)) != 0U) {
+  if ((groups &
+       (mavlink::hil_sensor_updated::kBaro | mavlink::hil_sensor_updated::kDiffPressure)) != 0U) {
     const fdm::AtmosphereSample air = atmosphere().at(units::m_to_ft(state.altitude_msl_m));
     const double p_pa = air.pressure_psf * kPsfToPa;
     const double t_k = air.temperature_R / fdm::jsbsim::kKelvinToRankine;
-    if ((groups & sensor_bits::kBaro) != 0U) {
+    if ((groups & mavlink::hil_sensor_updated::kBaro) != 0U) {
       const double p_hpa = err(errors_.baro_hpa, 9, p_pa * kHpaPerPa);
       s.abs_pressure = static_cast<float>(p_hpa);
       s.pressure_alt = static_cast<float>(pressure_altitude_m(p_hpa / kHpaPerPa));
       s.temperature = static_cast<float>(t_k - 273.15);
     }
-    if ((groups & sensor_bits::kDiffPressure) != 0U)
+    if ((groups & mavlink::hil_sensor_updated::kDiffPressure) != 0U)
       s.diff_pressure = err(errors_.diff_pressure_hpa, 10,
                             impact_pressure_pa(state.true_airspeed_mps, p_pa, t_k) * kHpaPerPa);
   }
   return s;
 }
 
-HilGpsSample SensorSynth::gps(const flight::VehicleState& state, std::uint64_t time_us) {
-  HilGpsSample g;
+mavlink::HilGps SensorSynth::gps(const flight::VehicleState& state, std::uint64_t time_us) {
+  mavlink::HilGps g;
   g.time_usec = time_us;
   g.fix_type = 3;
   g.eph = gps_.eph;

@@ -21,48 +21,17 @@
 #include "aerie/base/random.hpp"
 #include "aerie/flight/vehicle.hpp"
 #include "aerie/hil/magnetic_model.hpp"
+#include "aerie/mavlink/messages.hpp"
 
 namespace aerie::hil {
 
-// HIL_SENSOR.fields_updated bits, by sensor group. PX4 takes a group only when all of its
-// bits are set.
-namespace sensor_bits {
-inline constexpr std::uint32_t kAccel = 0x7U;           // bits 0-2
-inline constexpr std::uint32_t kGyro = 0x38U;           // bits 3-5
-inline constexpr std::uint32_t kMag = 0x1C0U;           // bits 6-8
-inline constexpr std::uint32_t kBaro = 0x1A00U;         // bits 9, 11, 12: pressure, altitude, temp
-inline constexpr std::uint32_t kDiffPressure = 0x400U;  // bit 10
-inline constexpr std::uint32_t kAll = kAccel | kGyro | kMag | kBaro | kDiffPressure;
-}  // namespace sensor_bits
-
-// HIL_SENSOR's fields, in its units.
-struct HilSensorSample {
-  std::uint64_t time_usec = 0;
-  float xacc = 0, yacc = 0, zacc = 0;     // m/s^2
-  float xgyro = 0, ygyro = 0, zgyro = 0;  // rad/s
-  float xmag = 0, ymag = 0, zmag = 0;     // gauss
-  float abs_pressure = 0;                 // hPa
-  float diff_pressure = 0;                // hPa
-  float pressure_alt = 0;                 // m
-  float temperature = 0;                  // degC
-  std::uint32_t fields_updated = 0;
-  std::uint8_t id = 0;
-};
-
-// HIL_GPS's fields, in its units.
-struct HilGpsSample {
-  std::uint64_t time_usec = 0;
-  std::uint8_t fix_type = 3;
-  std::int32_t lat = 0, lon = 0;        // degE7
-  std::int32_t alt = 0;                 // mm above mean sea level
-  std::uint16_t eph = 0, epv = 0;       // dilution of precision * 100
-  std::uint16_t vel = 0;                // ground speed, cm/s
-  std::int16_t vn = 0, ve = 0, vd = 0;  // cm/s
-  std::uint16_t cog = 0;                // cdeg in [0, 35999]; 65535 unknown
-  std::uint8_t satellites_visible = 0;
-  std::uint8_t id = 0;
-  std::uint16_t yaw = 0;  // 0: not given
-};
+// HIL_SENSOR.fields_updated groups: PX4 takes a group only when all of its bits are set.
+// (mavlink::hil_sensor_updated: accelerometer 0-2, gyroscope 3-5, magnetometer 6-8, barometer
+// 9, 11, 12, differential pressure 10.)
+inline constexpr std::uint32_t kAllSensorGroups =
+    mavlink::hil_sensor_updated::kAccel | mavlink::hil_sensor_updated::kGyro |
+    mavlink::hil_sensor_updated::kMag | mavlink::hil_sensor_updated::kBaro |
+    mavlink::hil_sensor_updated::kDiffPressure;
 
 // One sensor's errors, in that sensor's output unit: white noise (standard deviation), a
 // constant bias, and a random-walk drift (standard deviation growth per square root second).
@@ -98,11 +67,11 @@ class SensorSynth final {
               std::uint64_t seed = 0, std::uint64_t stream = 0,
               const MagneticModel& model = MagneticModel::wmm2025());
 
-  // The HIL_SENSOR of `state` at simulation time `time_us`; `groups` (sensor_bits) says which
-  // groups are fresh: only those are written (the others keep their last values) and flagged.
-  HilSensorSample sensor(const flight::VehicleState& state, std::uint64_t time_us,
-                         std::uint32_t groups = sensor_bits::kAll);
-  HilGpsSample gps(const flight::VehicleState& state, std::uint64_t time_us);
+  // The HIL_SENSOR of `state` at simulation time `time_us`; `groups` (hil_sensor_updated bits) says
+  // which groups are fresh: only those are written (the others keep their last values) and flagged.
+  mavlink::HilSensor sensor(const flight::VehicleState& state, std::uint64_t time_us,
+                            std::uint32_t groups = kAllSensorGroups);
+  mavlink::HilGps gps(const flight::VehicleState& state, std::uint64_t time_us);
 
   // The field (nT, NED) is evaluated once per this many metres moved: WMM varies by about
   // 1 nT per kilometre, far below a magnetometer's noise.
@@ -117,7 +86,7 @@ class SensorSynth final {
   GpsSettings gps_;
   Random random_;
   bool any_error_ = false;
-  HilSensorSample last_;
+  mavlink::HilSensor last_;
   // Random-walk states: accel xyz, gyro xyz, mag xyz, baro, diff, GPS position and velocity
   // north/east/down.
   std::array<double, 17> drift_{};

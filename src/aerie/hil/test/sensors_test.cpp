@@ -21,7 +21,7 @@ flight::VehicleState level_flight(double altitude_m = 1000.0) {
 
 TEST(Sensors, LevelFlightReadsMinusOneGOnZ) {
   SensorSynth synth(2026.0);
-  const HilSensorSample s = synth.sensor(level_flight(), 4000);
+  const mavlink::HilSensor s = synth.sensor(level_flight(), 4000);
   EXPECT_EQ(s.time_usec, 4000U);
   EXPECT_FLOAT_EQ(s.xacc, 0.0F);
   EXPECT_FLOAT_EQ(s.yacc, 0.0F);
@@ -33,7 +33,7 @@ TEST(Sensors, GyroscopeReadsBodyRates) {
   SensorSynth synth(2026.0);
   flight::VehicleState state = level_flight();
   state.body_rates_rad_s = {0.1, -0.2, 0.3};
-  const HilSensorSample s = synth.sensor(state, 0);
+  const mavlink::HilSensor s = synth.sensor(state, 0);
   EXPECT_FLOAT_EQ(s.xgyro, 0.1F);
   EXPECT_FLOAT_EQ(s.ygyro, -0.2F);
   EXPECT_FLOAT_EQ(s.zgyro, 0.3F);
@@ -50,7 +50,7 @@ TEST(Sensors, MagnetometerRotatesTheFieldIntoBodyAxes) {
   state.position = {0.0, 0.0, 0.0};
 
   SensorSynth level(2025.0, {}, {}, 0, 0, dipole);
-  HilSensorSample s = level.sensor(state, 0);
+  mavlink::HilSensor s = level.sensor(state, 0);
   EXPECT_NEAR(s.xmag, north_gauss, 1e-6);
   EXPECT_NEAR(s.ymag, 0.0, 1e-6);
   EXPECT_NEAR(s.zmag, 0.0, 1e-6);
@@ -85,7 +85,7 @@ TEST(Sensors, MagnetometerKeepsTheWmmTotalField) {
   state.phi_rad = 0.3;
   state.theta_rad = -0.2;
   state.psi_rad = 2.0;
-  const HilSensorSample s = synth.sensor(state, 0);
+  const mavlink::HilSensor s = synth.sensor(state, 0);
   const double f = MagneticModel::wmm2025().field(state.position, 2026.0).total_nT * 1e-5;
   EXPECT_NEAR(std::sqrt(s.xmag * s.xmag + s.ymag * s.ymag + s.zmag * s.zmag), f, 1e-6);
 }
@@ -93,11 +93,11 @@ TEST(Sensors, MagnetometerKeepsTheWmmTotalField) {
 // 1976 U.S. Standard Atmosphere table at 1000 m geometric: 898.76 hPa, 281.651 K.
 TEST(Sensors, BarometerFollowsTheStandardAtmosphere) {
   SensorSynth synth(2026.0);
-  const HilSensorSample s = synth.sensor(level_flight(1000.0), 0);
+  const mavlink::HilSensor s = synth.sensor(level_flight(1000.0), 0);
   EXPECT_NEAR(s.abs_pressure, 898.76, 0.02);
   EXPECT_NEAR(s.temperature, 281.651 - 273.15, 0.01);
   EXPECT_NEAR(s.pressure_alt, 999.84, 0.2);  // 1000 m geometric is 999.84 m geopotential
-  const HilSensorSample sea = synth.sensor(level_flight(0.0), 0);
+  const mavlink::HilSensor sea = synth.sensor(level_flight(0.0), 0);
   EXPECT_NEAR(sea.abs_pressure, 1013.25, 0.01);
   EXPECT_NEAR(sea.temperature, 15.0, 0.01);
   EXPECT_NEAR(sea.pressure_alt, 0.0, 0.05);
@@ -115,7 +115,7 @@ TEST(Sensors, DifferentialPressureFromAirspeed) {
   SensorSynth synth(2026.0);
   flight::VehicleState state = level_flight(0.0);
   state.true_airspeed_mps = 30.0;
-  const HilSensorSample s = synth.sensor(state, 0);
+  const mavlink::HilSensor s = synth.sensor(state, 0);
   EXPECT_GT(s.diff_pressure, 5.5125);
   EXPECT_NEAR(s.diff_pressure, 5.523, 0.002);
   state.true_airspeed_mps = 0.0;
@@ -128,7 +128,8 @@ TEST(Sensors, OnlyFreshGroupsAreWrittenAndFlagged) {
   (void)synth.sensor(state, 0);
   state.specific_force_body_mps2 = {1.0, 2.0, 3.0};
   state.body_rates_rad_s = {0.5, 0.5, 0.5};
-  const HilSensorSample s = synth.sensor(state, 4000, sensor_bits::kGyro | sensor_bits::kBaro);
+  const mavlink::HilSensor s = synth.sensor(
+      state, 4000, mavlink::hil_sensor_updated::kGyro | mavlink::hil_sensor_updated::kBaro);
   EXPECT_EQ(s.fields_updated, 0x1A38U);
   EXPECT_FLOAT_EQ(s.xgyro, 0.5F);
   EXPECT_NEAR(s.zacc, -9.80665, 1e-5);  // stale accelerometer keeps its last value
@@ -140,7 +141,7 @@ TEST(Sensors, GpsGivesAThreeDimensionalFixInMavlinkUnits) {
   state.position.lat_rad = units::deg_to_rad(-33.8688197);
   state.position.lon_rad = units::deg_to_rad(151.2092955);
   state.velocity_ned_mps = {0.0, 20.0, -1.5};  // east, climbing
-  const HilGpsSample g = synth.gps(state, 100000);
+  const mavlink::HilGps g = synth.gps(state, 100000);
   EXPECT_EQ(g.fix_type, 3);
   EXPECT_EQ(g.lat, -338688197);
   EXPECT_EQ(g.lon, 1512092955);
@@ -168,7 +169,7 @@ TEST(Sensors, ErrorsAreOffByDefaultAndSeededWhenOn) {
     SensorSynth synth(2026.0, errors, {}, seed, 7);
     std::vector<float> out;
     for (int i = 0; i < 50; ++i) {
-      const HilSensorSample s = synth.sensor(state, i * 4000ULL);
+      const mavlink::HilSensor s = synth.sensor(state, i * 4000ULL);
       out.push_back(s.zacc);
       out.push_back(s.abs_pressure);
       out.push_back(static_cast<float>(synth.gps(state, i * 4000ULL).lat));
