@@ -121,7 +121,13 @@ void FlightModel::update_tc(const core::FrameContext& ctx) {
   if (!model_ || state_.failed) return;
   const double dt = 1.0 / rate_hz_;
   // Frame k ends at t_k = k / frameRate; step until the engine's time reaches it.
+  bool fresh = true;  // vehicle_ holds the state the first step starts from
   while (static_cast<double>(steps_) * dt < ctx.time_s - 1e-9) {
+    if (step_observer_ != nullptr) {
+      if (!fresh) publish();
+      fresh = false;
+      step_observer_->before_step(*this, vehicle_);
+    }
     model_->step(state_, dt);
     ++steps_;
     if (state_.failed) break;

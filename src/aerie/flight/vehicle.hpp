@@ -42,6 +42,18 @@ struct VehicleState {
   bool failed = false;  // the vehicle no longer flies (crashed, or left its envelope)
 };
 
+class VehicleDynamics;
+
+// Sees every step of a vehicle's dynamics, for an autopilot that runs at the dynamics' rate
+// rather than the frame's: PixhawkAP sends its sensors and applies the autopilot's answer at
+// every step, as PX4's simulators do.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  // Before each step, with the state that step starts from; may call vehicle.command().
+  virtual void before_step(VehicleDynamics& vehicle, const VehicleState& state) = 0;
+};
+
 // A vehicle's dynamics system (the UAV's `dynamicsModel`). FlightModel is one.
 class VehicleDynamics : public core::System {
  public:
@@ -58,6 +70,12 @@ class VehicleDynamics : public core::System {
   virtual double trim_pitch_rad() const = 0;
 
   bool failed() const { return vehicle_state().failed; }
+
+  // One observer (or none) called before each step; set during set-up (engage).
+  void set_step_observer(StepObserver* observer) { step_observer_ = observer; }
+
+ protected:
+  StepObserver* step_observer_ = nullptr;
 };
 
 }  // namespace aerie::flight

@@ -1,0 +1,57 @@
+#pragma once
+// HilService: what the hardware-in-the-loop autopilots of one simulation share: the I/O
+// thread (io::IoService) that owns their sockets and serial ports, their MAVLink links, and a
+// pump thread that hands the frames they queued to the transports. The pump is why a
+// time-critical thread never makes a system call: a frame only appends encoded bytes to a
+// link's outbox; the pump looks at every outbox each 200 us, or at once when kicked by a UAV
+// about to wait for its autopilot in lockstep.
+
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "aerie/core/service.hpp"
+#include "aerie/hil/mavlink_link.hpp"
+#include "aerie/io/io_service.hpp"
+
+namespace aerie::hil {
+
+class PixhawkAP;
+
+class HilService final : public core::Service {
+ public:
+  HilService();
+  ~HilService() override;
+
+  // Set-up (main thread): the link for `url`, opened on first use; throws io::UrlError on a
+  // bad URL. `user` names the UAV: a second UAV asking for a URL another one holds is refused
+  // (std::invalid_argument), while one UAV may use a link for both sensors and commands.
+  MavlinkLink& link(const std::string& url, std::uint8_t own_system, std::uint8_t autopilot_system,
+                    const std::string& user);
+
+  // Set-up: `ap` reports its counters when the service ends (the end of the run, before the
+  // players are destroyed).
+  void enroll(const PixhawkAP* ap);
+
+  // Any thread: wakes the pump now (a lockstep UAV that is about to wait).
+  void kick();
+
+ private:
+  void pump();
+
+  io::IoService io_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool kicked_ = false;
+  bool stop_ = false;
+  std::map<std::string, std::pair<std::string, std::unique_ptr<MavlinkLink>>> links_;
+  std::vector<const PixhawkAP*> enrolled_;
+  std::thread pump_;
+};
+
+}  // namespace aerie::hil

@@ -1,0 +1,502 @@
+#include "aerie/hil/pixhawk_ap.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "aerie/base/units.hpp"
+#include "aerie/core/errors.hpp"
+#include "aerie/core/factory.hpp"
+#include "aerie/core/player.hpp"
+#include "aerie/core/simulation.hpp"
+#include "aerie/edl/source.hpp"
+#include "aerie/hil/hil_service.hpp"
+#include "aerie/io/url.hpp"
+
+namespace aerie::hil {
+
+namespace {
+const core::Registration<PixhawkAP, flight::SwarmAutopilot> kPixhawkAPType{
+    "PixhawkAP",
+    "A real autopilot in the loop over MAVLink (PX4 on a Pixhawk, PX4 SITL, aerie-autopilot): "
+    "sensors out and actuators in at each flight-model step, dynamic waypoints by reposition, "
+    "mission or offboard; held by an internal SimAP until armed, and on a lost link."};
+
+constexpr std::uint8_t kAutopilotComponent = 1;  // MAV_COMP_ID_AUTOPILOT1
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+std::int32_t deg_e7(double rad) {
+  return static_cast<std::int32_t>(std::lround(units::rad_to_deg(rad) * 1e7));
+}
+
+const char* phase_name(PixhawkAP::Phase p) {
+  switch (p) {
+    case PixhawkAP::Phase::Holding:
+      return "holding";
+    case PixhawkAP::Phase::Flying:
+      return "flying";
+    case PixhawkAP::Phase::Failsafe:
+      return "failsafe";
+  }
+  return "?";
+}
+}  // namespace
+
+void PixhawkAP::declare_slots(core::SlotTable<PixhawkAP>& t) {
+  t.string("link", &PixhawkAP::link_url_,
+           "Sensors and actuators: serial:///dev/ttyACM0:921600, udpin://, udpout://, tcpin://, "
+           "tcpout://HOST:PORT");
+  t.string("commandLink", &PixhawkAP::command_url_,
+           "Heartbeats, commands, mode and missions (empty: the same as link)");
+  t.integer("systemId", &PixhawkAP::system_id_, "The autopilot's MAVLink system id").range(1, 255);
+  t.integer("ownSystemId", &PixhawkAP::own_system_id_, "aerie's MAVLink system id").range(1, 255);
+  t.boolean("lockstep", &PixhawkAP::lockstep_,
+            "Each step waits for the autopilot's answer to its sensor message (PX4 SITL)");
+  t.identifier("waypointMethod", &PixhawkAP::waypoint_method_,
+               {{"reposition", WaypointMethod::Reposition},
+                {"mission", WaypointMethod::Mission},
+                {"offboard", WaypointMethod::Offboard}},
+               "How dynamic waypoints go out: DO_REPOSITION, a one-item mission, or an offboard "
+               "SET_POSITION_TARGET_GLOBAL_INT stream");
+  t.identifier("failsafe", &PixhawkAP::failsafe_,
+               {{"loiter", FailsafeAction::Loiter}, {"cutThrottle", FailsafeAction::CutThrottle}},
+               "On a lost link: circle where the UAV was (internal SimAP), or cut the motor");
+  t.time("linkTimeout", &PixhawkAP::link_timeout_s_,
+         "No answer for this long (simulated time) is a lost link")
+      .range(0.01, 3600);
+  t.time("lockstepTimeout", &PixhawkAP::lockstep_timeout_s_,
+         "Longest wait (wall time) for one answer in lockstep")
+      .range(0.001, 60);
+  t.time("connectTimeout", &PixhawkAP::connect_timeout_s_,
+         "Lockstep: how long the first step waits for the autopilot to connect and answer")
+      .range(0, 3600);
+  t.frequency("gpsRate", &PixhawkAP::gps_rate_hz_, "HIL_GPS rate").range(0.1, 1000);
+  t.time("waypointInterval", &PixhawkAP::waypoint_interval_s_,
+         "Least time between two waypoints sent (a newer one replaces one still in flight)")
+      .range(0, 60);
+  t.number("date", &PixhawkAP::date_year_,
+           "Decimal year of the magnetic field (WMM-2025: 2025.0 to 2030.0)")
+      .range(2025.0, 2030.0);
+  t.boolean("arm", &PixhawkAP::arm_, "Arm the autopilot and set its mode (else wait for it)");
+  t.integer("aileronOutput", &PixhawkAP::aileron_output_, "Actuator output of the ailerons")
+      .range(0, 15);
+  t.integer("elevatorOutput", &PixhawkAP::elevator_output_, "Actuator output of the elevator")
+      .range(0, 15);
+  t.integer("rudderOutput", &PixhawkAP::rudder_output_, "Actuator output of the rudder")
+      .range(0, 15);
+  t.integer("throttleOutput", &PixhawkAP::throttle_output_, "Actuator output of the motor")
+      .range(0, 15);
+  t.number("aileronScale", &PixhawkAP::aileron_scale_, "Aileron command per output").range(-10, 10);
+  t.number("elevatorScale", &PixhawkAP::elevator_scale_, "Elevator command per output")
+      .range(-10, 10);
+  t.number("rudderScale", &PixhawkAP::rudder_scale_, "Rudder command per output").range(-10, 10);
+  t.number("throttleScale", &PixhawkAP::throttle_scale_, "Throttle command per output")
+      .range(-10, 10);
+}
+
+PixhawkAP::PixhawkAP() {
+  hold_ = static_cast<flight::SimAP*>(adopt(std::make_unique<flight::SimAP>(), "holdPilot"));
+}
+
+// The HilService (destroyed before the players) printed the report and closed the links.
+PixhawkAP::~PixhawkAP() = default;
+
+void PixhawkAP::validate(edl::Diagnostics& diags) const {
+  if (link_url_.empty()) {
+    diags.error(location(),
+                "PixhawkAP: give the autopilot's `link` (e.g. \"tcpin://127.0.0.1:4560\")");
+  }
+  for (const std::string* url : {&link_url_, &command_url_}) {
+    if (url->empty()) continue;
+    const io::ParsedUrl parsed = io::parse_url(*url);
+    if (!parsed) {
+      diags.error(location(),
+                  "PixhawkAP: " + std::string(url == &link_url_ ? "link" : "commandLink") + " \"" +
+                      *url + "\": " + parsed.error);
+    }
+  }
+}
+
+void PixhawkAP::reset(core::Simulation& sim) {
+  name_ = owner() != nullptr && !owner()->label().empty() ? owner()->label()
+                                                          : "uav " + std::to_string(owner()->id());
+  service_ = &sim.service<HilService>();
+  service_->enroll(this);
+  try {
+    link_ = &service_->link(link_url_, static_cast<std::uint8_t>(own_system_id_),
+                            static_cast<std::uint8_t>(system_id_), name_);
+    command_link_ = command_url_.empty()
+                        ? link_
+                        : &service_->link(command_url_, static_cast<std::uint8_t>(own_system_id_),
+                                          static_cast<std::uint8_t>(system_id_), name_);
+  } catch (const std::exception& e) {
+    throw core::ScenarioError(*this, std::string("PixhawkAP: ") + e.what());
+  }
+  synth_ =
+      std::make_unique<SensorSynth>(date_year_, SensorErrors{}, GpsSettings{}, 0, owner()->id());
+  phase_ = Phase::Holding;
+  counters_ = {};
+  next_heartbeat_s_ = next_command_s_ = next_gps_s_ = next_setpoint_s_ = 0.0;
+  last_answers_ = link_->answers();
+  last_answer_s_ = -1e9;
+  synced_ = false;
+  waiting_ = true;
+  connect_tried_ = false;
+  sent_ = item_ = {};
+  in_flight_ = false;
+  upload_ = Upload::Idle;
+  mission_mode_sent_ = false;
+}
+
+void PixhawkAP::engage(flight::VehicleDynamics& vehicle) {
+  SwarmAutopilot::engage(vehicle);
+  hold_->engage(vehicle);
+  held_commands_ = vehicle.trim_commands();
+  vehicle.set_step_observer(this);
+}
+
+void PixhawkAP::log(const std::string& line) const {
+  std::ostringstream out;
+  out << name_ << ": " << line << '\n';
+  std::cerr << out.str() << std::flush;
+}
+
+std::string PixhawkAP::report_line() const {
+  const HilCounters& c = counters_;
+  std::ostringstream out;
+  out << "PixhawkAP " << link_url_ << ": " << phase_name(phase_) << ", link "
+      << (link_ != nullptr ? io::link_state_name(link_->state()) : "none") << ", " << c.sensors_sent
+      << " sensor messages, " << c.gps_sent << " GPS, " << c.answers << " answers, "
+      << c.lockstep_waits << " lockstep waits (" << c.lockstep_timeouts << " timed out), "
+      << c.link_losses << " link losses, " << c.recoveries << " recoveries, " << c.waypoints_sent
+      << " waypoints sent, " << c.waypoints_acknowledged << " acknowledged";
+  if (c.waypoints_acknowledged > 0) {
+    out.precision(3);
+    out << " (latency mean " << c.waypoint_latency_sum_ms / c.waypoints_acknowledged << " ms, max "
+        << c.waypoint_latency_max_ms << " ms)";
+  }
+  return out.str();
+}
+
+flight::ActuatorCommands PixhawkAP::map_controls(const ReceivedControls& c) const {
+  flight::ActuatorCommands out;
+  if (c.from_hil_controls) {
+    out.aileron = c.outputs[0];
+    out.elevator = c.outputs[1];
+    out.rudder = c.outputs[2];
+    out.throttle = c.outputs[3];
+  } else {
+    out.aileron = aileron_scale_ * c.outputs[static_cast<std::size_t>(aileron_output_)];
+    out.elevator = elevator_scale_ * c.outputs[static_cast<std::size_t>(elevator_output_)];
+    out.rudder = rudder_scale_ * c.outputs[static_cast<std::size_t>(rudder_output_)];
+    out.throttle = throttle_scale_ * c.outputs[static_cast<std::size_t>(throttle_output_)];
+  }
+  // A hostile or broken peer may send anything: keep the engine's inputs in range.
+  const auto clamp = [](double v, double lo, double hi) {
+    return std::isfinite(v) ? std::fmin(hi, std::fmax(lo, v)) : 0.0;
+  };
+  out.aileron = clamp(out.aileron, -1.0, 1.0);
+  out.elevator = clamp(out.elevator, -1.0, 1.0);
+  out.rudder = clamp(out.rudder, -1.0, 1.0);
+  out.throttle = clamp(out.throttle, 0.0, 1.0);
+  return out;
+}
+
+void PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) {
+  const auto time_us = static_cast<std::uint64_t>(std::llround(state.time_s * 1e6));
+  link_->queue(synth_->sensor(state, time_us));
+  ++counters_.sensors_sent;
+  if (state.time_s + 1e-9 >= next_gps_s_) {
+    link_->queue(synth_->gps(state, time_us));
+    ++counters_.gps_sent;
+    next_gps_s_ = state.time_s + 1.0 / gps_rate_hz_;
+  }
+  if (lockstep_) {
+    if (!synced_ && !connect_tried_ && connect_timeout_s_ > 0.0) {
+      // PX4 SITL connects when it is ready and blocks on its first sensor message: wait for it,
+      // repeating the message (the first went nowhere if nobody was connected yet).
+      connect_tried_ = true;
+      const std::int64_t deadline =
+          steady_ns() + static_cast<std::int64_t>(connect_timeout_s_ * 1e9);
+      while (steady_ns() < deadline) {
+        service_->kick();
+        if (link_->wait_for_answer(time_us, 0.1)) break;
+        link_->queue(synth_->sensor(state, time_us));
+      }
+      if (!link_->answered(time_us))
+        log("no answer within connectTimeout: not waiting for the autopilot until it answers");
+    }
+    if (link_->answers() > 0) synced_ = true;
+    if (synced_ && waiting_ && !link_->answered(time_us)) {
+      ++counters_.lockstep_waits;
+      service_->kick();
+      if (!link_->wait_for_answer(time_us, lockstep_timeout_s_)) {
+        ++counters_.lockstep_timeouts;
+        waiting_ = false;  // until it answers again (update_tc)
+      }
+    }
+  }
+  if (phase_ == Phase::Flying) {
+    ReceivedControls c;
+    if (link_->latest_controls(c)) vehicle.command(map_controls(c));
+  }
+}
+
+void PixhawkAP::command(std::uint16_t cmd, std::array<float, 7> p) {
+  mavlink::CommandLong m;
+  m.command = cmd;
+  m.target_system = static_cast<std::uint8_t>(system_id_);
+  m.target_component = kAutopilotComponent;
+  m.param1 = p[0];
+  m.param2 = p[1];
+  m.param3 = p[2];
+  m.param4 = p[3];
+  m.param5 = p[4];
+  m.param6 = p[5];
+  m.param7 = p[6];
+  command_link_->queue(m);
+}
+
+void PixhawkAP::send_heartbeat() {
+  mavlink::Heartbeat hb;
+  hb.type = mavlink::mav_type::kGcs;
+  hb.autopilot = mavlink::mav_autopilot::kInvalid;
+  hb.system_status = mavlink::mav_state::kActive;
+  command_link_->queue(hb);
+  if (link_ != command_link_) link_->queue(hb);
+}
+
+bool PixhawkAP::in_mode(std::uint32_t custom_mode) const {
+  const std::uint8_t main = mavlink::px4::main_mode(custom_mode);
+  const std::uint8_t sub = mavlink::px4::sub_mode(custom_mode);
+  if (waypoint_method_ == WaypointMethod::Offboard) return main == mavlink::px4::kMainOffboard;
+  return main == mavlink::px4::kMainAuto &&
+         (sub == mavlink::px4::kSubAutoLoiter || sub == mavlink::px4::kSubAutoMission);
+}
+
+void PixhawkAP::drive_mode(double now_s, const AutopilotHeartbeat& hb) {
+  if (!arm_ || hb.count == 0 || now_s < next_command_s_) return;
+  next_command_s_ = now_s + 1.0;
+  if (!in_mode(hb.custom_mode)) {
+    const bool offboard = waypoint_method_ == WaypointMethod::Offboard;
+    command(mavlink::mav_cmd::kDoSetMode,
+            {float(mavlink::mav_mode_flag::kCustomModeEnabled),
+             float(offboard ? mavlink::px4::kMainOffboard : mavlink::px4::kMainAuto),
+             float(offboard ? 0 : mavlink::px4::kSubAutoLoiter), 0, 0, 0, 0});
+  } else if (!hb.armed()) {
+    command(mavlink::mav_cmd::kComponentArmDisarm, {1, 0, 0, 0, 0, 0, 0});
+  }
+}
+
+void PixhawkAP::count_acknowledged(std::int64_t ack_wall_ns) {
+  const double ms = static_cast<double>(ack_wall_ns - in_flight_wall_ns_) * 1e-6;
+  ++counters_.waypoints_acknowledged;
+  counters_.waypoint_latency_sum_ms += ms;
+  counters_.waypoint_latency_max_ms = std::fmax(counters_.waypoint_latency_max_ms, ms);
+}
+
+void PixhawkAP::handle_events(double now_s) {
+  events_.clear();
+  command_link_->drain_events(events_, lockstep_);
+  if (link_ != command_link_) link_->drain_events(events_, lockstep_);
+  for (const LinkEvent& e : events_) {
+    switch (e.kind) {
+      case LinkEvent::Kind::CommandAck:
+        if (e.a == mavlink::mav_cmd::kDoReposition && in_flight_ &&
+            waypoint_method_ == WaypointMethod::Reposition) {
+          in_flight_ = false;
+          if (e.b == mavlink::mav_result::kAccepted) {
+            count_acknowledged(e.wall_ns);
+          } else {
+            sent_.valid = false;  // send it again
+          }
+        }
+        break;
+      case LinkEvent::Kind::MessageInterval: {
+        mavlink::CommandAck ack;
+        ack.command = mavlink::mav_cmd::kSetMessageInterval;
+        ack.result = mavlink::mav_result::kUnsupported;  // HIL_STATE_QUATERNION: not yet
+        ack.target_system = static_cast<std::uint8_t>(system_id_);
+        link_->queue(ack);
+        break;
+      }
+      case LinkEvent::Kind::MissionRequest:
+        if (upload_ != Upload::Idle && e.a == 0) send_mission_item();
+        break;
+      case LinkEvent::Kind::MissionAck:
+        if (upload_ == Upload::Idle) break;
+        upload_ = Upload::Idle;
+        in_flight_ = false;
+        if (e.a == mavlink::mav_mission_result::kAccepted) {
+          count_acknowledged(e.wall_ns);
+          sent_ = item_;
+          if (!mission_mode_sent_) {
+            command(
+                mavlink::mav_cmd::kDoSetMode,
+                {float(mavlink::mav_mode_flag::kCustomModeEnabled), float(mavlink::px4::kMainAuto),
+                 float(mavlink::px4::kSubAutoMission), 0, 0, 0, 0});
+            mission_mode_sent_ = true;
+          }
+        } else {
+          log("MISSION_ACK refused the waypoint (result " + std::to_string(e.a) + ")");
+          sent_.valid = false;
+        }
+        break;
+      case LinkEvent::Kind::MissionCurrent:
+      case LinkEvent::Kind::MissionItemReached:
+        break;
+    }
+  }
+  (void)now_s;
+}
+
+void PixhawkAP::send_mission_item() {
+  item_ = waypoint();  // the newest waypoint replaces one still being uploaded
+  mavlink::MissionItemInt m;
+  m.seq = 0;
+  m.command = mavlink::mav_cmd::kNavWaypoint;
+  m.target_system = static_cast<std::uint8_t>(system_id_);
+  m.target_component = kAutopilotComponent;
+  m.frame = mavlink::mav_frame::kGlobal;  // altitude above mean sea level
+  m.current = 1;
+  m.autocontinue = 1;
+  m.x = deg_e7(item_.geodetic.lat_rad);
+  m.y = deg_e7(item_.geodetic.lon_rad);
+  m.z = static_cast<float>(item_.geodetic.alt_m);
+  command_link_->queue(m);
+  upload_ = Upload::Sending;
+}
+
+void PixhawkAP::send_waypoint(double now_s) {
+  const flight::DynamicWaypoint& wp = waypoint();
+  if (!wp.valid) return;
+  if (waypoint_method_ == WaypointMethod::Offboard) {
+    if (now_s + 1e-9 < next_setpoint_s_) return;
+    next_setpoint_s_ = now_s + 0.1;  // PX4 leaves offboard when the stream stops for 0.5 s
+    mavlink::SetPositionTargetGlobalInt m;
+    m.time_boot_ms = static_cast<std::uint32_t>(now_s * 1000.0);
+    m.target_system = static_cast<std::uint8_t>(system_id_);
+    m.target_component = kAutopilotComponent;
+    m.coordinate_frame = mavlink::mav_frame::kGlobalInt;
+    m.lat_int = deg_e7(wp.geodetic.lat_rad);
+    m.lon_int = deg_e7(wp.geodetic.lon_rad);
+    m.alt = static_cast<float>(wp.geodetic.alt_m);
+    namespace tm = mavlink::position_target_typemask;
+    m.type_mask = tm::kVxIgnore | tm::kVyIgnore | tm::kVzIgnore | tm::kAxIgnore | tm::kAyIgnore |
+                  tm::kAzIgnore | tm::kYawIgnore | tm::kYawRateIgnore;
+    command_link_->queue(m);
+    ++counters_.waypoints_sent;
+    return;
+  }
+  const bool changed = !sent_.valid || norm(wp.ned_m - sent_.ned_m) > 0.5 ||
+                       std::fabs(wp.geodetic.alt_m - sent_.geodetic.alt_m) > 0.5;
+  const bool stale = in_flight_ && now_s - in_flight_since_s_ > 1.0;  // no answer: again
+  if (stale) {
+    ++retries_;
+    in_flight_ = false;
+    upload_ = Upload::Idle;
+  }
+  if (!changed && !stale) return;
+  if (in_flight_ && now_s - in_flight_since_s_ < waypoint_interval_s_) return;
+  in_flight_ = true;
+  in_flight_since_s_ = now_s;
+  in_flight_wall_ns_ = steady_ns();
+  ++counters_.waypoints_sent;
+  if (waypoint_method_ == WaypointMethod::Reposition) {
+    // param2 = 1: MAV_DO_REPOSITION_FLAGS_CHANGE_MODE (PX4 switches to Hold and goes there).
+    command(mavlink::mav_cmd::kDoReposition,
+            {-1.0F, 1.0F, 0.0F, kNaN, static_cast<float>(units::rad_to_deg(wp.geodetic.lat_rad)),
+             static_cast<float>(units::rad_to_deg(wp.geodetic.lon_rad)),
+             static_cast<float>(wp.geodetic.alt_m)});
+    sent_ = wp;
+  } else {
+    mavlink::MissionCount m;
+    m.count = 1;
+    m.target_system = static_cast<std::uint8_t>(system_id_);
+    m.target_component = kAutopilotComponent;
+    m.mission_type = mavlink::mav_mission_type::kMission;
+    command_link_->queue(m);
+    upload_ = Upload::Counting;
+  }
+}
+
+void PixhawkAP::enter_failsafe(double now_s) {
+  phase_ = Phase::Failsafe;
+  ++counters_.link_losses;
+  const flight::VehicleState& s = vehicle()->vehicle_state();
+  log("link lost (no answer for " + std::to_string(now_s - last_answer_s_) + " s): failsafe " +
+      (failsafe_ == FailsafeAction::Loiter ? "loiter" : "cutThrottle"));
+  held_commands_ = vehicle()->commands();
+  hold_->engage(*vehicle());
+  hold_->set_mode(flight::AutopilotMode::Loiter);
+  hold_->set_waypoint(s.position.lat_rad, s.position.lon_rad, s.altitude_msl_m);
+}
+
+void PixhawkAP::update_tc(const core::FrameContext& ctx) {
+  flight::VehicleDynamics* v = vehicle();
+  if (v == nullptr || v->failed()) return;
+  const double now = ctx.time_s - ctx.dt_s;  // the frame starts here
+  handle_events(now);
+  if (now + 1e-9 >= next_heartbeat_s_) {
+    send_heartbeat();
+    next_heartbeat_s_ = now + 1.0;
+  }
+  const std::uint64_t answers = link_->answers();
+  if (answers != last_answers_) {
+    counters_.answers += answers - last_answers_;
+    last_answers_ = answers;
+    last_answer_s_ = now;
+    waiting_ = true;
+  }
+  const bool alive = now - last_answer_s_ <= link_timeout_s_;
+  const AutopilotHeartbeat hb = command_link_->heartbeat();
+  switch (phase_) {
+    case Phase::Holding:
+      hold_->update_tc(ctx);
+      drive_mode(now, hb);
+      if (waypoint_method_ == WaypointMethod::Offboard && hb.count > 0) send_waypoint(now);
+      if (alive && hb.count > 0 && hb.armed() && in_mode(hb.custom_mode)) {
+        phase_ = Phase::Flying;
+        ++counters_.handovers;
+        sent_.valid = false;
+        in_flight_ = false;
+        upload_ = Upload::Idle;
+        log("autopilot armed and in its mode: it flies the UAV now");
+      }
+      break;
+    case Phase::Flying:
+      if (!alive) {
+        enter_failsafe(now);
+        break;
+      }
+      if (hb.count > 0 && !hb.armed()) {
+        log("autopilot disarmed: SimAP holds the UAV");
+        hold_->engage(*v);
+        hold_->set_mode(flight::AutopilotMode::Waypoint);
+        phase_ = Phase::Holding;
+        break;
+      }
+      send_waypoint(now);
+      break;
+    case Phase::Failsafe:
+      if (failsafe_ == FailsafeAction::Loiter) {
+        hold_->update_tc(ctx);
+      } else {
+        flight::ActuatorCommands c = held_commands_;
+        c.throttle = 0.0;
+        v->command(c);
+      }
+      if (alive) {
+        ++counters_.recoveries;
+        log("link back: the autopilot takes over again once armed and in its mode");
+        hold_->set_mode(flight::AutopilotMode::Loiter);
+        phase_ = Phase::Holding;
+      }
+      break;
+  }
+}
+
+}  // namespace aerie::hil

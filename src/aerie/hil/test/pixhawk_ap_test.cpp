@@ -1,0 +1,226 @@
+// PixhawkAP in a simulation, against a MAVLink peer on real sockets (test_peer.hpp): links from
+// URLs, sensors out and controls in at every flight-model step through the channel map,
+// arming and mode, the three waypoint methods, lockstep reproducibility, and the failsafe on
+// a lost link with recovery.
+#include "aerie/hil/pixhawk_ap.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "aerie/base/units.hpp"
+#include "aerie/core/clock.hpp"
+#include "aerie/core/scenario.hpp"
+#include "aerie/core/simulation.hpp"
+#include "aerie/flight/uav.hpp"
+#include "aerie/hil/magnetic_model.hpp"
+#include "aerie/hil/test/test_peer.hpp"
+
+namespace aerie::hil {
+namespace {
+
+struct Ports {
+  int sensor;
+  int command;
+};
+
+// p.command 0: one link for everything (a USB Pixhawk).
+std::string scenario(const Ports& p, const std::string& pilot_slots) {
+  const std::string command =
+      p.command == 0 ? "" : " commandLink: \"udpin://127.0.0.1:" + std::to_string(p.command) + "\"";
+  return "( Station simulation: ( Simulation latitude: ( Degrees 39.0 ) longitude: ( Degrees "
+         "-104.9 ) frameRate: ( Hertz 50 ) numTcThreads: 1 numBgThreads: 0 players: {\n"
+         "  p1: ( UAV id: 1 initAlt: ( Feet 14000 ) initHeading: ( Degrees 0 ) initVelocity: ( "
+         "Knots 45 )\n"
+         "    dynamicsModel: ( FlightModel aircraft: \"aircraft/rascal110\" rate: ( Hertz 250 ) )\n"
+         "    pilot: ( PixhawkAP link: \"tcpin://127.0.0.1:" +
+         std::to_string(p.sensor) + "\"" + command + " systemId: 1 connectTimeout: ( Seconds 5 ) " +
+         pilot_slots + " ) ) } ) )\n";
+}
+
+struct Run {
+  std::unique_ptr<core::LoadedScenario> loaded;
+  core::ManualClock clock;
+  core::Simulation& sim() { return loaded->sim(); }
+  flight::UAV& uav() { return *dynamic_cast<flight::UAV*>(sim().players()[0]); }
+  PixhawkAP& pilot() { return *dynamic_cast<PixhawkAP*>(uav().pilot()); }
+  // Without lockstep nothing waits for the peer: a frame every `pace` of wall time lets it
+  // keep up (faster than real time still).
+  std::chrono::microseconds pace{0};
+  void step() {
+    sim().step(clock);
+    if (pace.count() > 0) std::this_thread::sleep_for(pace);
+  }
+  void frames(int n) {
+    for (int k = 0; k < n; ++k) step();
+  }
+  // Steps until `done` or `max` frames; true if done.
+  template <class F>
+  bool until(F done, int max) {
+    for (int k = 0; k < max; ++k) {
+      if (done()) return true;
+      step();
+    }
+    return done();
+  }
+};
+
+std::unique_ptr<Run> start(const Ports& p, const std::string& slots) {
+  auto run = std::make_unique<Run>();
+  run->loaded = core::load_scenario_text(scenario(p, slots), "hil.edl");
+  EXPECT_TRUE(run->loaded->station) << run->loaded->diags.format(run->loaded->sources);
+  run->sim().initialize(1);
+  if (slots.find("lockstep: true") == std::string::npos) run->pace = std::chrono::milliseconds(2);
+  return run;
+}
+
+std::string peer_sensor(const Ports& p) {
+  return "tcpout://127.0.0.1:" + std::to_string(p.sensor);
+}
+std::string peer_command(const Ports& p) {
+  return p.command == 0 ? "" : "udpout://127.0.0.1:" + std::to_string(p.command);
+}
+
+TEST(PixhawkAP, ArmsTakesOverAndFliesThroughTheChannelMap) {
+  const Ports ports{34561, 34661};
+  test::TestPeer peer(peer_sensor(ports), peer_command(ports));
+  auto run = start(ports, "lockstep: true");
+  PixhawkAP& ap = run->pilot();
+  EXPECT_EQ(ap.phase(), PixhawkAP::Phase::Holding);
+  ASSERT_TRUE(run->until([&] { return ap.phase() == PixhawkAP::Phase::Flying; }, 1500))
+      << ap.report_line();
+  EXPECT_TRUE(peer.armed());
+  run->frames(5);
+  // The peer's outputs through the default (Rascal, airframe 1033) map.
+  const flight::ActuatorCommands& c = run->uav().dynamics()->commands();
+  EXPECT_NEAR(c.throttle, 0.7, 1e-6);
+  EXPECT_NEAR(c.elevator, 0.02, 1e-6);
+  EXPECT_NEAR(c.rudder, 0.0, 1e-12);
+  const HilCounters& n = ap.counters();
+  // One HIL_SENSOR a flight-model step (250 Hz at 50 Hz frames: 5 a frame), each answered.
+  EXPECT_EQ(n.sensors_sent % 5, 0U);
+  EXPECT_GE(n.answers + 10, n.sensors_sent);
+  EXPECT_EQ(n.lockstep_timeouts, 0U);
+  EXPECT_EQ(n.handovers, 1U);
+  EXPECT_NEAR(static_cast<double>(n.gps_sent), static_cast<double>(n.sensors_sent) / 25.0, 2.0);
+  // What the autopilot read: about 1 g up in near-level flight, the WMM field, 14,000 ft.
+  const mavlink::HilSensor s = peer.last_sensor();
+  EXPECT_NEAR(s.zacc, -9.8, 1.5);
+  const double f = MagneticModel::wmm2025()
+                       .field({units::deg_to_rad(39.0), units::deg_to_rad(-104.9), 4267.0}, 2026.0)
+                       .total_nT *
+                   1e-5;
+  EXPECT_NEAR(std::sqrt(s.xmag * s.xmag + s.ymag * s.ymag + s.zmag * s.zmag), f, 0.005);
+  EXPECT_NEAR(s.abs_pressure, 595.0, 5.0);
+  EXPECT_EQ(s.fields_updated, 0x1FFFU);
+}
+
+TEST(PixhawkAP, RepositionCarriesTheWaypointAndIsAcknowledged) {
+  const Ports ports{34562, 34662};
+  test::TestPeer peer(peer_sensor(ports), peer_command(ports));
+  auto run = start(ports, "waypointMethod: reposition");
+  PixhawkAP& ap = run->pilot();
+  ASSERT_TRUE(run->until([&] { return ap.phase() == PixhawkAP::Phase::Flying; }, 1500));
+  ap.set_waypoint(units::deg_to_rad(39.01), units::deg_to_rad(-104.9), 4300.0);
+  ASSERT_TRUE(run->until([&] { return ap.counters().waypoints_acknowledged >= 1; }, 100))
+      << ap.report_line();
+  EXPECT_GE(peer.repositions(), 1U);
+  EXPECT_NEAR(peer.reposition_lat_deg(), 39.01, 1e-5);
+  EXPECT_GT(ap.counters().waypoint_latency_max_ms, 0.0);
+  // A newer waypoint goes out too.
+  ap.set_waypoint(units::deg_to_rad(39.02), units::deg_to_rad(-104.9), 4300.0);
+  ASSERT_TRUE(run->until([&] { return peer.repositions() >= 2; }, 100));
+  EXPECT_NEAR(peer.reposition_lat_deg(), 39.02, 1e-5);
+}
+
+TEST(PixhawkAP, MissionUploadsTheWaypoint) {
+  const Ports ports{34563, 34663};
+  test::TestPeer peer(peer_sensor(ports), peer_command(ports));
+  auto run = start(ports, "waypointMethod: mission");
+  PixhawkAP& ap = run->pilot();
+  ASSERT_TRUE(run->until([&] { return ap.phase() == PixhawkAP::Phase::Flying; }, 1500));
+  ap.set_waypoint(units::deg_to_rad(39.01), units::deg_to_rad(-104.9), 4300.0);
+  ASSERT_TRUE(run->until([&] { return ap.counters().waypoints_acknowledged >= 1; }, 100))
+      << ap.report_line();
+  EXPECT_GE(peer.mission_items(), 1U);
+}
+
+TEST(PixhawkAP, OffboardStreamsSetpoints) {
+  const Ports ports{34564, 34664};
+  test::TestPeer peer(peer_sensor(ports), peer_command(ports));
+  auto run = start(ports, "waypointMethod: offboard");
+  PixhawkAP& ap = run->pilot();
+  ap.set_waypoint(units::deg_to_rad(39.01), units::deg_to_rad(-104.9), 4300.0);
+  ASSERT_TRUE(run->until([&] { return ap.phase() == PixhawkAP::Phase::Flying; }, 1500))
+      << ap.report_line();
+  run->frames(50);  // 1 s: about 10 setpoints
+  EXPECT_GE(peer.setpoints(), 8U);
+}
+
+std::vector<double> lockstep_trajectory(const Ports& ports) {
+  test::TestPeer peer(peer_sensor(ports), peer_command(ports));
+  auto run = start(ports, "lockstep: true");
+  std::vector<double> track;
+  for (int k = 0; k < 400; ++k) {
+    run->frames(1);
+    const core::PlayerState& s = run->uav().state();
+    track.push_back(s.pos_ned_m.x);
+    track.push_back(s.pos_ned_m.y);
+    track.push_back(s.alt_m);
+    track.push_back(s.phi_rad);
+  }
+  EXPECT_EQ(run->pilot().phase(), PixhawkAP::Phase::Flying);
+  EXPECT_EQ(run->pilot().counters().lockstep_timeouts, 0U);
+  return track;
+}
+
+// With everything on one link (as over USB) the autopilot sees the commands, and the
+// simulator its replies, at fixed steps: the whole run repeats. (With a separate command link
+// the sensor-actuator loop still runs in lockstep, but when a command lands is up to the
+// network.)
+TEST(PixhawkAP, LockstepRunsRepeatExactly) {
+  const auto a = lockstep_trajectory({34565, 0});
+  const auto b = lockstep_trajectory({34566, 0});
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a, b);
+}
+
+TEST(PixhawkAP, LostPeerFailsOverAndRecovers) {
+  const Ports ports{34567, 34667};
+  auto peer = std::make_unique<test::TestPeer>(peer_sensor(ports), peer_command(ports));
+  auto run = start(ports, "lockstep: true failsafe: loiter linkTimeout: ( Seconds 1 )");
+  PixhawkAP& ap = run->pilot();
+  ASSERT_TRUE(run->until([&] { return ap.phase() == PixhawkAP::Phase::Flying; }, 1500));
+  peer.reset();                              // killed mid-flight
+  run->pace = std::chrono::milliseconds(2);  // lockstep stops waiting: give the new peer time
+  ASSERT_TRUE(run->until([&] { return ap.phase() == PixhawkAP::Phase::Failsafe; }, 100))
+      << ap.report_line();
+  EXPECT_EQ(ap.counters().link_losses, 1U);
+  run->frames(100);  // 2 s circling on the internal SimAP
+  EXPECT_NE(run->uav().state().flags & core::player_flags::kAlive, 0);
+  peer = std::make_unique<test::TestPeer>(peer_sensor(ports), peer_command(ports));
+  ASSERT_TRUE(run->until([&] { return ap.phase() == PixhawkAP::Phase::Flying; }, 1500))
+      << ap.report_line();
+  EXPECT_EQ(ap.counters().recoveries, 1U);
+  EXPECT_EQ(ap.counters().handovers, 2U);
+}
+
+TEST(PixhawkAP, BadLinkUrlIsAScenarioError) {
+  auto loaded = core::load_scenario_text(
+      "( Station simulation: ( Simulation players: { p1: ( UAV id: 1\n"
+      "    pilot: ( PixhawkAP link: \"tcpin://127.0.0.1\" ) ) } ) )\n",
+      "bad.edl");
+  EXPECT_TRUE(loaded->diags.has_errors());
+  const std::string text = loaded->diags.format(loaded->sources);
+  EXPECT_NE(text.find("bad.edl:2:12: error: PixhawkAP: link \"tcpin://127.0.0.1\""),
+            std::string::npos)
+      << text;
+}
+
+}  // namespace
+}  // namespace aerie::hil
