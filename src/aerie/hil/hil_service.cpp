@@ -1,5 +1,7 @@
 #include "aerie/hil/hil_service.hpp"
 
+#include "aerie/core/io_handler.hpp"
+#include "aerie/core/station.hpp"
 #include "aerie/hil/pixhawk_ap.hpp"
 
 #include <algorithm>
@@ -9,19 +11,33 @@
 
 namespace aerie::hil {
 
-HilService::HilService() {
-  io_.start();
-  pump_ = std::thread([this] { pump(); });
-}
+namespace {
+
+// Opens the links before the first frame of a run and reports at its end.
+class HilLinksHandler final : public core::IoHandler {
+ public:
+  explicit HilLinksHandler(HilService& service) : service_(service) {}
+  Delivery delivery() const override { return Delivery::None; }
+  void open(const core::Simulation& /*sim*/) override { service_.start(); }
+  void on_snapshot(const core::Snapshot& /*published*/,
+                   const core::FrameRecord& /*timing*/) override {}
+  std::string console_report() const override { return service_.report(); }
+
+ private:
+  HilService& service_;
+};
+
+}  // namespace
+
+HilService::HilService() = default;
 
 HilService::~HilService() {
-  for (const PixhawkAP* ap : enrolled_) ap->report();
   {
     const std::lock_guard lock(mutex_);
     stop_ = true;
   }
   wake_.notify_all();
-  pump_.join();
+  if (pump_.joinable()) pump_.join();
   links_.clear();  // closes the transports before the I/O thread stops
   io_.stop();
 }
@@ -35,7 +51,8 @@ MavlinkLink& HilService::link(const std::string& url, std::uint8_t own_system,
       throw std::invalid_argument("link " + url + " is already used by " + it->second.first);
     return *it->second.second;
   }
-  auto link = std::make_unique<MavlinkLink>(io_, url, own_system, autopilot_system, user);
+  auto link = std::make_unique<MavlinkLink>(url, own_system, autopilot_system, user);
+  if (started_) link->open(io_);
   MavlinkLink& ref = *link;
   links_.emplace(url, std::make_pair(user, std::move(link)));
   return ref;
@@ -43,6 +60,26 @@ MavlinkLink& HilService::link(const std::string& url, std::uint8_t own_system,
 
 void HilService::enroll(const PixhawkAP* ap) {
   if (std::find(enrolled_.begin(), enrolled_.end(), ap) == enrolled_.end()) enrolled_.push_back(ap);
+  core::Station* station = ap->station();
+  if (!handler_added_ && station != nullptr) {
+    station->add_io_handler(std::make_unique<HilLinksHandler>(*this), "hardware in the loop");
+    handler_added_ = true;
+  }
+}
+
+void HilService::start() {
+  const std::lock_guard lock(mutex_);
+  if (started_) return;
+  started_ = true;
+  io_.start();
+  for (auto& [url, entry] : links_) entry.second->open(io_);
+  pump_ = std::thread([this] { pump(); });
+}
+
+std::string HilService::report() const {
+  std::string out;
+  for (const PixhawkAP* ap : enrolled_) out += ap->name() + ": " + ap->report_line() + "\n";
+  return out;
 }
 
 void HilService::kick() {

@@ -1,7 +1,11 @@
 #pragma once
 // HilService: what the hardware-in-the-loop autopilots of one simulation share: the I/O
 // thread (io::IoService) that owns their sockets and serial ports, their MAVLink links, and a
-// pump thread that hands the frames they queued to the transports. The pump is why a
+// pump thread that hands the frames they queued to the transports. Nothing opens during set-up
+// (so `aerie check` binds no port): the service adds an I/O handler to the Station whose
+// open(), before the first frame of a run, starts the threads and opens the links, and whose
+// console report gives each HIL UAV's counters at the end of the run. Tests without a Station
+// call start() themselves. The pump is why a
 // time-critical thread never makes a system call: a frame only appends encoded bytes to a
 // link's outbox; the pump looks at every outbox each 200 us, or at once when kicked by a UAV
 // about to wait for its autopilot in lockstep.
@@ -34,9 +38,13 @@ class HilService final : public core::Service {
   MavlinkLink& link(const std::string& url, std::uint8_t own_system, std::uint8_t autopilot_system,
                     const std::string& user);
 
-  // Set-up: `ap` reports its counters when the service ends (the end of the run, before the
-  // players are destroyed).
+  // Set-up: `ap` reports its counters at the end of the run. The first call adds the handler
+  // to the Station of `ap`, if it has one.
   void enroll(const PixhawkAP* ap);
+  // Starts the I/O and pump threads and opens every link (idempotent).
+  void start();
+  // Each enrolled UAV's report line.
+  std::string report() const;
 
   // Any thread: wakes the pump now (a lockstep UAV that is about to wait).
   void kick();
@@ -49,6 +57,8 @@ class HilService final : public core::Service {
   std::condition_variable wake_;
   bool kicked_ = false;
   bool stop_ = false;
+  bool started_ = false;
+  bool handler_added_ = false;
   std::map<std::string, std::pair<std::string, std::unique_ptr<MavlinkLink>>> links_;
   std::vector<const PixhawkAP*> enrolled_;
   std::thread pump_;

@@ -58,12 +58,18 @@ std::string result_name(std::uint32_t result) {
   }
 }
 
-MavlinkLink::MavlinkLink(io::IoService& io, const std::string& url, std::uint8_t own_system,
+MavlinkLink::MavlinkLink(const std::string& url, std::uint8_t own_system,
                          std::uint8_t autopilot_system, std::string name)
     : url_(url),
       name_(std::move(name)),
       autopilot_system_(autopilot_system),
       encoder_(own_system, 190 /* MAV_COMP_ID_MISSIONPLANNER: a ground station */) {
+  const io::ParsedUrl parsed = io::parse_url(url);
+  if (!parsed) throw io::UrlError(parsed.error);
+}
+
+void MavlinkLink::open(io::IoService& io) {
+  if (opened_.load()) return;
   io::TransportOptions options;
   options.on_receive = [this](std::span<const std::uint8_t> bytes, const io::PeerAddress&) {
     on_receive(bytes);
@@ -74,7 +80,8 @@ MavlinkLink::MavlinkLink(io::IoService& io, const std::string& url, std::uint8_t
       line += " (" + std::string(error) + ")";
     log_line(line);
   };
-  transport_ = io.open(url, std::move(options));
+  transport_ = io.open(url_, std::move(options));
+  opened_.store(true, std::memory_order_release);
 }
 
 MavlinkLink::~MavlinkLink() {
@@ -82,6 +89,7 @@ MavlinkLink::~MavlinkLink() {
 }
 
 void MavlinkLink::flush() {
+  if (!opened_.load(std::memory_order_acquire)) return;
   {
     const std::lock_guard lock(out_mutex_);
     if (outbox_.empty()) return;

@@ -62,16 +62,20 @@ struct LinkEvent {
 
 class MavlinkLink final {
  public:
-  // Opens `url` on `io` (throws io::UrlError on a bad URL). `autopilot_system` is the peer's
-  // system id; frames from other systems are counted by the parser and otherwise ignored.
-  MavlinkLink(io::IoService& io, const std::string& url, std::uint8_t own_system,
-              std::uint8_t autopilot_system, std::string name);
+  // A link to `url` (checked: throws io::UrlError), opened later by open(). `autopilot_system`
+  // is the peer's system id; frames from other systems are counted by the parser and
+  // otherwise ignored. Until it opens, queued frames are dropped.
+  MavlinkLink(const std::string& url, std::uint8_t own_system, std::uint8_t autopilot_system,
+              std::string name);
+  // Main thread, before the first frame of a run: opens the transport on `io`.
+  void open(io::IoService& io);
   MavlinkLink(const MavlinkLink&) = delete;
   MavlinkLink& operator=(const MavlinkLink&) = delete;
   ~MavlinkLink();
 
   template <class M>
   void queue(const M& message) {
+    if (!opened_.load(std::memory_order_acquire)) return;
     const std::lock_guard lock(out_mutex_);
     const std::span<const std::uint8_t> frame = encoder_.encode(message);
     outbox_.insert(outbox_.end(), frame.begin(), frame.end());
@@ -97,7 +101,9 @@ class MavlinkLink final {
   // that what arrived before the last answer is always seen.
   void drain_events(std::vector<LinkEvent>& out, bool wait = false);
 
-  io::LinkState state() const { return transport_->state(); }
+  io::LinkState state() const {
+    return opened_.load(std::memory_order_acquire) ? transport_->state() : io::LinkState::Waiting;
+  }
   const std::string& url() const { return url_; }
   std::uint64_t frames_queued() const { return frames_queued_; }
   mavlink::ParserCounters parser_counters() const;
@@ -111,6 +117,7 @@ class MavlinkLink final {
   std::string name_;
   std::uint8_t autopilot_system_;
   std::unique_ptr<io::Transport> transport_;
+  std::atomic<bool> opened_{false};
 
   std::mutex out_mutex_;
   mavlink::Encoder encoder_;

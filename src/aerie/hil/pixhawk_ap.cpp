@@ -32,6 +32,17 @@ std::int32_t deg_e7(double rad) {
   return static_cast<std::int32_t>(std::lround(units::rad_to_deg(rad) * 1e7));
 }
 
+// The URL of PX4 instance `instance`: the port moved up by it.
+std::string shifted_url(const std::string& url, long instance) {
+  io::ParsedUrl parsed = io::parse_url(url);
+  if (!parsed) throw std::invalid_argument(url + ": " + parsed.error);
+  io::Endpoint e = *parsed.endpoint;
+  if (e.is_serial()) throw std::invalid_argument(url + ": firstId numbers network links only");
+  if (e.port + instance > 65535) throw std::invalid_argument(url + ": port out of range");
+  e.port = static_cast<std::uint16_t>(e.port + instance);
+  return io::to_url(e);
+}
+
 const char* phase_name(PixhawkAP::Phase p) {
   switch (p) {
     case PixhawkAP::Phase::Holding:
@@ -80,6 +91,10 @@ void PixhawkAP::declare_slots(core::SlotTable<PixhawkAP>& t) {
   t.number("date", &PixhawkAP::date_year_,
            "Decimal year of the magnetic field (WMM-2025: 2025.0 to 2030.0)")
       .range(2025.0, 2030.0);
+  t.integer("firstId", &PixhawkAP::first_id_,
+            "0, or the player id of PX4 instance 0: the UAV with id firstId + i talks to "
+            "instance i, whose ports (both links) and systemId are i more (for generated swarms)")
+      .range(0, 65535);
   t.boolean("arm", &PixhawkAP::arm_, "Arm the autopilot and set its mode (else wait for it)");
   t.integer("aileronOutput", &PixhawkAP::aileron_output_, "Actuator output of the ailerons")
       .range(0, 15);
@@ -126,12 +141,25 @@ void PixhawkAP::reset(core::Simulation& sim) {
   service_ = &sim.service<HilService>();
   service_->enroll(this);
   try {
-    link_ = &service_->link(link_url_, static_cast<std::uint8_t>(own_system_id_),
-                            static_cast<std::uint8_t>(system_id_), name_);
-    command_link_ = command_url_.empty()
+    target_system_ = system_id_;
+    std::string link_url = link_url_;
+    std::string command_url = command_url_;
+    if (first_id_ > 0) {
+      const long instance = static_cast<long>(owner()->id()) - first_id_;
+      if (instance < 0 || system_id_ + instance > 255)
+        throw std::invalid_argument("player id " + std::to_string(owner()->id()) +
+                                    " gives no PX4 instance from firstId " +
+                                    std::to_string(first_id_));
+      target_system_ += static_cast<int>(instance);
+      link_url = shifted_url(link_url_, instance);
+      if (!command_url.empty()) command_url = shifted_url(command_url_, instance);
+    }
+    link_ = &service_->link(link_url, static_cast<std::uint8_t>(own_system_id_),
+                            static_cast<std::uint8_t>(target_system_), name_);
+    command_link_ = command_url.empty()
                         ? link_
-                        : &service_->link(command_url_, static_cast<std::uint8_t>(own_system_id_),
-                                          static_cast<std::uint8_t>(system_id_), name_);
+                        : &service_->link(command_url, static_cast<std::uint8_t>(own_system_id_),
+                                          static_cast<std::uint8_t>(target_system_), name_);
   } catch (const std::exception& e) {
     throw core::ScenarioError(*this, std::string("PixhawkAP: ") + e.what());
   }
@@ -167,12 +195,12 @@ void PixhawkAP::log(const std::string& line) const {
 std::string PixhawkAP::report_line() const {
   const HilCounters& c = counters_;
   std::ostringstream out;
-  out << "PixhawkAP " << link_url_ << ": " << phase_name(phase_) << ", link "
-      << (link_ != nullptr ? io::link_state_name(link_->state()) : "none") << ", " << c.sensors_sent
-      << " sensor messages, " << c.gps_sent << " GPS, " << c.answers << " answers, "
-      << c.lockstep_waits << " lockstep waits (" << c.lockstep_timeouts << " timed out), "
-      << c.link_losses << " link losses, " << c.recoveries << " recoveries, " << c.waypoints_sent
-      << " waypoints sent, " << c.waypoints_acknowledged << " acknowledged";
+  out << "PixhawkAP " << (link_ != nullptr ? link_->url() : link_url_) << ": " << phase_name(phase_)
+      << ", link " << (link_ != nullptr ? io::link_state_name(link_->state()) : "none") << ", "
+      << c.sensors_sent << " sensor messages, " << c.gps_sent << " GPS, " << c.answers
+      << " answers, " << c.lockstep_waits << " lockstep waits (" << c.lockstep_timeouts
+      << " timed out), " << c.link_losses << " link losses, " << c.recoveries << " recoveries, "
+      << c.waypoints_sent << " waypoints sent, " << c.waypoints_acknowledged << " acknowledged";
   if (c.waypoints_acknowledged > 0) {
     out.precision(3);
     out << " (latency mean " << c.waypoint_latency_sum_ms / c.waypoints_acknowledged << " ms, max "
@@ -248,7 +276,7 @@ void PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::Vehi
 void PixhawkAP::command(std::uint16_t cmd, std::array<float, 7> p) {
   mavlink::CommandLong m;
   m.command = cmd;
-  m.target_system = static_cast<std::uint8_t>(system_id_);
+  m.target_system = static_cast<std::uint8_t>(target_system_);
   m.target_component = kAutopilotComponent;
   m.param1 = p[0];
   m.param2 = p[1];
@@ -319,7 +347,7 @@ void PixhawkAP::handle_events(double now_s) {
         mavlink::CommandAck ack;
         ack.command = mavlink::mav_cmd::kSetMessageInterval;
         ack.result = mavlink::mav_result::kUnsupported;  // HIL_STATE_QUATERNION: not yet
-        ack.target_system = static_cast<std::uint8_t>(system_id_);
+        ack.target_system = static_cast<std::uint8_t>(target_system_);
         link_->queue(ack);
         break;
       }
@@ -358,7 +386,7 @@ void PixhawkAP::send_mission_item() {
   mavlink::MissionItemInt m;
   m.seq = 0;
   m.command = mavlink::mav_cmd::kNavWaypoint;
-  m.target_system = static_cast<std::uint8_t>(system_id_);
+  m.target_system = static_cast<std::uint8_t>(target_system_);
   m.target_component = kAutopilotComponent;
   m.frame = mavlink::mav_frame::kGlobal;  // altitude above mean sea level
   m.current = 1;
@@ -378,7 +406,7 @@ void PixhawkAP::send_waypoint(double now_s) {
     next_setpoint_s_ = now_s + 0.1;  // PX4 leaves offboard when the stream stops for 0.5 s
     mavlink::SetPositionTargetGlobalInt m;
     m.time_boot_ms = static_cast<std::uint32_t>(now_s * 1000.0);
-    m.target_system = static_cast<std::uint8_t>(system_id_);
+    m.target_system = static_cast<std::uint8_t>(target_system_);
     m.target_component = kAutopilotComponent;
     m.coordinate_frame = mavlink::mav_frame::kGlobalInt;
     m.lat_int = deg_e7(wp.geodetic.lat_rad);
@@ -415,7 +443,7 @@ void PixhawkAP::send_waypoint(double now_s) {
   } else {
     mavlink::MissionCount m;
     m.count = 1;
-    m.target_system = static_cast<std::uint8_t>(system_id_);
+    m.target_system = static_cast<std::uint8_t>(target_system_);
     m.target_component = kAutopilotComponent;
     m.mission_type = mavlink::mav_mission_type::kMission;
     command_link_->queue(m);

@@ -81,8 +81,7 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   const HilCounters& counters() const { return counters_; }
   // "s1 (PixhawkAP tcpin://...): flying, 2500 sensor messages, ..." for the end of a run.
   std::string report_line() const;
-  // Logs report_line() (the HilService calls it at the end of the run).
-  void report() const { log(report_line()); }
+  const std::string& name() const { return name_; }
 
  private:
   void before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) override;
@@ -112,6 +111,7 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   double gps_rate_hz_ = 10.0;
   double waypoint_interval_s_ = 0.2;
   double date_year_ = 2026.0;
+  int first_id_ = 0;
   bool arm_ = true;
   // Channel map: output index and scale per control (PX4 airframe 1033, the JSBSim Rascal).
   int aileron_output_ = 5, elevator_output_ = 7, rudder_output_ = 2, throttle_output_ = 4;
@@ -119,6 +119,7 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
 
   // Run state.
   HilService* service_ = nullptr;
+  int target_system_ = 1;  // systemId, plus the instance with firstId
   MavlinkLink* link_ = nullptr;
   MavlinkLink* command_link_ = nullptr;
   flight::SimAP* hold_ = nullptr;  // a child: the internal SimAP

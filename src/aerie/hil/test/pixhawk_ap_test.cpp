@@ -75,6 +75,7 @@ std::unique_ptr<Run> start(const Ports& p, const std::string& slots) {
   run->loaded = core::load_scenario_text(scenario(p, slots), "hil.edl");
   EXPECT_TRUE(run->loaded->station) << run->loaded->diags.format(run->loaded->sources);
   run->sim().initialize(1);
+  run->loaded->station->start_io({});  // opens the links, as a run does
   if (slots.find("lockstep: true") == std::string::npos) run->pace = std::chrono::milliseconds(2);
   return run;
 }
