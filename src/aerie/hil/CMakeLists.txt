@@ -20,3 +20,24 @@ target_link_libraries(aerie_hil PUBLIC aerie_base aerie_fdm aerie_io aerie_mavli
 aerie_add_test(aerie_hil_tests SOURCES test/magnetic_model_test.cpp test/sensors_test.cpp
   test/pixhawk_ap_test.cpp
   DEPS aerie_hil aerie_flight PREFIX hil)
+
+# Scenario errors at their file:line:col, found by `check` (exit 2), and the thesis demos.
+block()
+  set(bad ${CMAKE_CURRENT_SOURCE_DIR}/test/bad)
+  aerie_expect(hil.check_refuses_bad_link_urls 2
+    "bad_link_url.edl:3:18: error: PixhawkAP: link \"tcpin://127.0.0.1\": missing port.*bad_link_url.edl:3:18: error: PixhawkAP: commandLink \"udpin://0.0.0.0:99999\": port 99999 out of range.*bad_link_url.edl:5:18: error: PixhawkAP: give the autopilot's `link`"
+    $<TARGET_FILE:aerie> check ${bad}/bad_link_url.edl)
+  aerie_expect(hil.check_refuses_a_link_two_uavs_share 2
+    "shared_link.edl:5:18: error: PixhawkAP: link udpin://127.0.0.1:34590 is already used by p1"
+    $<TARGET_FILE:aerie> check ${bad}/shared_link.edl)
+  aerie_expect(hil.check_demo3 0 "demo3.epp: OK \\(4 players\\)"
+    $<TARGET_FILE:aerie> check ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo3.epp)
+  aerie_expect(hil.check_demo4 0 "demo4.epp: OK \\(71 players\\)"
+    $<TARGET_FILE:aerie> check -D HIL_COUNT=64 -D SWARM_SIZE=4 ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo4.epp)
+  # Without an autopilot the UAV stays on the internal SimAP and the run reports its link.
+  aerie_expect(hil.demo3_runs_held_without_an_autopilot 0
+    "p1: PixhawkAP tcpin://127.0.0.1:34591: holding, link waiting, 750 sensor messages, 30 GPS, 0 answers.*UAVs lost: 0"
+    $<TARGET_FILE:aerie> run --fast --duration 3 -D LOCKSTEP=false
+    -D HIL_LINK="tcpin://127.0.0.1:34591" -D HIL_COMMAND_LINK="udpin://127.0.0.1:34592"
+    ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo3.epp)
+endblock()
