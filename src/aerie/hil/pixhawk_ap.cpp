@@ -170,6 +170,7 @@ void PixhawkAP::reset(core::Simulation& sim) {
   next_heartbeat_s_ = next_command_s_ = next_gps_s_ = next_setpoint_s_ = 0.0;
   last_answers_ = link_->answers();
   last_answer_s_ = -1e9;
+  stale_heartbeats_ = command_link_->heartbeat().count;
   synced_ = false;
   waiting_ = true;
   connect_tried_ = false;
@@ -453,6 +454,7 @@ void PixhawkAP::send_waypoint(double now_s) {
 
 void PixhawkAP::enter_failsafe(double now_s) {
   phase_ = Phase::Failsafe;
+  stale_heartbeats_ = command_link_->heartbeat().count;
   ++counters_.link_losses;
   const flight::VehicleState& s = vehicle()->vehicle_state();
   log("link lost (no answer for " + std::to_string(now_s - last_answer_s_) + " s): failsafe " +
@@ -481,12 +483,14 @@ void PixhawkAP::update_tc(const core::FrameContext& ctx) {
   }
   const bool alive = now - last_answer_s_ <= link_timeout_s_;
   const AutopilotHeartbeat hb = command_link_->heartbeat();
+  // After a lost link only a heartbeat sent since counts (a restarted autopilot is disarmed).
+  const bool heard = hb.count > stale_heartbeats_;
   switch (phase_) {
     case Phase::Holding:
       hold_->update_tc(ctx);
-      drive_mode(now, hb);
-      if (waypoint_method_ == WaypointMethod::Offboard && hb.count > 0) send_waypoint(now);
-      if (alive && hb.count > 0 && hb.armed() && in_mode(hb.custom_mode)) {
+      if (heard) drive_mode(now, hb);
+      if (waypoint_method_ == WaypointMethod::Offboard && heard) send_waypoint(now);
+      if (alive && heard && hb.armed() && in_mode(hb.custom_mode)) {
         phase_ = Phase::Flying;
         ++counters_.handovers;
         sent_.valid = false;
@@ -500,7 +504,7 @@ void PixhawkAP::update_tc(const core::FrameContext& ctx) {
         enter_failsafe(now);
         break;
       }
-      if (hb.count > 0 && !hb.armed()) {
+      if (heard && !hb.armed()) {
         log("autopilot disarmed: SimAP holds the UAV");
         hold_->engage(*v);
         hold_->set_mode(flight::AutopilotMode::Waypoint);

@@ -133,6 +133,7 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   double next_gps_s_ = 0.0;
   double next_setpoint_s_ = 0.0;
   std::uint64_t last_answers_ = 0;
+  std::uint64_t stale_heartbeats_ = 0;  // heartbeats heard before the last lost link
   double last_answer_s_ = -1e9;
   bool synced_ = false;  // lockstep: the autopilot has answered a sensor message
   bool waiting_ = true;  // lockstep: wait for answers (false after a timeout)

@@ -6,8 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <pty.h>
+#include <unistd.h>
+
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <thread>
@@ -29,18 +34,23 @@ struct Ports {
   int command;
 };
 
-// p.command 0: one link for everything (a USB Pixhawk).
-std::string scenario(const Ports& p, const std::string& pilot_slots) {
-  const std::string command =
-      p.command == 0 ? "" : " commandLink: \"udpin://127.0.0.1:" + std::to_string(p.command) + "\"";
+// `links`: the slots link (and commandLink) of the PixhawkAP.
+std::string scenario_with_links(const std::string& links, const std::string& pilot_slots) {
   return "( Station simulation: ( Simulation latitude: ( Degrees 39.0 ) longitude: ( Degrees "
          "-104.9 ) frameRate: ( Hertz 50 ) numTcThreads: 1 numBgThreads: 0 players: {\n"
          "  p1: ( UAV id: 1 initAlt: ( Feet 14000 ) initHeading: ( Degrees 0 ) initVelocity: ( "
          "Knots 45 )\n"
          "    dynamicsModel: ( FlightModel aircraft: \"aircraft/rascal110\" rate: ( Hertz 250 ) )\n"
-         "    pilot: ( PixhawkAP link: \"tcpin://127.0.0.1:" +
-         std::to_string(p.sensor) + "\"" + command + " systemId: 1 connectTimeout: ( Seconds 5 ) " +
-         pilot_slots + " ) ) } ) )\n";
+         "    pilot: ( PixhawkAP " +
+         links + " systemId: 1 connectTimeout: ( Seconds 5 ) " + pilot_slots + " ) ) } ) )\n";
+}
+
+// p.command 0: one link for everything (a USB Pixhawk).
+std::string scenario(const Ports& p, const std::string& pilot_slots) {
+  const std::string command =
+      p.command == 0 ? "" : " commandLink: \"udpin://127.0.0.1:" + std::to_string(p.command) + "\"";
+  return scenario_with_links(
+      "link: \"tcpin://127.0.0.1:" + std::to_string(p.sensor) + "\"" + command, pilot_slots);
 }
 
 struct Run {
@@ -70,14 +80,18 @@ struct Run {
   }
 };
 
-std::unique_ptr<Run> start(const Ports& p, const std::string& slots) {
+std::unique_ptr<Run> start_text(const std::string& text, const std::string& slots) {
   auto run = std::make_unique<Run>();
-  run->loaded = core::load_scenario_text(scenario(p, slots), "hil.edl");
+  run->loaded = core::load_scenario_text(text, "hil.edl");
   EXPECT_TRUE(run->loaded->station) << run->loaded->diags.format(run->loaded->sources);
   run->sim().initialize(1);
   run->loaded->station->start_io({});  // opens the links, as a run does
   if (slots.find("lockstep: true") == std::string::npos) run->pace = std::chrono::milliseconds(2);
   return run;
+}
+
+std::unique_ptr<Run> start(const Ports& p, const std::string& slots) {
+  return start_text(scenario(p, slots), slots);
 }
 
 std::string peer_sensor(const Ports& p) {
@@ -209,6 +223,68 @@ TEST(PixhawkAP, LostPeerFailsOverAndRecovers) {
       << ap.report_line();
   EXPECT_EQ(ap.counters().recoveries, 1U);
   EXPECT_EQ(ap.counters().handovers, 2U);
+}
+
+// A pseudo-terminal stands for a USB Pixhawk: the master side is the autopilot, the transport
+// opens the slave through a symlink (as udev's /dev/serial/by-id links), so a "replugged"
+// device is a new pty behind the same path.
+class PtyDevice {
+ public:
+  PtyDevice() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "aerie-hil-XXXXXX").string();
+    if (mkdtemp(pattern.data()) != nullptr) dir_ = pattern;
+    plug();
+  }
+  ~PtyDevice() {
+    unplug();
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  std::string path() const { return dir_ + "/ttyACM0"; }
+  int master() const { return master_; }
+  void plug() {
+    int slave = -1;
+    std::array<char, 128> name{};
+    if (openpty(&master_, &slave, name.data(), nullptr, nullptr) != 0) return;
+    ::close(slave);
+    std::error_code ec;
+    std::filesystem::remove(path(), ec);
+    std::filesystem::create_symlink(name.data(), path(), ec);
+  }
+  void unplug() {
+    if (master_ >= 0) ::close(master_);
+    master_ = -1;
+  }
+
+ private:
+  std::string dir_;
+  int master_ = -1;
+};
+
+TEST(PixhawkAP, FliesOverASerialLinkAndSurvivesAnUnplug) {
+  PtyDevice device;
+  ASSERT_GE(device.master(), 0);
+  auto peer = std::make_unique<test::TestPeer>(device.master());
+  const std::string slots = "lockstep: true waypointMethod: mission";
+  auto run = start_text(
+      scenario_with_links("link: \"serial://" + device.path() + ":921600\"", slots), slots);
+  PixhawkAP& ap = run->pilot();
+  ASSERT_TRUE(run->until([&] { return ap.phase() == PixhawkAP::Phase::Flying; }, 1500))
+      << ap.report_line();
+  ap.set_waypoint(units::deg_to_rad(39.01), units::deg_to_rad(-104.9), 4300.0);
+  ASSERT_TRUE(run->until([&] { return ap.counters().waypoints_acknowledged >= 1; }, 200))
+      << ap.report_line();
+  EXPECT_GE(peer->mission_items(), 1U);
+  peer.reset();
+  device.unplug();
+  run->pace = std::chrono::milliseconds(2);
+  ASSERT_TRUE(run->until([&] { return ap.phase() == PixhawkAP::Phase::Failsafe; }, 200))
+      << ap.report_line();
+  device.plug();
+  peer = std::make_unique<test::TestPeer>(device.master());
+  ASSERT_TRUE(run->until([&] { return ap.phase() == PixhawkAP::Phase::Flying; }, 1500))
+      << ap.report_line();
+  EXPECT_EQ(ap.counters().recoveries, 1U);
 }
 
 TEST(PixhawkAP, BadLinkUrlIsAScenarioError) {

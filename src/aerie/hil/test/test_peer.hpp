@@ -8,11 +8,16 @@
 // DO_REPOSITION and runs the receiving side of the mission protocol; it sends a heartbeat
 // every 50 sensor messages.
 
+#include <poll.h>
+#include <unistd.h>
+
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 
 #include "aerie/io/io_service.hpp"
 #include "aerie/mavlink/codec.hpp"
@@ -32,7 +37,14 @@ class TestPeer {
     const std::lock_guard lock(mutex_);
     heartbeat();  // a udpin peer learns our address from the first datagram
   }
+  // Over the master side of a pseudo-terminal (a serial device's far end): one link for all.
+  explicit TestPeer(int pty_master_fd, std::uint8_t system_id = 1)
+      : pty_fd_(pty_master_fd), system_id_(system_id) {
+    reader_ = std::thread([this] { read_pty(); });
+  }
   ~TestPeer() {
+    stop_ = true;
+    if (reader_.joinable()) reader_.join();
     sensor_.reset();
     command_.reset();
     io_.stop();
@@ -60,7 +72,7 @@ class TestPeer {
     hb.custom_mode = custom_mode_.load();
     hb.system_status = mavlink::mav_state::kActive;
     send_command(hb);
-    if (command_ != nullptr) send(*sensor_, hb);
+    if (command_ != nullptr) send(sensor_.get(), hb);
   }
 
  private:
@@ -75,13 +87,29 @@ class TestPeer {
     return io_.open(url, std::move(o));
   }
   template <class M>
-  void send(io::Transport& t, const M& m) {
+  void send(io::Transport* t, const M& m) {
     const auto frame = encoder_.encode(m);
-    t.send(frame);
+    if (t != nullptr) {
+      t->send(frame);
+    } else if (pty_fd_ >= 0) {
+      (void)!::write(pty_fd_, frame.data(), frame.size());
+    }
   }
   template <class M>
   void send_command(const M& m) {
-    send(command_ != nullptr ? *command_ : *sensor_, m);
+    send(command_ != nullptr ? command_.get() : sensor_.get(), m);
+  }
+  void read_pty() {
+    std::array<std::uint8_t, 4096> buf{};
+    while (!stop_) {
+      pollfd p{pty_fd_, POLLIN, 0};
+      if (::poll(&p, 1, 10) != 1) continue;
+      const ssize_t n = ::read(pty_fd_, buf.data(), buf.size());
+      if (n <= 0) continue;
+      const std::lock_guard lock(mutex_);
+      parser_.feed(std::span<const std::uint8_t>(buf.data(), static_cast<std::size_t>(n)),
+                   [this](const mavlink::Frame& f) { on_frame(f); });
+    }
   }
   void ack(std::uint16_t command, std::uint8_t result) {
     mavlink::CommandAck a;
@@ -110,7 +138,7 @@ class TestPeer {
       // The heartbeat goes before the answer, as PX4's loop sends its messages before the
       // next lockstep answer: on one link the simulator then sees it at a fixed step.
       if (++sensors_ % 50 == 0) heartbeat();
-      send(*sensor_, c);
+      send(sensor_.get(), c);
       return;
     }
     if (f.message_id == mavlink::CommandLong::kId) {
@@ -154,6 +182,9 @@ class TestPeer {
   }
 
   io::IoService io_;
+  int pty_fd_ = -1;
+  std::thread reader_;
+  std::atomic<bool> stop_{false};
   std::unique_ptr<io::Transport> sensor_;
   std::unique_ptr<io::Transport> command_;
   std::uint8_t system_id_;
