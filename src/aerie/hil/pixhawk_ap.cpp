@@ -95,6 +95,26 @@ void PixhawkAP::declare_slots(core::SlotTable<PixhawkAP>& t) {
             "0, or the player id of PX4 instance 0: the UAV with id firstId + i talks to "
             "instance i, whose ports (both links) and systemId are i more (for generated swarms)")
       .range(0, 65535);
+  const char* kError =
+      " errors: [ noise bias drift ] (standard deviation, constant, random-walk "
+      "growth per sqrt(s)); off by default";
+  t.vector("accelError", &PixhawkAP::accel_error_, std::string("Accelerometer (m/s^2)") + kError)
+      .vector_size = 3;
+  t.vector("gyroError", &PixhawkAP::gyro_error_, std::string("Gyroscope (rad/s)") + kError)
+      .vector_size = 3;
+  t.vector("magError", &PixhawkAP::mag_error_, std::string("Magnetometer (gauss)") + kError)
+      .vector_size = 3;
+  t.vector("baroError", &PixhawkAP::baro_error_, std::string("Barometer (hPa)") + kError)
+      .vector_size = 3;
+  t.vector("airspeedError", &PixhawkAP::diff_error_,
+           std::string("Differential pressure (hPa)") + kError)
+      .vector_size = 3;
+  t.vector("gpsPositionError", &PixhawkAP::gps_position_error_,
+           std::string("GPS position (m)") + kError)
+      .vector_size = 3;
+  t.vector("gpsVelocityError", &PixhawkAP::gps_velocity_error_,
+           std::string("GPS velocity (m/s)") + kError)
+      .vector_size = 3;
   t.boolean("arm", &PixhawkAP::arm_, "Arm the autopilot and set its mode (else wait for it)");
   t.integer("aileronOutput", &PixhawkAP::aileron_output_, "Actuator output of the ailerons")
       .range(0, 15);
@@ -243,6 +263,10 @@ void PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::Vehi
     ++counters_.gps_sent;
     next_gps_s_ = state.time_s + 1.0 / gps_rate_hz_;
   }
+  if (truth_interval_s_ > 0.0 && state.time_s + 1e-9 >= next_truth_s_) {
+    link_->queue(SensorSynth::truth(state, time_us));
+    next_truth_s_ = state.time_s + truth_interval_s_;
+  }
   if (lockstep_) {
     if (!synced_ && !connect_tried_ && connect_timeout_s_ > 0.0) {
       // PX4 SITL connects when it is ready and blocks on its first sensor message: wait for it,
@@ -345,11 +369,17 @@ void PixhawkAP::handle_events(double now_s) {
         }
         break;
       case LinkEvent::Kind::MessageInterval: {
+        // PX4 SITL asks for HIL_STATE_QUATERNION (every 5,000 us); nothing else is streamed.
         mavlink::CommandAck ack;
         ack.command = mavlink::mav_cmd::kSetMessageInterval;
-        ack.result = mavlink::mav_result::kUnsupported;  // HIL_STATE_QUATERNION: not yet
         ack.target_system = static_cast<std::uint8_t>(target_system_);
-        link_->queue(ack);
+        if (e.a == mavlink::HilStateQuaternion::kId) {
+          truth_interval_s_ = static_cast<double>(e.b) * 1e-6;
+          ack.result = mavlink::mav_result::kAccepted;
+        } else {
+          ack.result = mavlink::mav_result::kUnsupported;
+        }
+        command_link_->queue(ack);
         break;
       }
       case LinkEvent::Kind::MissionRequest:

@@ -112,6 +112,8 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   double waypoint_interval_s_ = 0.2;
   double date_year_ = 2026.0;
   int first_id_ = 0;
+  std::vector<double> accel_error_, gyro_error_, mag_error_, baro_error_, diff_error_,
+      gps_position_error_, gps_velocity_error_;
   bool arm_ = true;
   // Channel map: output index and scale per control (PX4 airframe 1033, the JSBSim Rascal).
   int aileron_output_ = 5, elevator_output_ = 7, rudder_output_ = 2, throttle_output_ = 4;
@@ -132,6 +134,8 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   double next_command_s_ = 0.0;
   double next_gps_s_ = 0.0;
   double next_setpoint_s_ = 0.0;
+  double truth_interval_s_ = 0.0;  // HIL_STATE_QUATERNION, when the autopilot asks for it
+  double next_truth_s_ = 0.0;
   std::uint64_t last_answers_ = 0;
   std::uint64_t stale_heartbeats_ = 0;  // heartbeats heard before the last lost link
   double last_answer_s_ = -1e9;

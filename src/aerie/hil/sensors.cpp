@@ -181,4 +181,30 @@ mavlink::HilGps SensorSynth::gps(const flight::VehicleState& state, std::uint64_
   return g;
 }
 
+mavlink::HilStateQuaternion SensorSynth::truth(const flight::VehicleState& state,
+                                               std::uint64_t time_us) {
+  mavlink::HilStateQuaternion m;
+  m.time_usec = time_us;
+  // The aerospace quaternion of (phi, theta, psi): PX4's body-to-NED attitude.
+  const Quat q = Quat::from_euler(state.phi_rad, state.theta_rad, state.psi_rad);
+  m.attitude_quaternion = {static_cast<float>(q.w), static_cast<float>(q.x),
+                           static_cast<float>(q.y), static_cast<float>(q.z)};
+  m.rollspeed = static_cast<float>(state.body_rates_rad_s.x);
+  m.pitchspeed = static_cast<float>(state.body_rates_rad_s.y);
+  m.yawspeed = static_cast<float>(state.body_rates_rad_s.z);
+  m.lat = clamp_to<std::int32_t>(units::rad_to_deg(state.position.lat_rad) * 1e7);
+  m.lon = clamp_to<std::int32_t>(units::rad_to_deg(state.position.lon_rad) * 1e7);
+  m.alt = clamp_to<std::int32_t>(state.altitude_msl_m * 1000.0);
+  m.vx = clamp_to<std::int16_t>(state.velocity_ned_mps.x * 100.0);
+  m.vy = clamp_to<std::int16_t>(state.velocity_ned_mps.y * 100.0);
+  m.vz = clamp_to<std::int16_t>(state.velocity_ned_mps.z * 100.0);
+  m.ind_airspeed = clamp_to<std::uint16_t>(state.equivalent_airspeed_mps * 100.0);
+  m.true_airspeed = clamp_to<std::uint16_t>(state.true_airspeed_mps * 100.0);
+  constexpr double kMilliG = 1000.0 / units::kStandardGravity_mps2;
+  m.xacc = clamp_to<std::int16_t>(state.specific_force_body_mps2.x * kMilliG);
+  m.yacc = clamp_to<std::int16_t>(state.specific_force_body_mps2.y * kMilliG);
+  m.zacc = clamp_to<std::int16_t>(state.specific_force_body_mps2.z * kMilliG);
+  return m;
+}
+
 }  // namespace aerie::hil

@@ -72,6 +72,10 @@ class SensorSynth final {
   mavlink::HilSensor sensor(const flight::VehicleState& state, std::uint64_t time_us,
                             std::uint32_t groups = kAllSensorGroups);
   mavlink::HilGps gps(const flight::VehicleState& state, std::uint64_t time_us);
+  // The vehicle's true state (HIL_STATE_QUATERNION), for autopilots that ask for it: PX4 SITL
+  // uses it as ground truth for logs, never for control. No errors added.
+  static mavlink::HilStateQuaternion truth(const flight::VehicleState& state,
+                                           std::uint64_t time_us);
 
   // The field (nT, NED) is evaluated once per this many metres moved: WMM varies by about
   // 1 nT per kilometre, far below a magnetometer's noise.

@@ -133,6 +133,10 @@ TEST(PixhawkAP, ArmsTakesOverAndFliesThroughTheChannelMap) {
   EXPECT_NEAR(std::sqrt(s.xmag * s.xmag + s.ymag * s.ymag + s.zmag * s.zmag), f, 0.005);
   EXPECT_NEAR(s.abs_pressure, 595.0, 5.0);
   EXPECT_EQ(s.fields_updated, 0x1FFFU);
+  // Ground truth at the 5,000 us the peer asked for (over the command link, so from some
+  // step on): at most one every 0.005 s of simulated time, 4 for each 5 sensor messages.
+  EXPECT_GT(peer.truths(), 0U);
+  EXPECT_LE(static_cast<double>(peer.truths()), static_cast<double>(n.sensors_sent) * 0.8 + 1.0);
 }
 
 TEST(PixhawkAP, RepositionCarriesTheWaypointAndIsAcknowledged) {

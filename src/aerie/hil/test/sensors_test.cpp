@@ -190,3 +190,30 @@ TEST(Sensors, ErrorsAreOffByDefaultAndSeededWhenOn) {
 
 }  // namespace
 }  // namespace aerie::hil
+
+namespace aerie::hil {
+namespace {
+
+// Heading east is a 90-degree turn about down: q = (cos 45, 0, 0, sin 45).
+TEST(Sensors, TruthCarriesTheAttitudeQuaternionAndStateInMavlinkUnits) {
+  flight::VehicleState state = level_flight(1000.0);
+  state.psi_rad = units::kPi / 2.0;
+  state.velocity_ned_mps = {0.0, 25.0, 1.0};
+  state.true_airspeed_mps = 25.0;
+  state.equivalent_airspeed_mps = 24.0;
+  const mavlink::HilStateQuaternion m = SensorSynth::truth(state, 7000);
+  EXPECT_EQ(m.time_usec, 7000U);
+  EXPECT_NEAR(m.attitude_quaternion[0], std::sqrt(0.5), 1e-6);
+  EXPECT_NEAR(m.attitude_quaternion[1], 0.0, 1e-6);
+  EXPECT_NEAR(m.attitude_quaternion[2], 0.0, 1e-6);
+  EXPECT_NEAR(m.attitude_quaternion[3], std::sqrt(0.5), 1e-6);
+  EXPECT_EQ(m.vy, 2500);
+  EXPECT_EQ(m.vz, 100);
+  EXPECT_EQ(m.alt, 1000000);
+  EXPECT_EQ(m.true_airspeed, 2500);
+  EXPECT_EQ(m.ind_airspeed, 2400);
+  EXPECT_EQ(m.zacc, -1000);  // -1 g in mG
+}
+
+}  // namespace
+}  // namespace aerie::hil

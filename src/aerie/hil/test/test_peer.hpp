@@ -54,6 +54,7 @@ class TestPeer {
   std::uint64_t repositions() const { return repositions_.load(); }
   std::uint64_t mission_items() const { return mission_items_.load(); }
   std::uint64_t setpoints() const { return setpoints_.load(); }
+  std::uint64_t truths() const { return truths_.load(); }
   bool armed() const { return armed_.load(); }
   // Last sensor message's magnetometer and pressure, for checks.
   mavlink::HilSensor last_sensor() const {
@@ -124,6 +125,14 @@ class TestPeer {
       mavlink::HilSensor s;
       mavlink::decode(f, s);
       last_sensor_ = s;
+      if (sensors_ == 0) {
+        // As PX4 SITL does: ground truth every 5,000 us.
+        mavlink::CommandLong ask;
+        ask.command = mavlink::mav_cmd::kSetMessageInterval;
+        ask.param1 = static_cast<float>(mavlink::HilStateQuaternion::kId);
+        ask.param2 = 5000.0F;
+        send_command(ask);
+      }
       mavlink::HilActuatorControls c;
       c.time_usec = s.time_usec;
       c.flags = mavlink::kHilActuatorFlagLockstep;
@@ -179,6 +188,7 @@ class TestPeer {
       return;
     }
     if (f.message_id == mavlink::SetPositionTargetGlobalInt::kId) ++setpoints_;
+    if (f.message_id == mavlink::HilStateQuaternion::kId) ++truths_;
   }
 
   io::IoService io_;
@@ -198,6 +208,7 @@ class TestPeer {
   std::atomic<std::uint64_t> repositions_{0};
   std::atomic<std::uint64_t> mission_items_{0};
   std::atomic<std::uint64_t> setpoints_{0};
+  std::atomic<std::uint64_t> truths_{0};
   std::atomic<double> reposition_lat_deg_{0.0};
 };
 
