@@ -9,6 +9,8 @@
 // players or built lazily under a lock during a frame: a service that prepares data for the
 // background pass does it in before_background(), an explicit stage of the frame.
 
+#include <string>
+
 #include "aerie/core/snapshot.hpp"
 
 namespace aerie::core {
@@ -23,6 +25,12 @@ class Service {
   // Main thread, at the start of frame k when background work is due at k, before it starts:
   // prepare what it will read from `previous` (snapshot k-1). Inside the timed update.
   virtual void before_background(const Snapshot& /*previous*/) {}
+
+  // What the service adds to the run summary (--summary), as a JSON text under
+  // summary_key(), read after the last frame; empty (the default): nothing. Hardware in the
+  // loop reports its links and counters here.
+  virtual std::string summary_key() const { return {}; }
+  virtual std::string summary_json() const { return {}; }
 };
 
 }  // namespace aerie::core

@@ -49,6 +49,7 @@ void SummaryWriter::open(const core::Simulation& sim) {
     any_uav_ = any_uav_ || uav != nullptr;
     swarming_.push_back(uav != nullptr && uav->agent() != nullptr ? 1 : 0);
   }
+  services_ = sim.services();
   if (!file_.empty()) out_.open(file_);
 }
 
@@ -75,7 +76,12 @@ void SummaryWriter::on_snapshot(const core::Snapshot& snap, const core::FrameRec
 
 void SummaryWriter::on_finish(const core::RunReport& /*report*/) {
   if (!out_.is_open()) return;
-  out_.write(json_text(summary_.to_json()) + "\n");
+  nlohmann::json json = summary_.to_json();
+  for (const core::Service* service : services_) {
+    const std::string key = service->summary_key();
+    if (!key.empty()) json[key] = nlohmann::json::parse(service->summary_json(), nullptr, false);
+  }
+  out_.write(json_text(json) + "\n");
   const std::string e = out_.close();
   if (!e.empty()) fail(e);
 }

@@ -18,6 +18,7 @@
 
 #include "aerie/core/io_handler.hpp"
 #include "aerie/core/output_file.hpp"
+#include "aerie/core/service.hpp"
 #include "aerie/flight/swarm_summary.hpp"
 
 namespace aerie::flight {
@@ -45,7 +46,8 @@ class SummaryWriter final : public core::IoHandler {
   double near_miss_m_ = SummarySettings{}.near_miss_m;
   SummarySettings settings_;
   SwarmSummary summary_;
-  std::vector<std::uint8_t> swarming_;  // by snapshot index
+  std::vector<std::uint8_t> swarming_;    // by snapshot index
+  std::vector<core::Service*> services_;  // sections they add (summary_key)
   SummaryFrame frame_;
   bool any_uav_ = false;
   core::OutputFile out_;

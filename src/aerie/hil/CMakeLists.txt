@@ -40,4 +40,9 @@ block()
     $<TARGET_FILE:aerie> run --fast --duration 3 -D LOCKSTEP=false
     -D HIL_LINK="tcpin://127.0.0.1:34591" -D HIL_COMMAND_LINK="udpin://127.0.0.1:34592"
     ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo3.epp)
+  # --summary carries the same counters, in its "hil" section.
+  set(summary ${CMAKE_CURRENT_BINARY_DIR}/demo3_summary.json)
+  aerie_expect(hil.summary_has_a_hil_section 0
+    "\"hil\": \\[.*\"commandLink\": \"udpin://127.0.0.1:34594\",.*\"gpsMessages\": 20,.*\"sensorMessages\": 500,.*\"uav\": \"p1\""
+    sh -c "$<TARGET_FILE:aerie> run --fast --duration 2 --quiet -D LOCKSTEP=false -D HIL_LINK='\"tcpin://127.0.0.1:34593\"' -D HIL_COMMAND_LINK='\"udpin://127.0.0.1:34594\"' ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo3.epp --summary ${summary} && cat ${summary}")
 endblock()

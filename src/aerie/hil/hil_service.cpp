@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace aerie::hil {
 
 namespace {
@@ -74,6 +76,12 @@ void HilService::start() {
   io_.start();
   for (auto& [url, entry] : links_) entry.second->open(io_);
   pump_ = std::thread([this] { pump(); });
+}
+
+std::string HilService::summary_json() const {
+  nlohmann::json uavs = nlohmann::json::array();
+  for (const PixhawkAP* ap : enrolled_) uavs.push_back(ap->summary());
+  return uavs.dump();
 }
 
 std::string HilService::report() const {

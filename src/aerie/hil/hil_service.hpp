@@ -45,6 +45,9 @@ class HilService final : public core::Service {
   void start();
   // Each enrolled UAV's report line.
   std::string report() const;
+  // The run summary's "hil" section: one object per HIL UAV.
+  std::string summary_key() const override { return "hil"; }
+  std::string summary_json() const override;
 
   // Any thread: wakes the pump now (a lockstep UAV that is about to wait).
   void kick();

@@ -230,6 +230,31 @@ std::string PixhawkAP::report_line() const {
   return out.str();
 }
 
+nlohmann::json PixhawkAP::summary() const {
+  const HilCounters& c = counters_;
+  return {
+      {"uav", name_},
+      {"id", owner() != nullptr ? owner()->id() : 0},
+      {"link", link_ != nullptr ? link_->url() : link_url_},
+      {"commandLink", command_link_ != nullptr ? command_link_->url() : command_url_},
+      {"systemId", target_system_},
+      {"phase", phase_name(phase_)},
+      {"linkState", link_ != nullptr ? io::link_state_name(link_->state()) : "none"},
+      {"sensorMessages", c.sensors_sent},
+      {"gpsMessages", c.gps_sent},
+      {"answers", c.answers},
+      {"lockstepWaits", c.lockstep_waits},
+      {"lockstepTimeouts", c.lockstep_timeouts},
+      {"linkLosses", c.link_losses},
+      {"recoveries", c.recoveries},
+      {"handovers", c.handovers},
+      {"waypointsSent", c.waypoints_sent},
+      {"waypointsAcknowledged", c.waypoints_acknowledged},
+      {"waypointLatencyMeanMs",
+       c.waypoints_acknowledged > 0 ? c.waypoint_latency_sum_ms / c.waypoints_acknowledged : 0.0},
+      {"waypointLatencyMaxMs", c.waypoint_latency_max_ms}};
+}
+
 flight::ActuatorCommands PixhawkAP::map_controls(const ReceivedControls& c) const {
   flight::ActuatorCommands out;
   if (c.from_hil_controls) {

@@ -34,6 +34,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "aerie/core/slot.hpp"
 #include "aerie/flight/simap.hpp"
 #include "aerie/flight/swarm_autopilot.hpp"
@@ -82,6 +84,8 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   // "s1 (PixhawkAP tcpin://...): flying, 2500 sensor messages, ..." for the end of a run.
   std::string report_line() const;
   const std::string& name() const { return name_; }
+  // The same as JSON, for the run summary.
+  nlohmann::json summary() const;
 
  private:
   void before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) override;
