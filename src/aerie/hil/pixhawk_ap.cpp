@@ -88,6 +88,9 @@ void PixhawkAP::declare_slots(core::SlotTable<PixhawkAP>& t) {
   t.time("waypointInterval", &PixhawkAP::waypoint_interval_s_,
          "Least time between two waypoints sent (a newer one replaces one still in flight)")
       .range(0, 60);
+  t.distance("reachRadius", &PixhawkAP::reach_radius_m_,
+             "A waypoint counts as reached within this horizontal distance (reported)")
+      .range(1, 1e5);
   t.number("date", &PixhawkAP::date_year_,
            "Decimal year of the magnetic field (WMM-2025: 2025.0 to 2030.0)")
       .range(2025.0, 2030.0);
@@ -221,11 +224,16 @@ std::string PixhawkAP::report_line() const {
       << c.sensors_sent << " sensor messages, " << c.gps_sent << " GPS, " << c.answers
       << " answers, " << c.lockstep_waits << " lockstep waits (" << c.lockstep_timeouts
       << " timed out), " << c.link_losses << " link losses, " << c.recoveries << " recoveries, "
-      << c.waypoints_sent << " waypoints sent, " << c.waypoints_acknowledged << " acknowledged";
+      << c.waypoints_sent << " waypoints sent, " << c.waypoints_acknowledged << " acknowledged, "
+      << c.waypoints_reached << " reached";
   if (c.waypoints_acknowledged > 0) {
     out.precision(3);
     out << " (latency mean " << c.waypoint_latency_sum_ms / c.waypoints_acknowledged << " ms, max "
         << c.waypoint_latency_max_ms << " ms)";
+  }
+  if (c.bearing_samples > 0) {
+    out.precision(3);
+    out << ", mean bearing error " << c.mean_bearing_error_deg() << " deg";
   }
   return out.str();
 }
@@ -417,6 +425,7 @@ void PixhawkAP::handle_events(double now_s) {
         if (e.a == mavlink::mav_mission_result::kAccepted) {
           count_acknowledged(e.wall_ns);
           sent_ = item_;
+          sent_reached_ = false;
           if (!mission_mode_sent_) {
             command(
                 mavlink::mav_cmd::kDoSetMode,
@@ -496,6 +505,7 @@ void PixhawkAP::send_waypoint(double now_s) {
              static_cast<float>(units::rad_to_deg(wp.geodetic.lon_rad)),
              static_cast<float>(wp.geodetic.alt_m)});
     sent_ = wp;
+    sent_reached_ = false;
   } else {
     mavlink::MissionCount m;
     m.count = 1;
@@ -505,6 +515,24 @@ void PixhawkAP::send_waypoint(double now_s) {
     command_link_->queue(m);
     upload_ = Upload::Counting;
   }
+}
+
+void PixhawkAP::score_following(const flight::VehicleState& own) {
+  const flight::DynamicWaypoint& wp = sent_.valid ? sent_ : waypoint();
+  if (!wp.valid) return;
+  const double dn = wp.ned_m.x - own.position_ned_m.x;
+  const double de = wp.ned_m.y - own.position_ned_m.y;
+  if (std::hypot(dn, de) <= reach_radius_m_) {
+    if (sent_.valid && !sent_reached_) ++counters_.waypoints_reached;
+    sent_reached_ = sent_.valid;
+    return;
+  }
+  const double ground_speed = std::hypot(own.velocity_ned_mps.x, own.velocity_ned_mps.y);
+  if (ground_speed < 1.0) return;
+  double error = std::atan2(de, dn) - std::atan2(own.velocity_ned_mps.y, own.velocity_ned_mps.x);
+  error = std::remainder(error, 2.0 * units::kPi);
+  counters_.bearing_error_sum_deg += std::fabs(units::rad_to_deg(error));
+  ++counters_.bearing_samples;
 }
 
 void PixhawkAP::enter_failsafe(double now_s) {
@@ -567,6 +595,7 @@ void PixhawkAP::update_tc(const core::FrameContext& ctx) {
         break;
       }
       send_waypoint(now);
+      score_following(v->vehicle_state());
       break;
     case Phase::Failsafe:
       if (failsafe_ == FailsafeAction::Loiter) {

@@ -64,6 +64,14 @@ struct HilCounters {
   std::uint64_t waypoints_acknowledged = 0;
   double waypoint_latency_sum_ms = 0.0;
   double waypoint_latency_max_ms = 0.0;
+  // How well the autopilot follows: waypoints (as sent) it came within reachRadius of, and the
+  // mean angle between its course and the bearing to the waypoint while farther away.
+  std::uint64_t waypoints_reached = 0;
+  double bearing_error_sum_deg = 0.0;
+  std::uint64_t bearing_samples = 0;
+  double mean_bearing_error_deg() const {
+    return bearing_samples > 0 ? bearing_error_sum_deg / static_cast<double>(bearing_samples) : 0.0;
+  }
 };
 
 class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObserver {
@@ -99,6 +107,7 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   bool in_mode(std::uint32_t custom_mode) const;
   flight::ActuatorCommands map_controls(const ReceivedControls& c) const;
   void enter_failsafe(double now_s);
+  void score_following(const flight::VehicleState& own);
   void log(const std::string& line) const;
 
   // Slots.
@@ -114,6 +123,7 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   double connect_timeout_s_ = 10.0;
   double gps_rate_hz_ = 10.0;
   double waypoint_interval_s_ = 0.2;
+  double reach_radius_m_ = 200.0;
   double date_year_ = 2026.0;
   int first_id_ = 0;
   std::vector<double> accel_error_, gyro_error_, mag_error_, baro_error_, diff_error_,
@@ -150,6 +160,7 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   flight::ActuatorCommands held_commands_;
   // Waypoint on the wire.
   flight::DynamicWaypoint sent_;
+  bool sent_reached_ = false;     // sent_ counted in waypoints_reached
   flight::DynamicWaypoint item_;  // mission: the waypoint of the item sent
   bool in_flight_ = false;
   double in_flight_since_s_ = 0.0;

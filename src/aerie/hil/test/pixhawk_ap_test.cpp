@@ -155,6 +155,13 @@ TEST(PixhawkAP, RepositionCarriesTheWaypointAndIsAcknowledged) {
   ap.set_waypoint(units::deg_to_rad(39.02), units::deg_to_rad(-104.9), 4300.0);
   ASSERT_TRUE(run->until([&] { return peer.repositions() >= 2; }, 100));
   EXPECT_NEAR(peer.reposition_lat_deg(), 39.02, 1e-5);
+  // Far waypoints are not reached; one where the UAV is, is.
+  EXPECT_EQ(ap.counters().waypoints_reached, 0U);
+  EXPECT_GT(ap.counters().bearing_samples, 0U);
+  const core::PlayerState& here = run->uav().state();
+  ap.set_waypoint(here.lat_rad, here.lon_rad, here.alt_m);
+  ASSERT_TRUE(run->until([&] { return ap.counters().waypoints_reached >= 1; }, 100))
+      << ap.report_line();
 }
 
 TEST(PixhawkAP, MissionUploadsTheWaypoint) {
