@@ -1,0 +1,14 @@
+# aerie-autopilot: the stand-in autopilot (standin.hpp), not PX4. Its flight logic is a small
+# library so tests drive it without sockets.
+add_library(aerie_autopilot_standin STATIC estimator.cpp controller.cpp standin.cpp)
+target_include_directories(aerie_autopilot_standin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(aerie_autopilot_standin PUBLIC aerie_mavlink aerie_base PRIVATE aerie_options)
+
+add_executable(aerie-autopilot main.cpp)
+target_include_directories(aerie-autopilot PRIVATE /usr/include)
+target_link_libraries(aerie-autopilot PRIVATE aerie_autopilot_standin aerie_io aerie_options)
+install(TARGETS aerie-autopilot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+aerie_add_test(aerie_autopilot_tests SOURCES test/estimator_test.cpp test/controller_test.cpp
+               test/standin_test.cpp
+               DEPS aerie_autopilot_standin PREFIX autopilot)
