@@ -12,3 +12,6 @@ install(TARGETS aerie-autopilot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 aerie_add_test(aerie_autopilot_tests SOURCES test/estimator_test.cpp test/controller_test.cpp
                test/standin_test.cpp
                DEPS aerie_autopilot_standin PREFIX autopilot)
+
+aerie_node_test(autopilot.e2e.node_peer ${CMAKE_CURRENT_SOURCE_DIR}/test/standin_e2e.cjs
+                $<TARGET_FILE:aerie-autopilot>)
