@@ -163,6 +163,7 @@ void MavlinkLink::on_frame(const mavlink::Frame& frame) {
         controls_.from_hil_controls = false;
         have_controls_ = true;
         answer_time_us_.store(m.time_usec, std::memory_order_release);
+        answer_wall_ns_.store(now, std::memory_order_release);
         answers_.fetch_add(1, std::memory_order_release);
       }
       answered_.notify_all();
@@ -179,7 +180,9 @@ void MavlinkLink::on_frame(const mavlink::Frame& frame) {
         controls_.lockstep = false;
         controls_.from_hil_controls = true;
         have_controls_ = true;
+        answer_wall_ns_.store(now, std::memory_order_release);
         answer_time_us_.store(m.time_usec, std::memory_order_release);
+        answer_wall_ns_.store(now, std::memory_order_release);
         answers_.fetch_add(1, std::memory_order_release);
       }
       answered_.notify_all();
@@ -205,7 +208,12 @@ void MavlinkLink::on_frame(const mavlink::Frame& frame) {
     case mavlink::CommandAck::kId: {
       mavlink::CommandAck m;
       mavlink::decode(frame, m);
-      log_line(name_ + ": COMMAND_ACK " + command_name(m.command) + " " + result_name(m.result));
+      // Refusals always; of the accepted, all but the stream of repositions.
+      if (m.result != mavlink::mav_result::kAccepted ||
+          m.command != mavlink::mav_cmd::kDoReposition || !reposition_logged_) {
+        log_line(name_ + ": COMMAND_ACK " + command_name(m.command) + " " + result_name(m.result));
+        reposition_logged_ = reposition_logged_ || m.command == mavlink::mav_cmd::kDoReposition;
+      }
       push_event({LinkEvent::Kind::CommandAck, m.command, m.result, now});
       break;
     }

@@ -87,6 +87,10 @@ class MavlinkLink final {
   // Any thread, never waits: false when no answer came yet or the I/O thread holds it.
   bool latest_controls(ReceivedControls& out) const;
   std::uint64_t answers() const { return answers_.load(std::memory_order_acquire); }
+  // steady_ns() when the last answer arrived (0: none yet).
+  std::int64_t last_answer_wall_ns() const {
+    return answer_wall_ns_.load(std::memory_order_acquire);
+  }
   AutopilotHeartbeat heartbeat() const;
   // True once an answer stamped time_us or later has arrived (PX4 in lockstep stamps its answer
   // with the time of the sensor message it answers).
@@ -126,6 +130,7 @@ class MavlinkLink final {
   std::uint64_t frames_queued_ = 0;
 
   mavlink::Parser parser_;           // I/O thread only
+  bool reposition_logged_ = false;   // I/O thread only
   mutable std::mutex parser_mutex_;  // guards parser_ for parser_counters()
   mutable std::mutex in_mutex_;
   mutable std::condition_variable answered_;
@@ -135,6 +140,7 @@ class MavlinkLink final {
   std::vector<LinkEvent> events_;
   std::atomic<std::uint64_t> answers_{0};
   std::atomic<std::uint64_t> answer_time_us_{0};
+  std::atomic<std::int64_t> answer_wall_ns_{0};
 };
 
 // The steady clock in nanoseconds (a vDSO read, no system call): when events arrived.

@@ -196,6 +196,8 @@ void PixhawkAP::reset(core::Simulation& sim) {
   stale_heartbeats_ = command_link_->heartbeat().count;
   synced_ = false;
   waiting_ = true;
+  silent_ = false;
+  mode_accepted_ = false;
   connect_tried_ = false;
   sent_ = item_ = {};
   in_flight_ = false;
@@ -312,8 +314,19 @@ void PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::Vehi
         if (link_->wait_for_answer(time_us, 0.1)) break;
         link_->queue(synth_->sensor(state, time_us));
       }
-      if (!link_->answered(time_us))
+      if (!link_->answered(time_us)) {
         log("no answer within connectTimeout: not waiting for the autopilot until it answers");
+      } else {
+        // And its first heartbeat on the command link (a stand-in or a Pixhawk sends them on
+        // the wall clock, 1 Hz): without it the arming would wait for simulated seconds that
+        // --fast makes short. At most 3 s more: PX4 SITL may count its 1 Hz in lockstep time.
+        const std::int64_t heard_by =
+            std::min(deadline, steady_ns() + static_cast<std::int64_t>(3e9));
+        while (command_link_->heartbeat().count == 0 && steady_ns() < heard_by) {
+          service_->kick();
+          (void)command_link_->wait_for_answer(std::numeric_limits<std::uint64_t>::max(), 0.01);
+        }
+      }
     }
     if (link_->answers() > 0) synced_ = true;
     if (synced_ && waiting_ && !link_->answered(time_us)) {
@@ -321,7 +334,14 @@ void PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::Vehi
       service_->kick();
       if (!link_->wait_for_answer(time_us, lockstep_timeout_s_)) {
         ++counters_.lockstep_timeouts;
-        waiting_ = false;  // until it answers again (update_tc)
+        // Late, not gone, until linkTimeout of wall time has passed without an answer: then
+        // the link is lost and steps stop waiting until it answers again (update_tc).
+        const double silent_s =
+            static_cast<double>(steady_ns() - link_->last_answer_wall_ns()) * 1e-9;
+        if (silent_s > link_timeout_s_) {
+          waiting_ = false;
+          silent_ = true;
+        }
       }
     }
   }
@@ -363,16 +383,16 @@ bool PixhawkAP::in_mode(std::uint32_t custom_mode) const {
          (sub == mavlink::px4::kSubAutoLoiter || sub == mavlink::px4::kSubAutoMission);
 }
 
-void PixhawkAP::drive_mode(double now_s, const AutopilotHeartbeat& hb) {
-  if (!arm_ || hb.count == 0 || now_s < next_command_s_) return;
+void PixhawkAP::drive_mode(double now_s, bool in_mode_now, bool armed_now) {
+  if (!arm_ || now_s < next_command_s_) return;
   next_command_s_ = now_s + 1.0;
-  if (!in_mode(hb.custom_mode)) {
+  if (!in_mode_now) {
     const bool offboard = waypoint_method_ == WaypointMethod::Offboard;
     command(mavlink::mav_cmd::kDoSetMode,
             {float(mavlink::mav_mode_flag::kCustomModeEnabled),
              float(offboard ? mavlink::px4::kMainOffboard : mavlink::px4::kMainAuto),
              float(offboard ? 0 : mavlink::px4::kSubAutoLoiter), 0, 0, 0, 0});
-  } else if (!hb.armed()) {
+  } else if (!armed_now) {
     command(mavlink::mav_cmd::kComponentArmDisarm, {1, 0, 0, 0, 0, 0, 0});
   }
 }
@@ -391,6 +411,8 @@ void PixhawkAP::handle_events(double now_s) {
   for (const LinkEvent& e : events_) {
     switch (e.kind) {
       case LinkEvent::Kind::CommandAck:
+        if (e.a == mavlink::mav_cmd::kDoSetMode && phase_ == Phase::Holding)
+          mode_accepted_ = e.b == mavlink::mav_result::kAccepted;
         if (e.a == mavlink::mav_cmd::kDoReposition && in_flight_ &&
             waypoint_method_ == WaypointMethod::Reposition) {
           in_flight_ = false;
@@ -493,7 +515,8 @@ void PixhawkAP::send_waypoint(double now_s) {
     upload_ = Upload::Idle;
   }
   if (!changed && !stale) return;
-  if (in_flight_ && now_s - in_flight_since_s_ < waypoint_interval_s_) return;
+  // At most one every waypointInterval: an agent moves its waypoint every frame.
+  if (sent_.valid && !stale && now_s - in_flight_since_s_ < waypoint_interval_s_) return;
   in_flight_ = true;
   in_flight_since_s_ = now_s;
   in_flight_wall_ns_ = steady_ns();
@@ -537,6 +560,7 @@ void PixhawkAP::score_following(const flight::VehicleState& own) {
 
 void PixhawkAP::enter_failsafe(double now_s) {
   phase_ = Phase::Failsafe;
+  mode_accepted_ = false;
   stale_heartbeats_ = command_link_->heartbeat().count;
   ++counters_.link_losses;
   const flight::VehicleState& s = vehicle()->vehicle_state();
@@ -563,17 +587,29 @@ void PixhawkAP::update_tc(const core::FrameContext& ctx) {
     last_answers_ = answers;
     last_answer_s_ = now;
     waiting_ = true;
+    silent_ = false;
   }
-  const bool alive = now - last_answer_s_ <= link_timeout_s_;
+  // In lockstep the simulated time of a silent peer stands still (each step waits), so the
+  // wall clock decides (silent_); otherwise simulated time does.
+  const bool alive = now - last_answer_s_ <= link_timeout_s_ && !silent_;
   const AutopilotHeartbeat hb = command_link_->heartbeat();
   // After a lost link only a heartbeat sent since counts (a restarted autopilot is disarmed).
   const bool heard = hb.count > stale_heartbeats_;
+  // Armed: the latest HIL_ACTUATOR_CONTROLS says so (its mode has bit 128), which comes with
+  // every step, while heartbeats come once a second of the autopilot's clock; with HIL_CONTROLS
+  // (no such bit in lockstep) the heartbeat decides. In its mode: the heartbeat, or a
+  // DO_SET_MODE accepted since.
+  ReceivedControls answer;
+  const bool have_answer = alive && link_->latest_controls(answer) && !answer.from_hil_controls;
+  const bool armed_now =
+      have_answer ? (answer.mode & mavlink::mav_mode_flag::kSafetyArmed) != 0 : heard && hb.armed();
   switch (phase_) {
-    case Phase::Holding:
+    case Phase::Holding: {
       hold_->update_tc(ctx);
-      if (heard) drive_mode(now, hb);
+      const bool in_mode_now = (heard && in_mode(hb.custom_mode)) || mode_accepted_;
+      if (heard) drive_mode(now, in_mode_now, armed_now);
       if (waypoint_method_ == WaypointMethod::Offboard && heard) send_waypoint(now);
-      if (alive && heard && hb.armed() && in_mode(hb.custom_mode)) {
+      if (alive && heard && armed_now && in_mode_now) {
         phase_ = Phase::Flying;
         ++counters_.handovers;
         sent_.valid = false;
@@ -582,12 +618,13 @@ void PixhawkAP::update_tc(const core::FrameContext& ctx) {
         log("autopilot armed and in its mode: it flies the UAV now");
       }
       break;
+    }
     case Phase::Flying:
       if (!alive) {
         enter_failsafe(now);
         break;
       }
-      if (heard && !hb.armed()) {
+      if (!armed_now && (have_answer || heard)) {
         log("autopilot disarmed: SimAP holds the UAV");
         hold_->engage(*v);
         hold_->set_mode(flight::AutopilotMode::Waypoint);

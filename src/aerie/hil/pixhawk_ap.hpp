@@ -101,7 +101,7 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   void count_acknowledged(std::int64_t ack_wall_ns);
   void send_heartbeat();
   void command(std::uint16_t command, std::array<float, 7> params);
-  void drive_mode(double now_s, const AutopilotHeartbeat& hb);
+  void drive_mode(double now_s, bool in_mode_now, bool armed_now);
   void send_waypoint(double now_s);
   void send_mission_item();
   bool in_mode(std::uint32_t custom_mode) const;
@@ -156,6 +156,9 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   bool synced_ = false;  // lockstep: the autopilot has answered a sensor message
   bool waiting_ = true;  // lockstep: wait for answers (false after a timeout)
   bool connect_tried_ = false;
+  bool silent_ = false;
+  bool mode_accepted_ = false;  // DO_SET_MODE accepted while holding  // lockstep: no answer for
+                                // linkTimeout of wall time
   bool mission_mode_sent_ = false;
   flight::ActuatorCommands held_commands_;
   // Waypoint on the wire.
