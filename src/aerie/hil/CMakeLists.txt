@@ -46,3 +46,43 @@ block()
     "\"hil\": \\[.*\"commandLink\": \"udpin://127.0.0.1:34594\",.*\"gpsMessages\": 20,.*\"sensorMessages\": 500,.*\"uav\": \"p1\""
     sh -c "$<TARGET_FILE:aerie> run --fast --duration 2 --quiet -D LOCKSTEP=false -D HIL_LINK='\"tcpin://127.0.0.1:34593\"' -D HIL_COMMAND_LINK='\"udpin://127.0.0.1:34594\"' ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo3.epp --summary ${summary} && cat ${summary}")
 endblock()
+
+# End to end with the stand-in autopilot (apps/autopilot), as separate processes on real
+# sockets: demo 3's swarming UAV flown by aerie-autopilot to the dynamic waypoints of its
+# Reynolds agent with each waypoint method (TCP sensor link, UDP command link); in lockstep
+# over one link the same run twice gives the same trajectory; the autopilot killed mid-flight
+# and restarted: failsafe, the run goes on, the autopilot takes over again.
+if(AERIE_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/apps/autopilot/CMakeLists.txt)
+  set(e2e sh ${CMAKE_CURRENT_SOURCE_DIR}/test/e2e_standin.sh $<TARGET_FILE:aerie>
+      $<TARGET_FILE:aerie-autopilot>)
+  set(demo3 ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo3.epp)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+  # Followed: flying at the end, one handover, course within 45 degrees of the waypoint on
+  # average (it is a carrot ahead of the UAV, so never reached).
+  set(followed "flying, link connected.*\"handovers\": 1,.*\"meanBearingErrorDeg\": ([0-9]|[1-3][0-9]|4[0-4])[.,]")
+  set(port 35570)
+  foreach(method reposition mission offboard)
+    math(EXPR cmd_port "${port} + 100")
+    set(acked "\"waypointsAcknowledged\": [1-9]")
+    if(method STREQUAL offboard)
+      set(acked "\"waypointsSent\": [1-9]")
+    endif()
+    aerie_expect(hil.e2e_standin_${method} 0 "${followed}.*${acked}"
+      ${e2e} ${out}_${method}
+      "--link tcpout://127.0.0.1:${port} --command-link udpout://127.0.0.1:${cmd_port}"
+      --fast --duration 60 -D WAYPOINT_METHOD=${method}
+      -D HIL_LINK="tcpin://127.0.0.1:${port}" -D HIL_COMMAND_LINK="udpin://127.0.0.1:${cmd_port}"
+      ${demo3})
+    math(EXPR port "${port} + 1")
+  endforeach()
+  aerie_expect(hil.e2e_standin_lockstep_repeats 0 "flying.*flying.*same trajectory"
+    sh ${CMAKE_CURRENT_SOURCE_DIR}/test/e2e_lockstep_twice.sh $<TARGET_FILE:aerie>
+    $<TARGET_FILE:aerie-autopilot> ${out}_lockstep 35580 ${demo3})
+  aerie_expect(hil.e2e_standin_killed_and_restarted 0
+    "link lost.*failsafe loiter.*link back.*flying, link connected.*1 link losses, 1 recoveries.*UAVs lost: 0"
+    env KILL_AFTER=5 RESTART_AFTER=1 ${e2e} ${out}_killed
+    "--link tcpout://127.0.0.1:35581 --command-link udpout://127.0.0.1:35681"
+    --duration 14 -D HIL_LINK="tcpin://127.0.0.1:35581" -D HIL_COMMAND_LINK="udpin://127.0.0.1:35681"
+    ${demo3})
+  set_tests_properties(hil.e2e_standin_killed_and_restarted PROPERTIES TIMEOUT 120)
+endif()

@@ -262,7 +262,9 @@ nlohmann::json PixhawkAP::summary() const {
       {"waypointsAcknowledged", c.waypoints_acknowledged},
       {"waypointLatencyMeanMs",
        c.waypoints_acknowledged > 0 ? c.waypoint_latency_sum_ms / c.waypoints_acknowledged : 0.0},
-      {"waypointLatencyMaxMs", c.waypoint_latency_max_ms}};
+      {"waypointLatencyMaxMs", c.waypoint_latency_max_ms},
+      {"waypointsReached", c.waypoints_reached},
+      {"meanBearingErrorDeg", c.mean_bearing_error_deg()}};
 }
 
 flight::ActuatorCommands PixhawkAP::map_controls(const ReceivedControls& c) const {
@@ -558,14 +560,16 @@ void PixhawkAP::score_following(const flight::VehicleState& own) {
   ++counters_.bearing_samples;
 }
 
-void PixhawkAP::enter_failsafe(double now_s) {
+void PixhawkAP::enter_failsafe() {
   phase_ = Phase::Failsafe;
   mode_accepted_ = false;
   stale_heartbeats_ = command_link_->heartbeat().count;
   ++counters_.link_losses;
   const flight::VehicleState& s = vehicle()->vehicle_state();
-  log("link lost (no answer for " + std::to_string(now_s - last_answer_s_) + " s): failsafe " +
-      (failsafe_ == FailsafeAction::Loiter ? "loiter" : "cutThrottle"));
+  std::ostringstream why;
+  why << "link lost (no answer for linkTimeout, " << link_timeout_s_ << " s): failsafe "
+      << (failsafe_ == FailsafeAction::Loiter ? "loiter" : "cutThrottle");
+  log(why.str());
   held_commands_ = vehicle()->commands();
   hold_->engage(*vehicle());
   hold_->set_mode(flight::AutopilotMode::Loiter);
@@ -621,7 +625,7 @@ void PixhawkAP::update_tc(const core::FrameContext& ctx) {
     }
     case Phase::Flying:
       if (!alive) {
-        enter_failsafe(now);
+        enter_failsafe();
         break;
       }
       if (!armed_now && (have_answer || heard)) {

@@ -106,7 +106,7 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   void send_mission_item();
   bool in_mode(std::uint32_t custom_mode) const;
   flight::ActuatorCommands map_controls(const ReceivedControls& c) const;
-  void enter_failsafe(double now_s);
+  void enter_failsafe();
   void score_following(const flight::VehicleState& own);
   void log(const std::string& line) const;
 
