@@ -169,10 +169,14 @@ void PixhawkAP::reset(core::Simulation& sim) {
     std::string command_url = command_url_;
     if (first_id_ > 0) {
       const long instance = static_cast<long>(owner()->id()) - first_id_;
-      if (instance < 0 || system_id_ + instance > 255)
+      if (instance < 0)
         throw std::invalid_argument("player id " + std::to_string(owner()->id()) +
-                                    " gives no PX4 instance from firstId " +
-                                    std::to_string(first_id_));
+                                    " is below firstId " + std::to_string(first_id_));
+      if (system_id_ + instance > 255)
+        throw std::invalid_argument("player id " + std::to_string(owner()->id()) +
+                                    " is PX4 instance " + std::to_string(instance) +
+                                    ", whose system id " + std::to_string(system_id_ + instance) +
+                                    " is past MAVLink's 255");
       target_system_ += static_cast<int>(instance);
       link_url = shifted_url(link_url_, instance);
       if (!command_url.empty()) command_url = shifted_url(command_url_, instance);
