@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iostream>
 #include <stdexcept>
 #include <vector>
 
@@ -40,6 +41,7 @@ HilService::~HilService() {
   }
   wake_.notify_all();
   if (pump_.joinable()) pump_.join();
+  print_logs();
   links_.clear();  // closes the transports before the I/O thread stops
   io_.stop();
 }
@@ -90,6 +92,23 @@ std::string HilService::report() const {
   return out;
 }
 
+void HilService::log(std::string line) {
+  const std::lock_guard lock(log_mutex_);
+  if (log_lines_.size() < 10000) log_lines_.push_back(std::move(line));
+}
+
+void HilService::print_logs() {
+  std::vector<std::string> lines;
+  {
+    const std::lock_guard lock(log_mutex_);
+    lines.swap(log_lines_);
+  }
+  if (lines.empty()) return;
+  std::string text;
+  for (const std::string& l : lines) text.append(l).append("\n");
+  std::cerr << text << std::flush;
+}
+
 void HilService::kick() {
   {
     const std::lock_guard lock(mutex_);
@@ -104,6 +123,7 @@ void HilService::pump() {
     wake_.wait_for(lock, std::chrono::microseconds(200), [this] { return kicked_ || stop_; });
     kicked_ = false;
     for (auto& [url, entry] : links_) entry.second->flush();
+    print_logs();
   }
 }
 

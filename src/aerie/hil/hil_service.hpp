@@ -49,11 +49,16 @@ class HilService final : public core::Service {
   std::string summary_key() const override { return "hil"; }
   std::string summary_json() const override;
 
+  // Any thread, no system call: the pump thread prints `line` (time-critical threads must not
+  // write to the console themselves).
+  void log(std::string line);
+
   // Any thread: wakes the pump now (a lockstep UAV that is about to wait).
   void kick();
 
  private:
   void pump();
+  void print_logs();
 
   io::IoService io_;
   std::mutex mutex_;
@@ -64,6 +69,8 @@ class HilService final : public core::Service {
   bool handler_added_ = false;
   std::map<std::string, std::pair<std::string, std::unique_ptr<MavlinkLink>>> links_;
   std::vector<const PixhawkAP*> enrolled_;
+  std::mutex log_mutex_;
+  std::vector<std::string> log_lines_;
   std::thread pump_;
 };
 

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <iostream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -217,9 +216,8 @@ void PixhawkAP::engage(flight::VehicleDynamics& vehicle) {
 }
 
 void PixhawkAP::log(const std::string& line) const {
-  std::ostringstream out;
-  out << name_ << ": " << line << '\n';
-  std::cerr << out.str() << std::flush;
+  // The pump thread prints it: this runs on a time-critical thread.
+  if (service_ != nullptr) service_->log(name_ + ": " + line);
 }
 
 std::string PixhawkAP::report_line() const {

@@ -25,8 +25,9 @@
 // first step it waits up to connectTimeout for the autopilot to connect and answer.
 //
 // Threads: every message is encoded on the time-critical thread into a link's outbox and
-// handed to the I/O thread by the HilService's pump; nothing here makes a system call on a
-// time-critical thread except the lockstep wait itself (a futex, when the autopilot is late).
+// handed to the I/O thread by the HilService's pump, which also prints this class's log
+// lines; nothing here makes a system call on a time-critical thread except the lockstep wait
+// itself (a futex, when the autopilot is late).
 
 #include <array>
 #include <cstdint>
