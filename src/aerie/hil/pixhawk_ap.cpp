@@ -75,7 +75,7 @@ void PixhawkAP::declare_slots(core::SlotTable<PixhawkAP>& t) {
                {{"loiter", FailsafeAction::Loiter}, {"cutThrottle", FailsafeAction::CutThrottle}},
                "On a lost link: circle where the UAV was (internal SimAP), or cut the motor");
   t.time("linkTimeout", &PixhawkAP::link_timeout_s_,
-         "No answer for this long (simulated time) is a lost link")
+         "No answer for this long is a lost link (simulated time; in lockstep wall time)")
       .range(0.01, 3600);
   t.time("lockstepTimeout", &PixhawkAP::lockstep_timeout_s_,
          "Longest wait (wall time) for one answer in lockstep")
