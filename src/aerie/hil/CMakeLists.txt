@@ -49,7 +49,9 @@ endblock()
 
 # End to end with the stand-in autopilot (apps/autopilot), as separate processes on real
 # sockets: demo 3's swarming UAV flown by aerie-autopilot to the dynamic waypoints of its
-# Reynolds agent with each waypoint method (TCP sensor link, UDP command link); in lockstep
+# Reynolds agent with each waypoint method (TCP sensor link, UDP command link), and over UDP
+# alone (the pty serial link is tested against test_peer.hpp: the stand-in would need a pty
+# pair bridged by another program); in lockstep
 # over one link the same run twice gives the same trajectory; the autopilot killed mid-flight
 # and restarted: failsafe, the run goes on, the autopilot takes over again.
 if(AERIE_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/apps/autopilot/CMakeLists.txt)
@@ -75,6 +77,12 @@ if(AERIE_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/apps/autopilot/CMakeLists.tx
       ${demo3})
     math(EXPR port "${port} + 1")
   endforeach()
+  # Both links over UDP (aerie sends the sensors: udpout to the autopilot's udpin).
+  aerie_expect(hil.e2e_standin_udp 0
+    "flying, link connected.*\"handovers\": 1,.*\"link\": \"udpout://127.0.0.1:35590\",.*\"meanBearingErrorDeg\": ([0-9]|[1-3][0-9]|4[0-4])[.,]"
+    ${e2e} ${out}_udp "--link udpin://127.0.0.1:35590 --command-link udpout://127.0.0.1:35690"
+    --fast --duration 60 -D HIL_LINK="udpout://127.0.0.1:35590"
+    -D HIL_COMMAND_LINK="udpin://127.0.0.1:35690" ${demo3})
   aerie_expect(hil.e2e_standin_lockstep_repeats 0 "flying.*flying.*same trajectory"
     sh ${CMAKE_CURRENT_SOURCE_DIR}/test/e2e_lockstep_twice.sh $<TARGET_FILE:aerie>
     $<TARGET_FILE:aerie-autopilot> ${out}_lockstep 35580 ${demo3})
