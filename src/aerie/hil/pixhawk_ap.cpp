@@ -295,6 +295,18 @@ flight::ActuatorCommands PixhawkAP::map_controls(const ReceivedControls& c) cons
 
 void PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) {
   const auto time_us = static_cast<std::uint64_t>(std::llround(state.time_s * 1e6));
+  std::int64_t deadline = 0;
+  const bool first = lockstep_ && !synced_ && !connect_tried_ && connect_timeout_s_ > 0.0;
+  if (first) {
+    // PX4 SITL connects when it is ready and blocks on its first sensor message. Wait for the
+    // link first, so that the first messages reach it exactly once (a run repeats only if the
+    // autopilot sees the same stream).
+    connect_tried_ = true;
+    deadline = steady_ns() + static_cast<std::int64_t>(connect_timeout_s_ * 1e9);
+    while (link_->state() != io::LinkState::Connected && steady_ns() < deadline)
+      (void)link_->wait_for_answer(std::numeric_limits<std::uint64_t>::max(), 0.005);
+    send_heartbeat();  // the one of the first frame went nowhere if nobody was connected
+  }
   link_->queue(synth_->sensor(state, time_us));
   ++counters_.sensors_sent;
   if (state.time_s + 1e-9 >= next_gps_s_) {
@@ -307,15 +319,11 @@ void PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::Vehi
     next_truth_s_ = state.time_s + truth_interval_s_;
   }
   if (lockstep_) {
-    if (!synced_ && !connect_tried_ && connect_timeout_s_ > 0.0) {
-      // PX4 SITL connects when it is ready and blocks on its first sensor message: wait for it,
-      // repeating the message (the first went nowhere if nobody was connected yet).
-      connect_tried_ = true;
-      const std::int64_t deadline =
-          steady_ns() + static_cast<std::int64_t>(connect_timeout_s_ * 1e9);
+    if (first) {
+      // Then for its answer, repeating the sensor message (over UDP the first may be lost).
       while (steady_ns() < deadline) {
         service_->kick();
-        if (link_->wait_for_answer(time_us, 0.1)) break;
+        if (link_->wait_for_answer(time_us, 0.5)) break;
         link_->queue(synth_->sensor(state, time_us));
       }
       if (!link_->answered(time_us)) {
@@ -600,19 +608,23 @@ void PixhawkAP::update_tc(const core::FrameContext& ctx) {
   const bool alive = now - last_answer_s_ <= link_timeout_s_ && !silent_;
   const AutopilotHeartbeat hb = command_link_->heartbeat();
   // After a lost link only a heartbeat sent since counts (a restarted autopilot is disarmed).
-  const bool heard = hb.count > stale_heartbeats_;
+  // In lockstep the heartbeats (sent on the autopilot's wall clock by a Pixhawk or the
+  // stand-in) land at steps that vary from run to run: decisions then use only what comes in
+  // step with the sensor stream (answers and acknowledgements), so a run repeats.
+  const bool heard = lockstep_ ? synced_ && alive : hb.count > stale_heartbeats_;
+  const bool use_heartbeat = heard && !lockstep_;
   // Armed: the latest HIL_ACTUATOR_CONTROLS says so (its mode has bit 128), which comes with
   // every step, while heartbeats come once a second of the autopilot's clock; with HIL_CONTROLS
   // (no such bit in lockstep) the heartbeat decides. In its mode: the heartbeat, or a
   // DO_SET_MODE accepted since.
   ReceivedControls answer;
   const bool have_answer = alive && link_->latest_controls(answer) && !answer.from_hil_controls;
-  const bool armed_now =
-      have_answer ? (answer.mode & mavlink::mav_mode_flag::kSafetyArmed) != 0 : heard && hb.armed();
+  const bool armed_now = have_answer ? (answer.mode & mavlink::mav_mode_flag::kSafetyArmed) != 0
+                                     : use_heartbeat && hb.armed();
   switch (phase_) {
     case Phase::Holding: {
       hold_->update_tc(ctx);
-      const bool in_mode_now = (heard && in_mode(hb.custom_mode)) || mode_accepted_;
+      const bool in_mode_now = (use_heartbeat && in_mode(hb.custom_mode)) || mode_accepted_;
       if (heard) drive_mode(now, in_mode_now, armed_now);
       if (waypoint_method_ == WaypointMethod::Offboard && heard) send_waypoint(now);
       if (alive && heard && armed_now && in_mode_now) {

@@ -190,7 +190,8 @@ TEST(PixhawkAP, OffboardStreamsSetpoints) {
 
 std::vector<double> lockstep_trajectory(const Ports& ports) {
   test::TestPeer peer(peer_sensor(ports), peer_command(ports));
-  auto run = start(ports, "lockstep: true");
+  // A long timeout: a step that stops waiting breaks the lockstep (a loaded machine).
+  auto run = start(ports, "lockstep: true lockstepTimeout: ( Seconds 5 )");
   std::vector<double> track;
   for (int k = 0; k < 400; ++k) {
     run->frames(1);
