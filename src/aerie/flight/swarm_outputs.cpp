@@ -77,6 +77,7 @@ void SummaryWriter::open(const core::Simulation& sim) {
     routes_.push_back({{"id", uav->id()}, {"north_east_alt_m", std::move(points)}});
   }
   for (RunMetric* m : metrics_) m->begin(sim);
+  services_ = sim.services();
   if (!file_.empty()) out_.open(file_);
 }
 
@@ -111,6 +112,10 @@ void SummaryWriter::on_finish(const core::RunReport& report) {
   if (!out_.is_open()) return;
   nlohmann::json j = summary_.to_json();
   j["routes"] = routes_;
+  for (const core::Service* service : services_) {
+    const std::string key = service->summary_key();
+    if (!key.empty()) j[key] = nlohmann::json::parse(service->summary_json(), nullptr, false);
+  }
   out_.write(json_text(j) + "\n");
   const std::string e = out_.close();
   if (!e.empty()) fail(e);

@@ -19,6 +19,7 @@
 
 #include "aerie/core/io_handler.hpp"
 #include "aerie/core/output_file.hpp"
+#include "aerie/core/service.hpp"
 #include "aerie/flight/run_metric.hpp"
 #include "aerie/flight/swarm_summary.hpp"
 
@@ -57,8 +58,9 @@ class SummaryWriter final : public core::IoHandler {
   double near_miss_m_ = SummarySettings{}.near_miss_m;
   SummarySettings settings_;
   SwarmSummary summary_;
-  std::vector<std::uint8_t> swarming_;  // by snapshot index
-  nlohmann::json routes_;               // navigators' waypoints, written with the summary
+  std::vector<std::uint8_t> swarming_;    // by snapshot index
+  nlohmann::json routes_;                 // navigators' waypoints, written with the summary
+  std::vector<core::Service*> services_;  // sections they add (summary_key)
   SummaryFrame frame_;
   bool any_uav_ = false;
   core::OutputFile out_;
