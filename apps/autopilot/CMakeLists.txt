@@ -15,3 +15,13 @@ aerie_add_test(aerie_autopilot_tests SOURCES test/estimator_test.cpp test/contro
 
 aerie_node_test(autopilot.e2e.node_peer ${CMAKE_CURRENT_SOURCE_DIR}/test/standin_e2e.cjs
                 $<TARGET_FILE:aerie-autopilot>)
+
+if(AERIE_BUILD_TESTS)
+  # The real binary on a pseudo-terminal, the test as its simulator.
+  aerie_add_test(aerie_autopilot_pty_tests SOURCES test/standin_pty_test.cpp
+                 DEPS aerie_mavlink util PREFIX autopilot)
+  target_include_directories(aerie_autopilot_pty_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_compile_definitions(aerie_autopilot_pty_tests PRIVATE
+                             AERIE_AUTOPILOT_BIN="$<TARGET_FILE:aerie-autopilot>")
+  add_dependencies(aerie_autopilot_pty_tests aerie-autopilot)
+endif()

@@ -2,6 +2,7 @@
 // Test helpers: HIL_SENSOR and HIL_GPS as a simulator would send them for a simple state.
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 #include "aerie/mavlink/messages.hpp"
 
@@ -40,8 +41,8 @@ inline mavlink::HilGps gps(std::uint64_t time_usec, double north_m = 0.0, double
   mavlink::HilGps g;
   g.time_usec = time_usec;
   g.lat = static_cast<std::int32_t>(std::lround((kLat0 + north_m / 111195.0) * 1e7));
-  g.lon = static_cast<std::int32_t>(
-      std::lround((kLon0 + east_m / (111195.0 * std::cos(kLat0 * M_PI / 180.0))) * 1e7));
+  g.lon = static_cast<std::int32_t>(std::lround(
+      (kLon0 + east_m / (111195.0 * std::cos(kLat0 * std::numbers::pi / 180.0))) * 1e7));
   g.alt = static_cast<std::int32_t>(std::lround(alt_m * 1e3));
   g.vn = static_cast<std::int16_t>(std::lround(vn * 100));
   g.ve = static_cast<std::int16_t>(std::lround(ve * 100));
