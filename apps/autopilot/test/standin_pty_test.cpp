@@ -37,6 +37,7 @@ class PtyAutopilot : public ::testing::Test {
     std::vector<std::string> args = {AERIE_AUTOPILOT_BIN, "--link", url,
                                      "--sysid",           "5",      "--no-gcs-check"};
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     ASSERT_EQ(posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ), 0);
