@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <type_traits>
 
@@ -569,7 +570,7 @@ void StandIn::send_streams() {
       g.vx = static_cast<std::int16_t>(std::lround(e.velocity_ned_m_s.x * 100.0));
       g.vy = static_cast<std::int16_t>(std::lround(e.velocity_ned_m_s.y * 100.0));
       g.vz = static_cast<std::int16_t>(std::lround(e.velocity_ned_m_s.z * 100.0));
-      const double heading_deg = std::fmod(e.yaw_rad * 180.0 / 3.141592653589793 + 360.0, 360.0);
+      const double heading_deg = std::fmod(e.yaw_rad * 180.0 / std::numbers::pi + 360.0, 360.0);
       g.hdg = static_cast<std::uint16_t>(std::lround(heading_deg * 100.0) % 36000);
       send(Link::Command, g);
     } else if (id == mav::MissionCurrent::kId) {
