@@ -25,3 +25,9 @@ if(AERIE_BUILD_TESTS)
                              AERIE_AUTOPILOT_BIN="$<TARGET_FILE:aerie-autopilot>")
   add_dependencies(aerie_autopilot_pty_tests aerie-autopilot)
 endif()
+
+if(AERIE_BUILD_BENCHMARKS)
+  add_executable(bench_autopilot bench_autopilot.cpp)
+  target_link_libraries(bench_autopilot PRIVATE aerie_autopilot_standin benchmark::benchmark
+                                                aerie_options)
+endif()

@@ -4,8 +4,9 @@
 //   aerie-autopilot --link tcpout://127.0.0.1:4560 --command-link udpout://127.0.0.1:14540
 //                   --sysid 1 [--instances N]
 //
-// Instance i adds i to both ports and to the system id, as PX4 SITL instances do. Without
-// --command-link, commands share the sensor link (as on a USB Pixhawk). Every link is an io
+// Instance i adds i to both ports and to the system id, as PX4 SITL instances do; the defaults
+// are PX4 SITL instance 0's (what scenarios/thesis/demo3.epp listens for). With
+// --command-link link, commands share the sensor link (as on a USB Pixhawk). Every link is an io
 // transport, so serial:///dev/pts/N:57600 works too (one instance). Prints one line per link
 // state change; SIGINT/SIGTERM stop it cleanly with a summary per instance.
 #include <CLI/CLI.hpp>
@@ -79,7 +80,7 @@ int main(int argc, char** argv) {
       "PX4 (HIL/SITL lockstep); not PX4",
       "aerie-autopilot"};
   std::string link_url = "tcpout://127.0.0.1:4560";
-  std::string command_url;
+  std::string command_url = "udpout://127.0.0.1:14540";
   int sysid = 1;
   int instances = 1;
   bool no_gcs = false;
@@ -87,7 +88,8 @@ int main(int argc, char** argv) {
   app.add_option("--link", link_url, "sensor/actuator link URL (instance i: port + i)")
       ->capture_default_str();
   app.add_option("--command-link", command_url,
-                 "heartbeats, commands, missions (default: the link itself)");
+                 "heartbeats, commands, missions; \"link\": on the sensor link (a USB Pixhawk)")
+      ->capture_default_str();
   app.add_option("--sysid", sysid, "MAVLink system id of instance 0 (instance i: + i)")
       ->check(CLI::Range(1, 254))
       ->capture_default_str();
@@ -105,6 +107,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   options.require_gcs = !no_gcs;
+  if (command_url == "link") command_url.clear();
   if (sysid + instances - 1 > 254) {
     std::cerr << "aerie-autopilot: --sysid " << sysid << " with " << instances
               << " instances goes past system id 254\n";

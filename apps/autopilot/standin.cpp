@@ -171,20 +171,21 @@ void StandIn::on_frame(Link link, const mav::Frame& frame) {
   const auto for_us = [this](std::uint8_t target_system) {
     return target_system == 0 || target_system == options_.system_id;
   };
-  if (link == Link::Sim && !asked_for_state_) {
-    // As PX4 SITL does on connecting: HIL_STATE_QUATERNION every 5 ms (which it then ignores).
-    asked_for_state_ = true;
-    mav::CommandLong interval;
-    interval.command = mav::mav_cmd::kSetMessageInterval;
-    interval.param1 = static_cast<float>(mav::HilStateQuaternion::kId);
-    interval.param2 = 5000.0F;
-    interval.target_system = frame.system_id;
-    interval.target_component = frame.component_id;
-    send(Link::Sim, interval);
-  }
   mav::dispatch(frame, [&](const auto& message) {
     using M = std::decay_t<decltype(message)>;
     if constexpr (std::is_same_v<M, mav::HilSensor>) {
+      if (!asked_for_state_) {
+        // As PX4 SITL does once the simulator talks: HIL_STATE_QUATERNION every 5 ms (which
+        // the stand-in then ignores: it reads sensors only).
+        asked_for_state_ = true;
+        mav::CommandLong interval;
+        interval.command = mav::mav_cmd::kSetMessageInterval;
+        interval.param1 = static_cast<float>(mav::HilStateQuaternion::kId);
+        interval.param2 = 5000.0F;
+        interval.target_system = frame.system_id;
+        interval.target_component = frame.component_id;
+        send(link, interval);
+      }
       on_sensor(message);
     } else if constexpr (std::is_same_v<M, mav::HilGps>) {
       if (message.id == 0) {

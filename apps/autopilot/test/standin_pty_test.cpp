@@ -34,8 +34,10 @@ class PtyAutopilot : public ::testing::Test {
     ASSERT_EQ(openpty(&master_, &slave, name.data(), nullptr, nullptr), 0);
     ::close(slave);
     const std::string url = std::string("serial://") + name.data() + ":921600";
-    std::vector<std::string> args = {AERIE_AUTOPILOT_BIN, "--link", url,
-                                     "--sysid",           "5",      "--no-gcs-check"};
+    // One link for everything, as a USB Pixhawk.
+    std::vector<std::string> args = {
+        AERIE_AUTOPILOT_BIN, "--link", url, "--command-link", "link", "--sysid", "5",
+        "--no-gcs-check"};
     std::vector<char*> argv;
     argv.reserve(args.size() + 1);
     for (auto& a : args) argv.push_back(a.data());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "sensors.hpp"
@@ -301,6 +302,27 @@ TEST_F(StandInTest, ParametersSetAndRead) {
   ASSERT_EQ(command_.params.size(), 2U);
   EXPECT_EQ(mav::text_of(command_.params[1].param_id), "SYS_HITL");
   EXPECT_EQ(command_.params[1].param_value, 1.0F);
+}
+
+TEST_F(StandInTest, GarbageOnBothLinksChangesNothingOfTheLockstep) {
+  std::mt19937 random(99);
+  std::vector<std::uint8_t> noise(64);
+  for (int i = 0; i < 500; ++i) {
+    for (auto& b : noise) b = static_cast<std::uint8_t>(random());
+    standin_.on_bytes(Link::Sim, noise, wall_s_);
+    standin_.on_bytes(Link::Command, noise, wall_s_);
+    // A non-finite sensor reading is answered too, and changes no estimate.
+    mav::HilSensor bad = test::sensor(static_cast<std::uint64_t>(i + 1) * 4000);
+    if (i % 50 == 0) bad.zacc = std::nanf("");
+    to_sim(bad);
+  }
+  // Every good frame behind the garbage was found, or held behind a false start for at most
+  // a frame's worth of bytes: all but a handful of sensors answered, never two for one.
+  EXPECT_GE(sim_.controls.size(), 490U);
+  EXPECT_LE(sim_.controls.size(), 500U);
+  EXPECT_GT(standin_.parser(Link::Sim).counters().dropped_bytes, 0U);
+  EXPECT_TRUE(std::isfinite(standin_.estimator().estimate().roll_rad));
+  EXPECT_FALSE(standin_.armed());
 }
 
 }  // namespace
