@@ -135,21 +135,27 @@ void StandIn::on_bytes(Link link, std::span<const std::uint8_t> bytes, double wa
   parser.feed(bytes, [this, link](const mav::Frame& frame) { on_frame(link, frame); });
 }
 
+void StandIn::send_heartbeat() {
+  mav::Heartbeat heartbeat;
+  heartbeat.type = mav::mav_type::kFixedWing;
+  heartbeat.autopilot = mav::mav_autopilot::kPx4;
+  heartbeat.custom_mode = custom_mode();
+  heartbeat.base_mode = mav::mav_mode_flag::kCustomModeEnabled | mav::mav_mode_flag::kAutoEnabled |
+                        mav::mav_mode_flag::kGuidedEnabled | mav::mav_mode_flag::kStabilizeEnabled |
+                        (armed_ ? mav::mav_mode_flag::kSafetyArmed : 0);
+  heartbeat.system_status = armed_ ? mav::mav_state::kActive : mav::mav_state::kStandby;
+  send(Link::Command, heartbeat);
+  ++counters_.heartbeats;
+}
+
 void StandIn::tick(double wall_s) {
   wall_s_ = wall_s;
-  if (wall_s >= next_heartbeat_s_) {
+  // While sensors flow, heartbeats follow their time (on_sensor), as PX4's clock does in
+  // lockstep; without them (before the simulator starts, or paused), the wall clock.
+  const bool sensors_flowing = wall_s - last_sensor_wall_s_ < 1.0;
+  if (!sensors_flowing && wall_s >= next_heartbeat_s_) {
     next_heartbeat_s_ = wall_s + 1.0;
-    mav::Heartbeat heartbeat;
-    heartbeat.type = mav::mav_type::kFixedWing;
-    heartbeat.autopilot = mav::mav_autopilot::kPx4;
-    heartbeat.custom_mode = custom_mode();
-    heartbeat.base_mode = mav::mav_mode_flag::kCustomModeEnabled |
-                          mav::mav_mode_flag::kAutoEnabled | mav::mav_mode_flag::kGuidedEnabled |
-                          mav::mav_mode_flag::kStabilizeEnabled |
-                          (armed_ ? mav::mav_mode_flag::kSafetyArmed : 0);
-    heartbeat.system_status = armed_ ? mav::mav_state::kActive : mav::mav_state::kStandby;
-    send(Link::Command, heartbeat);
-    ++counters_.heartbeats;
+    send_heartbeat();
   }
   if (upload_.has_value() && wall_s - upload_->requested_wall_s >= options_.mission_retry_s) {
     if (upload_->retries >= options_.mission_retries) {
@@ -593,6 +599,12 @@ void StandIn::on_sensor(const mav::HilSensor& sensor) {
   if ((sensor.fields_updated & mav::hil_sensor_updated::kDiffPressure) != 0) airspeed_seen_ = true;
   estimator_.on_sensor(sensor);
   const Estimate& e = estimator_.estimate();
+  last_sensor_wall_s_ = wall_s_;
+  next_heartbeat_s_ = wall_s_ + 1.0;  // the wall clock's next one, should sensors stop
+  if (e.time_s >= next_heartbeat_sensor_s_) {
+    next_heartbeat_sensor_s_ = e.time_s + 1.0;
+    send_heartbeat();
+  }
   const double dt = last_sensor_s_ < 0.0 ? 0.0 : std::clamp(e.time_s - last_sensor_s_, 0.0, 0.1);
   last_sensor_s_ = e.time_s;
 

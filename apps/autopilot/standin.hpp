@@ -9,7 +9,8 @@
 //   0 with exactly one HIL_ACTUATOR_CONTROLS stamped with its time_usec, flags bit 0
 //   (lockstep) and mode 1, 129 armed; outputs on PX4 airframe 1033's indices (all zero while
 //   disarmed). Its clock is the sensors' time_usec.
-// - command link: HEARTBEAT at 1 Hz (tick()), fixed wing, autopilot PX4, PX4 custom modes;
+// - command link: HEARTBEAT at 1 Hz of sensor time while HIL_SENSOR flows (PX4's clock in
+//   lockstep), else of wall time (tick()); fixed wing, autopilot PX4, PX4 custom modes;
 //   COMMAND_LONG / COMMAND_INT: COMPONENT_ARM_DISARM, DO_SET_MODE, DO_REPOSITION (Hold at the
 //   point; only when armed), NAV_TAKEOFF, SET_MESSAGE_INTERVAL, each answered by COMMAND_ACK,
 //   with a STATUSTEXT when refused; SET_MODE; the mission upload protocol (MISSION_COUNT ->
@@ -135,6 +136,7 @@ class StandIn {
                        std::uint16_t seq, std::uint8_t mission_type);
   void ack(const Command& command, std::uint8_t result, std::string_view why = {});
   void statustext(std::uint8_t severity, std::string_view text);
+  void send_heartbeat();
   void request_item(Upload& upload, double wall_s);
   template <class M>
   void send(Link link, const M& message);
@@ -171,7 +173,9 @@ class StandIn {
   bool asked_for_state_ = false;
   double wall_s_ = 0.0;
   double gcs_wall_s_ = -1e9;
-  double next_heartbeat_s_ = 0.0;
+  double next_heartbeat_s_ = 0.0;         // wall clock
+  double next_heartbeat_sensor_s_ = 0.0;  // sensor time
+  double last_sensor_wall_s_ = -1e9;
   double last_sensor_s_ = -1.0;
   double takeoff_altitude_amsl_m_ = 0.0;
   std::map<std::uint32_t, double> stream_interval_s_;  // message id -> interval (sensor time)

@@ -136,6 +136,17 @@ TEST_F(StandInTest, HeartbeatsOncePerSecondAsFixedWingPx4) {
   EXPECT_EQ(hb.system_status, mav::mav_state::kStandby);
 }
 
+TEST_F(StandInTest, HeartbeatsFollowSensorTimeWhileSensorsFlow) {
+  // 3 s of sensor time in no wall time at all (as under --fast): 3 heartbeats, and tick()
+  // adds none while sensors flow.
+  fly_steps(750);
+  standin_.tick(wall_s_ + 0.5);
+  EXPECT_EQ(command_.heartbeats.size(), 3U);
+  // Sensors stop: the wall clock takes over after a second.
+  standin_.tick(wall_s_ + 1.5);
+  EXPECT_EQ(command_.heartbeats.size(), 4U);
+}
+
 TEST_F(StandInTest, RefusesToArmWithoutGpsOrGroundStationAndSaysWhy) {
   to_command(command(mav::mav_cmd::kComponentArmDisarm, 1));
   ASSERT_EQ(command_.acks.size(), 1U);
@@ -161,7 +172,7 @@ TEST_F(StandInTest, ArmedItFliesOnAirframe1033Outputs) {
   EXPECT_EQ(last.mode, 129);
   EXPECT_GT(last.controls[4], 0.0F);                     // throttle
   EXPECT_FLOAT_EQ(last.controls[6], -last.controls[5]);  // ailerons mirrored
-  standin_.tick(wall_s_);
+  fly_steps(250);  // a second of sensor time: the next heartbeat
   EXPECT_NE(command_.heartbeats.back().base_mode & mav::mav_mode_flag::kSafetyArmed, 0);
   // In the air, a plain disarm is refused; forced, it is done.
   to_command(command(mav::mav_cmd::kComponentArmDisarm, 0));
