@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <type_traits>
 
@@ -134,21 +135,27 @@ void StandIn::on_bytes(Link link, std::span<const std::uint8_t> bytes, double wa
   parser.feed(bytes, [this, link](const mav::Frame& frame) { on_frame(link, frame); });
 }
 
+void StandIn::send_heartbeat() {
+  mav::Heartbeat heartbeat;
+  heartbeat.type = mav::mav_type::kFixedWing;
+  heartbeat.autopilot = mav::mav_autopilot::kPx4;
+  heartbeat.custom_mode = custom_mode();
+  heartbeat.base_mode = mav::mav_mode_flag::kCustomModeEnabled | mav::mav_mode_flag::kAutoEnabled |
+                        mav::mav_mode_flag::kGuidedEnabled | mav::mav_mode_flag::kStabilizeEnabled |
+                        (armed_ ? mav::mav_mode_flag::kSafetyArmed : 0);
+  heartbeat.system_status = armed_ ? mav::mav_state::kActive : mav::mav_state::kStandby;
+  send(Link::Command, heartbeat);
+  ++counters_.heartbeats;
+}
+
 void StandIn::tick(double wall_s) {
   wall_s_ = wall_s;
-  if (wall_s >= next_heartbeat_s_) {
+  // While sensors flow, heartbeats follow their time (on_sensor), as PX4's clock does in
+  // lockstep; without them (before the simulator starts, or paused), the wall clock.
+  const bool sensors_flowing = wall_s - last_sensor_wall_s_ < 1.0;
+  if (!sensors_flowing && wall_s >= next_heartbeat_s_) {
     next_heartbeat_s_ = wall_s + 1.0;
-    mav::Heartbeat heartbeat;
-    heartbeat.type = mav::mav_type::kFixedWing;
-    heartbeat.autopilot = mav::mav_autopilot::kPx4;
-    heartbeat.custom_mode = custom_mode();
-    heartbeat.base_mode = mav::mav_mode_flag::kCustomModeEnabled |
-                          mav::mav_mode_flag::kAutoEnabled | mav::mav_mode_flag::kGuidedEnabled |
-                          mav::mav_mode_flag::kStabilizeEnabled |
-                          (armed_ ? mav::mav_mode_flag::kSafetyArmed : 0);
-    heartbeat.system_status = armed_ ? mav::mav_state::kActive : mav::mav_state::kStandby;
-    send(Link::Command, heartbeat);
-    ++counters_.heartbeats;
+    send_heartbeat();
   }
   if (upload_.has_value() && wall_s - upload_->requested_wall_s >= options_.mission_retry_s) {
     if (upload_->retries >= options_.mission_retries) {
@@ -170,20 +177,21 @@ void StandIn::on_frame(Link link, const mav::Frame& frame) {
   const auto for_us = [this](std::uint8_t target_system) {
     return target_system == 0 || target_system == options_.system_id;
   };
-  if (link == Link::Sim && !asked_for_state_) {
-    // As PX4 SITL does on connecting: HIL_STATE_QUATERNION every 5 ms (which it then ignores).
-    asked_for_state_ = true;
-    mav::CommandLong interval;
-    interval.command = mav::mav_cmd::kSetMessageInterval;
-    interval.param1 = static_cast<float>(mav::HilStateQuaternion::kId);
-    interval.param2 = 5000.0F;
-    interval.target_system = frame.system_id;
-    interval.target_component = frame.component_id;
-    send(Link::Sim, interval);
-  }
   mav::dispatch(frame, [&](const auto& message) {
     using M = std::decay_t<decltype(message)>;
     if constexpr (std::is_same_v<M, mav::HilSensor>) {
+      if (!asked_for_state_) {
+        // As PX4 SITL does once the simulator talks: HIL_STATE_QUATERNION every 5 ms (which
+        // the stand-in then ignores: it reads sensors only).
+        asked_for_state_ = true;
+        mav::CommandLong interval;
+        interval.command = mav::mav_cmd::kSetMessageInterval;
+        interval.param1 = static_cast<float>(mav::HilStateQuaternion::kId);
+        interval.param2 = 5000.0F;
+        interval.target_system = frame.system_id;
+        interval.target_component = frame.component_id;
+        send(link, interval);
+      }
       on_sensor(message);
     } else if constexpr (std::is_same_v<M, mav::HilGps>) {
       if (message.id == 0) {
@@ -569,7 +577,7 @@ void StandIn::send_streams() {
       g.vx = static_cast<std::int16_t>(std::lround(e.velocity_ned_m_s.x * 100.0));
       g.vy = static_cast<std::int16_t>(std::lround(e.velocity_ned_m_s.y * 100.0));
       g.vz = static_cast<std::int16_t>(std::lround(e.velocity_ned_m_s.z * 100.0));
-      const double heading_deg = std::fmod(e.yaw_rad * 180.0 / 3.141592653589793 + 360.0, 360.0);
+      const double heading_deg = std::fmod(e.yaw_rad * 180.0 / std::numbers::pi + 360.0, 360.0);
       g.hdg = static_cast<std::uint16_t>(std::lround(heading_deg * 100.0) % 36000);
       send(Link::Command, g);
     } else if (id == mav::MissionCurrent::kId) {
@@ -591,6 +599,12 @@ void StandIn::on_sensor(const mav::HilSensor& sensor) {
   if ((sensor.fields_updated & mav::hil_sensor_updated::kDiffPressure) != 0) airspeed_seen_ = true;
   estimator_.on_sensor(sensor);
   const Estimate& e = estimator_.estimate();
+  last_sensor_wall_s_ = wall_s_;
+  next_heartbeat_s_ = wall_s_ + 1.0;  // the wall clock's next one, should sensors stop
+  if (e.time_s >= next_heartbeat_sensor_s_) {
+    next_heartbeat_sensor_s_ = e.time_s + 1.0;
+    send_heartbeat();
+  }
   const double dt = last_sensor_s_ < 0.0 ? 0.0 : std::clamp(e.time_s - last_sensor_s_, 0.0, 0.1);
   last_sensor_s_ = e.time_s;
 
