@@ -43,6 +43,7 @@ foreach(module base io edl fdm mavlink core flight hil dis view)
   endif()
 endforeach()
 add_subdirectory(apps/aerie)
+add_subdirectory(web)
 
 # The module boundaries hold: each probe compiles one include with one module's paths.
 aerie_boundary_test(fdm core component.hpp 1)

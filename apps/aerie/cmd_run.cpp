@@ -8,10 +8,12 @@
 
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
+#include "aerie/view/view_handler.hpp"
 #include "command.hpp"
 #include "number_options.hpp"
 #include "run_outputs.hpp"
 #include "scenario_options.hpp"
+#include "view_options.hpp"
 
 namespace aerie::app {
 namespace {
@@ -36,6 +38,7 @@ struct RunArgs {
   std::uint64_t seed = 1;
   bool quiet = false;
   OutputFlags outputs;
+  ViewFlags view;
 };
 
 // The closing lines say in words what P_rt and the late frames mean when they disagree.
@@ -75,6 +78,7 @@ CommandRun add_run(CLI::App& sub) {
       ->check(whole_number_u64())
       ->type_name("N");
   add_output_options(sub, a->outputs);
+  add_view_options(sub, a->view);
   sub.add_flag("--quiet", a->quiet, "Do not print the end-of-run report");
   sub.footer(
       "Statistics (thesis eq. 1): the update duration of a frame is all its time-critical "
@@ -92,6 +96,14 @@ CommandRun add_run(CLI::App& sub) {
     }
     core::Simulation& sim = s->sim();
     add_output_handlers(*s->station, a->outputs, !a->quiet);
+    view::ViewHandler* viewer = nullptr;
+    if (a->view.wanted()) {
+      view::ViewOptions vo;
+      if (!view_options_or_report(a->view, vo)) return kExitBadInput;
+      auto h = std::make_unique<view::ViewHandler>(vo);
+      viewer = h.get();
+      s->station->add_io_handler(std::move(h), "--view");
+    }
     try {
       start_handlers(*s);
     } catch (const core::BadInput& e) {
@@ -114,6 +126,8 @@ CommandRun add_run(CLI::App& sub) {
         std::cout << ", until Ctrl-C\n";
       }
     }
+    // After the "running" line; flushed, since a script may wait for it.
+    if (viewer != nullptr) print_view_banner(viewer->server());
     g_stop_requested.store(false);
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);

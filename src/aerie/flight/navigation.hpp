@@ -30,6 +30,8 @@ class Navigation final : public core::System {
   std::size_t leg() const { return leg_; }
   std::size_t laps() const { return laps_; }
   const DynamicWaypoint& current() const { return resolved_[leg_]; }
+  // The whole route, resolved at reset (what a view draws).
+  const std::vector<DynamicWaypoint>& waypoints() const { return resolved_; }
   double capture_radius_m() const { return capture_m_; }
 
   void validate(edl::Diagnostics& diags) const override;

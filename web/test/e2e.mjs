@@ -1,0 +1,206 @@
+// End-to-end test of the viewer in a real browser (Debian's chromium, driven by playwright-core):
+// a real `aerie run --view` of thesis demo 2, the page counts the UAVs it draws, a click on
+// one selects and follows it, and the panel's altitude and speed are checked against the
+// simulation's own state (its --trajectories CSV, every frame). Screenshots are kept in
+// build/test-artifacts/viewer/.
+//
+//   node web/test/e2e.mjs build/bin/aerie [--readme-shot]
+//
+// --readme-shot also copies the demo 2 screenshot to docs/img/viewer-demo2.png (README).
+import { spawn } from "node:child_process";
+import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { dirname, join, resolve } from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const source = resolve(here, "..", "..");
+const aerie = resolve(process.argv[2] ?? join(source, "build", "bin", "aerie"));
+const readmeShot = process.argv.includes("--readme-shot");
+const artifacts = join(source, "build", "test-artifacts", "viewer");
+mkdirSync(artifacts, { recursive: true });
+const work = mkdtempSync(join(tmpdir(), "aerie-e2e-"));
+
+let failures = 0;
+let passes = 0;
+function check(ok, what) {
+  if (ok) {
+    passes++;
+    console.log(`ok   ${what}`);
+  } else {
+    failures++;
+    console.log(`FAIL ${what}`);
+  }
+}
+
+// Starts aerie and resolves with the viewer URL it prints and the number of players.
+function startAerie(args) {
+  const child = spawn(aerie, args, { cwd: source, stdio: ["ignore", "pipe", "pipe"] });
+  let out = "";
+  let err = "";
+  const ready = new Promise((resolveReady, reject) => {
+    const timer = setTimeout(() => reject(new Error(`aerie printed no viewer URL in 60 s:\n${out}\n${err}`)), 60000);
+    child.stdout.on("data", (d) => {
+      out += d;
+      const url = out.match(/^viewer: (http:\/\/\S+)$/m);
+      const players = out.match(/: (\d+) players at/);
+      if (url && players) {
+        clearTimeout(timer);
+        resolveReady({ url: url[1], players: Number(players[1]) });
+      }
+    });
+    child.stderr.on("data", (d) => (err += d));
+    child.on("exit", (code) => {
+      clearTimeout(timer);
+      reject(new Error(`aerie exited (${code}) before the viewer was up:\n${out}\n${err}`));
+    });
+  });
+  const exited = new Promise((r) => child.on("exit", (code) => r({ code, out, err })));
+  return { child, ready, exited, output: () => ({ out, err }) };
+}
+
+async function launchBrowser() {
+  const profile = mkdtempSync(join(tmpdir(), "aerie-chromium-"));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: "/usr/bin/chromium",
+    headless: true,
+    viewport: { width: 1280, height: 800 },
+    args: [
+      "--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
+      "--disable-background-networking", "--disable-component-update", "--disable-sync",
+      "--no-first-run", "--disable-quic",
+    ],
+  });
+  return { context, profile };
+}
+
+function trajectoryRow(csvPath, time, id) {
+  const want = time.toFixed(3);
+  for (const line of readFileSync(csvPath, "utf8").split("\n")) {
+    const f = line.split(",");
+    if (f[0] === want && Number(f[1]) === id) return { alt: Number(f[4]), tas: Number(f[11]) };
+  }
+  return undefined;
+}
+
+const firstNumber = (text) => Number(/-?\d+(\.\d+)?/.exec(text)?.[0]);
+
+const csv = join(work, "trajectories.csv");
+const run = startAerie([
+  "run", "scenarios/thesis/demo2.epp", "--realtime", "--duration", "0",
+  "--trajectories", csv, "--trajectory-rate", "50", "--view", "127.0.0.1:0",
+]);
+let browser;
+try {
+  const { url, players } = await run.ready;
+  console.log(`aerie serves ${url} (${players} players)`);
+  browser = await launchBrowser();
+  const page = browser.context.pages()[0] ?? (await browser.context.newPage());
+  const consoleErrors = [];
+  page.on("console", (m) => m.type() === "error" && consoleErrors.push(m.text()));
+  page.on("pageerror", (e) => consoleErrors.push(String(e)));
+  await page.goto(url);
+
+  const expected = players; // demo 2: 64 swarming UAVs and the three navigators, all UAVs
+  await page.waitForFunction((n) => window.aerie?.drawn === n, expected, { timeout: 30000 });
+  const drawn = await page.evaluate(() => window.aerie.drawn);
+  check(drawn === expected, `the page draws ${expected} UAVs (drew ${drawn})`);
+  const hello = await page.evaluate(() => window.aerie.hello);
+  check(hello?.players?.length === expected && hello.mode === "live", "hello lists every player, live mode");
+  check(hello?.players?.some((p) => p.callsign === "N1" && p.route.length > 0), "N1 comes with its route");
+  await page.screenshot({ path: join(artifacts, "overview.png") });
+
+  // Click N2 (id 2) where the page says it is drawn: it is selected and followed.
+  const id = 2;
+  const at = await page.evaluate((i) => window.aerie.screenOf(i), id);
+  check(at !== undefined, "N2 is on screen");
+  await page.mouse.click(at.x, at.y);
+  await page.waitForFunction((i) => window.aerie.selected === i, id, { timeout: 5000 });
+  check(true, "a click on N2 selects it");
+  await page.waitForTimeout(1500);
+  const follow = await page.evaluate((i) => {
+    const s = window.aerie.state(i);
+    const t = window.aerie.cameraTarget();
+    return Math.hypot(t[0] - s.e, t[1] + s.d, t[2] + s.n);
+  }, id);
+  check(follow < 60, `the camera follows N2 (target ${follow.toFixed(1)} m from it)`);
+
+  // The panel against the simulation's own state at the same simulated time.
+  const shown = await page.evaluate(() => ({
+    time: window.aerie.time_s,
+    alt: document.getElementById("sel-alt").textContent,
+    speed: document.getElementById("sel-speed").textContent,
+    name: document.getElementById("sel-name").textContent,
+  }));
+  check(shown.name.startsWith("N2 (id 2"), `the panel names N2 (${shown.name})`);
+  await page.screenshot({ path: join(artifacts, "follow-n2.png") });
+
+  // Range tool: shift-click N1 too.
+  const at1 = await page.evaluate(() => window.aerie.screenOf(1));
+  if (at1) {
+    await page.keyboard.down("Shift");
+    await page.mouse.click(at1.x, at1.y);
+    await page.keyboard.up("Shift");
+    await page.waitForTimeout(300);
+    const range = await page.evaluate(() => {
+      const a = window.aerie.state(2), b = window.aerie.state(1);
+      return {
+        text: document.getElementById("range-slant").textContent,
+        slant: Math.hypot(a.n - b.n, a.e - b.e, a.d - b.d),
+      };
+    });
+    check(Math.abs(firstNumber(range.text) - range.slant) < 1, `range N2 -> N1 slant ${range.text} (state ${range.slant.toFixed(0)} m)`);
+    await page.screenshot({ path: join(artifacts, "range.png") });
+  } else {
+    check(false, "N1 is on screen for the range tool");
+  }
+
+  // A swarming UAV's Reynolds vectors and dynamic waypoint (the agent decides every 5 s),
+  // for the README's picture.
+  await page.evaluate(() => document.getElementById("deselect").click());
+  const swarmId = 100;
+  await page.waitForFunction((i) => window.aerie.state(i)?.detail?.waypoint !== undefined, swarmId, { timeout: 15000 })
+    .catch(() => console.log("note: no dynamic waypoint in the stream yet (detail records missing)"));
+  const sat = await page.evaluate((i) => window.aerie.screenOf(i), swarmId);
+  if (sat) await page.mouse.click(sat.x, sat.y);
+  await page.waitForTimeout(1500);
+  await page.evaluate(() => window.aerie.orbit(3.6, 0.45, 2600));
+  await page.waitForTimeout(800);
+  await page.screenshot({ path: join(artifacts, "demo2.png") });
+  if (readmeShot) {
+    mkdirSync(join(source, "docs", "img"), { recursive: true });
+    copyFileSync(join(artifacts, "demo2.png"), join(source, "docs", "img", "viewer-demo2.png"));
+    console.log("wrote docs/img/viewer-demo2.png");
+  }
+  check(consoleErrors.length === 0, `no errors in the page (${consoleErrors.join("; ")})`);
+  const errors = await page.evaluate(() => window.aerie.errors);
+  check(errors.length === 0, `no decode errors (${errors.join("; ")})`);
+
+  // Let the writer catch up, then end the run as a user would (Ctrl-C) and compare.
+  run.child.kill("SIGINT");
+  const { code } = await run.exited;
+  check(code === 0, `aerie ends cleanly on Ctrl-C (exit code ${code})`);
+  const row = trajectoryRow(csv, shown.time, id);
+  check(row !== undefined, `the trajectory has N2 at t = ${shown.time?.toFixed(3)} s`);
+  if (row) {
+    const alt = firstNumber(shown.alt);
+    const speed = firstNumber(shown.speed);
+    check(Math.abs(alt - row.alt) <= 0.051, `panel altitude ${alt} m = simulation ${row.alt} m`);
+    check(Math.abs(speed - row.tas) <= 0.051, `panel speed ${speed} m/s = simulation ${row.tas} m/s`);
+  }
+} catch (e) {
+  failures++;
+  console.log(`FAIL ${e.stack ?? e}`);
+  const { out, err } = run.output();
+  console.log(`aerie stdout:\n${out}\naerie stderr:\n${err}`);
+} finally {
+  if (browser) {
+    await browser.context.close();
+    rmSync(browser.profile, { recursive: true, force: true });
+  }
+  if (run.child.exitCode === null) run.child.kill("SIGKILL");
+  rmSync(work, { recursive: true, force: true });
+}
+console.log(`${passes} passed, ${failures} failed`);
+process.exit(failures === 0 ? 0 : 1);
