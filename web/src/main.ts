@@ -32,6 +32,7 @@ interface AerieWindowState {
   ids(): number[];
   screenOf(id: number): { x: number; y: number } | undefined;
   cameraTarget(): [number, number, number];
+  vectorsDrawn(): string[];
   orbit(bearingRad: number, elevationRad: number, distanceM: number): void;
   send(message: object): void;
 }
@@ -45,6 +46,7 @@ const aerie: AerieWindowState = {
   ids: () => scene.ids(),
   screenOf: (id) => scene.screenOf(id),
   cameraTarget: () => scene.controls.target.toArray() as [number, number, number],
+  vectorsDrawn: () => scene.vectorNames(),
   orbit: (bearing, elevation, distance) => scene.orbit(bearing, elevation, distance),
   send: (m) => send(m),
 };
@@ -110,8 +112,10 @@ function onText(m: TextMessage): void {
       break;
     case "stats":
       aerie.stats = m;
+      strip.setPeriod(m.frame_period_ms);
+      strip.push(m.update_ms_max, m.late);
       $("prt").textContent = `${m.p_rt_percent.toFixed(1)} %`;
-      $("update").textContent = `max ${m.update_ms_max.toFixed(2)} ms / ${m.frame_period_ms.toFixed(0)} ms`;
+      $("update").textContent = `${m.update_ms.toFixed(2)} ms (max ${m.update_ms_max.toFixed(2)}) / ${m.frame_period_ms.toFixed(0)} ms`;
       break;
     case "playback":
       aerie.playback = m;
@@ -146,7 +150,7 @@ function showSelected(): void {
     return;
   }
   const info = scene.info(id);
-  set("sel-name", `${info?.callsign ?? id} (id ${id}${info ? `, ${info.type}` : ""})`);
+  set("sel-name", `${info?.callsign ?? id} (id ${id}${info ? `, ${info.role}` : ""})`);
   $("sel-alt").dataset.m = String(p.alt);
   set("sel-alt", `${fmt(p.alt, 1, "m")} · ${fmt(p.alt / FOOT, 0, "ft")} MSL`);
   $("sel-speed").dataset.mps = String(p.tas);
@@ -155,7 +159,7 @@ function showSelected(): void {
   set("sel-pitch", fmt(p.theta * DEG, 1, "°"));
   set("sel-yaw", fmt((((p.psi * DEG) % 360) + 360) % 360, 1, "°"));
   const d = p.detail;
-  set("sel-mode", d ? MODES[d.mode] ?? String(d.mode) : "–");
+  set("sel-mode", `${MODES[d.mode] ?? d.mode}${d.result ? ` · ${d.neighbours} neighbours, ${d.separationNeighbours} too close` : ""}`);
   set("sel-wp", d?.waypoint ? `N ${d.waypoint[0].toFixed(0)} E ${d.waypoint[1].toFixed(0)} alt ${(-d.waypoint[2]).toFixed(0)} m` : "–");
 }
 
@@ -247,7 +251,6 @@ function loop(): void {
   if (dirty && latest) {
     dirty = false;
     scene.update(latest);
-    strip.push(latest.update_ns / 1e6, latest.late);
     aerie.frame = latest.frame;
     aerie.time_s = latest.time_s;
     aerie.drawn = scene.drawn;

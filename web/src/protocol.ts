@@ -8,6 +8,7 @@ export interface PlayerInfo {
   callsign: string;
   type: string;
   side: Side;
+  role: string;
   uav: boolean;
   route: [number, number, number][]; // NED metres from the reference point
 }
@@ -26,11 +27,14 @@ export interface Hello {
 
 export interface Stats {
   type: "stats";
-  final: boolean;
-  frames_seen: number;
+  frame: number;
+  time_s: number;
+  update_ms: number;
+  update_ms_max: number; // the longest update since the previous stats message
+  lag_ms: number;
+  late: boolean;
+  frames_on_time: number;
   p_rt_percent: number;
-  late_frames: number;
-  update_ms_max: number;
   frame_period_ms: number;
 }
 
@@ -46,14 +50,13 @@ export interface Playback {
 export type TextMessage = Hello | Stats | Playback | { type: "error"; message: string };
 
 export const SIDES: Side[] = ["blue", "red", "yellow", "cyan", "gray", "white"];
-export const MODES = ["waypoint", "route", "loiter"];
+export const MODES = ["none", "waypoint", "route", "loiter"];
 
-// One player's state in a frame (SI units, NED from the reference point).
+// One player's state in a frame (aerie_msgs/msg/Frame, docs/views.md "Recording format"):
+// SI units, NED from the reference point.
 export interface PlayerFrame {
   id: number;
-  typeIndex: number;
-  side: number;
-  flags: number;
+  flags: number; // bit 0 alive, bit 1 UAV
   lat: number;
   lon: number;
   alt: number;
@@ -67,23 +70,24 @@ export interface PlayerFrame {
   theta: number;
   psi: number;
   tas: number;
-  detail?: Detail;
+  detail: Detail;
 }
 
-// What an autopilot and an agent add (absent for players without them).
+// What an autopilot and an agent add.
 export interface Detail {
-  mode: number; // index into MODES
+  mode: number; // index into MODES: 0 none, 1 waypoint, 2 route, 3 loiter
+  neighbours: number;
+  separationNeighbours: number;
   waypoint?: [number, number, number]; // NED, when valid
-  separation?: [number, number, number]; // Reynolds vectors, NED (m)
-  alignment?: [number, number, number];
-  cohesion?: [number, number, number];
+  separation?: [number, number, number]; // Reynolds vectors (thesis Figure 26), when valid: S (m)
+  alignment?: [number, number, number]; // A (m/s)
+  cohesion?: [number, number, number]; // C (m)
+  result?: [number, number, number]; // the weighted sum (m): waypoint offset when decided
 }
 
 export interface Frame {
   frame: number;
   time_s: number;
-  update_ns: number;
-  late: boolean;
   players: PlayerFrame[];
 }
 
@@ -137,19 +141,26 @@ export function decodeFrame(buffer: ArrayBuffer): Frame {
   const r = new CdrReader(buffer);
   const frame = r.u64();
   const time_s = r.f64();
-  const update_ns = r.i64();
-  const late = r.u8() !== 0;
   const count = r.u32();
-  if (count > 1_000_000) throw new Error(`implausible player count ${count}`);
+  if (count * 152 > r.remaining()) throw new Error(`frame message truncated (${count} players)`);
   const players: PlayerFrame[] = new Array(count);
+  const v3 = (): [number, number, number] => [r.f32(), r.f32(), r.f32()];
   for (let i = 0; i < count; i++) {
-    players[i] = {
-      id: r.u32(), typeIndex: r.u16(), side: r.u8(), flags: r.u8(),
-      lat: r.f64(), lon: r.f64(), alt: r.f64(),
-      n: r.f64(), e: r.f64(), d: r.f64(),
-      vn: r.f64(), ve: r.f64(), vd: r.f64(),
-      phi: r.f64(), theta: r.f64(), psi: r.f64(), tas: r.f64(),
-    };
+    const id = r.u32();
+    const neighbours = r.u32();
+    const separationNeighbours = r.u32();
+    const flags = r.u8();
+    const mode = r.u8();
+    const waypointValid = r.u8() !== 0;
+    const vectorsValid = r.u8() !== 0;
+    const lat = r.f64(), lon = r.f64(), alt = r.f64(), n = r.f64(), e = r.f64(), d = r.f64();
+    const vn = r.f32(), ve = r.f32(), vd = r.f32();
+    const phi = r.f32(), theta = r.f32(), psi = r.f32(), tas = r.f32();
+    const waypoint = v3(), separation = v3(), alignment = v3(), cohesion = v3(), result = v3();
+    const detail: Detail = { mode, neighbours, separationNeighbours };
+    if (waypointValid) detail.waypoint = waypoint;
+    if (vectorsValid) Object.assign(detail, { separation, alignment, cohesion, result });
+    players[i] = { id, flags, lat, lon, alt, n, e, d, vn, ve, vd, phi, theta, psi, tas, detail };
   }
-  return { frame, time_s, update_ns, late, players };
+  return { frame, time_s, players };
 }

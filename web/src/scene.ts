@@ -9,11 +9,11 @@ import { ALIVE, Frame, PlayerFrame, PlayerInfo, Side } from "./protocol";
 export const SIDE_COLOURS: Record<Side, number> = {
   blue: 0x3b82f6, red: 0xef4444, yellow: 0xeab308, cyan: 0x06b6d4, gray: 0x9ca3af, white: 0xf3f4f6,
 };
-const SIDE_BY_INDEX: Side[] = ["blue", "red", "yellow", "cyan", "gray", "white"];
 const SELECTED_COLOUR = 0xf97316;
 const SECOND_COLOUR = 0xa855f7;
 const TRAIL_POINTS = 60;
 const MAX_LABELS = 100;
+export const ALIGN_S = 20; // seconds of flight the alignment vector is drawn as
 
 export function nedToThree(n: number, e: number, d: number, out = new THREE.Vector3()): THREE.Vector3 {
   return out.set(e, -d, -n);
@@ -75,6 +75,7 @@ export class SwarmScene {
   showRoutes = true;
   showVectors = true;
   drawn = 0; // UAVs drawn in the last render
+  private drawSize = 40; // sizeM, or larger when the camera is far, so a UAV stays a few pixels
   frames = 0; // render frames since start
 
   constructor(private container: HTMLElement) {
@@ -290,7 +291,7 @@ export class SwarmScene {
 
   private writeInstances(): void {
     const te = this.tmpMatrix.elements;
-    const s = this.sizeM;
+    const s = this.drawSize;
     for (const t of this.tracks.values()) {
       const p = t.state;
       const cf = Math.cos(p.phi), sf = Math.sin(p.phi);
@@ -306,7 +307,7 @@ export class SwarmScene {
       te[8] = r12 * s; te[9] = -r22 * s; te[10] = -r02 * s; te[11] = 0;
       te[12] = p.e; te[13] = -p.d; te[14] = -p.n; te[15] = 1;
       this.mesh.setMatrixAt(t.index, this.tmpMatrix);
-      const side = SIDE_BY_INDEX[p.side] ?? "blue";
+      const side = t.info?.side ?? "blue";
       const colour = p.id === this.selected ? SELECTED_COLOUR : p.id === this.second ? SECOND_COLOUR : SIDE_COLOURS[side];
       this.mesh.setColorAt(t.index, this.tmpColour.setHex(colour));
     }
@@ -359,7 +360,7 @@ export class SwarmScene {
         t.label = undefined;
       }
       if (t.label) {
-        t.label.position.set(t.state.e, -t.state.d + this.sizeM * 0.6, -t.state.n);
+        t.label.position.set(t.state.e, -t.state.d + this.drawSize * 0.6, -t.state.n);
         t.label.element.classList.toggle("selected", id === this.selected);
       }
     }
@@ -386,9 +387,13 @@ export class SwarmScene {
       a.name = name;
       this.vectorGroup.add(a);
     };
+    // S and C are in metres; A is a velocity (m/s), drawn as the distance flown in ALIGN_S.
+    const scaled = (v: [number, number, number] | undefined, k: number) =>
+      v ? ([v[0] * k, v[1] * k, v[2] * k] as [number, number, number]) : undefined;
     arrow(d.separation, 0xef4444, "separation");
-    arrow(d.alignment, 0x22c55e, "alignment");
+    arrow(scaled(d.alignment, ALIGN_S), 0x22c55e, "alignment");
     arrow(d.cohesion, 0x38bdf8, "cohesion");
+    arrow(d.result, 0xf8fafc, "result");
     if (d.waypoint) {
       const w = nedToThree(d.waypoint[0], d.waypoint[1], d.waypoint[2]);
       this.vectorGroup.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints([origin, w]),
@@ -398,6 +403,10 @@ export class SwarmScene {
       marker.name = "waypoint";
       this.vectorGroup.add(marker);
     }
+  }
+
+  vectorNames(): string[] {
+    return this.vectorGroup.children.map((o) => o.name).filter((n) => n !== "");
   }
 
   private writeRange(): void {
@@ -460,6 +469,11 @@ export class SwarmScene {
     this.writeRange();
     this.routeGroup.visible = this.showRoutes;
     this.controls.update();
+    const wanted = Math.max(this.sizeM, this.camera.position.distanceTo(this.controls.target) * 0.012);
+    if (Math.abs(wanted - this.drawSize) > 0.05 * this.drawSize) {
+      this.drawSize = wanted;
+      this.writeInstances();
+    }
     this.renderer.render(this.scene, this.camera);
     this.labels.render(this.scene, this.camera);
     this.frames++;

@@ -29,12 +29,13 @@ export class StatsStrip {
     const { width, height } = this.canvas;
     const c = this.ctx;
     c.clearRect(0, 0, width, height);
-    const top = Math.max(this.periodMs * 1.5, ...this.values);
+    const top = this.periodMs * 1.5; // longer updates are drawn full height, in red
     const y = (ms: number) => height - (ms / top) * height;
     for (let i = 0; i < this.values.length; i++) {
       const v = this.values[i];
       c.fillStyle = v > this.periodMs || this.late[i] ? "#ef4444" : "#60a5fa";
-      c.fillRect(i * 2, y(v), 2, height - y(v));
+      const h = Math.max(1, height - y(Math.min(v, top)));
+      c.fillRect(i * 2, height - h, 2, h);
     }
     c.strokeStyle = "#fbbf24";
     c.beginPath();

@@ -108,7 +108,9 @@ try {
   check(drawn === expected, `the page draws ${expected} UAVs (drew ${drawn})`);
   const hello = await page.evaluate(() => window.aerie.hello);
   check(hello?.players?.length === expected && hello.mode === "live", "hello lists every player, live mode");
-  check(hello?.players?.some((p) => p.callsign === "N1" && p.route.length > 0), "N1 comes with its route");
+  const n1 = hello?.players?.find((p) => p.id === 1);
+  const n2 = hello?.players?.find((p) => p.id === 2);
+  check(n1?.route?.length > 1 && n1.role === "navigator", `N1 is a navigator and comes with its route (${n1?.route?.length} waypoints)`);
   await page.screenshot({ path: join(artifacts, "overview.png") });
 
   // Click N2 (id 2) where the page says it is drawn: it is selected and followed.
@@ -132,8 +134,10 @@ try {
     alt: document.getElementById("sel-alt").textContent,
     speed: document.getElementById("sel-speed").textContent,
     name: document.getElementById("sel-name").textContent,
+    mode: document.getElementById("sel-mode").textContent,
   }));
-  check(shown.name.startsWith("N2 (id 2"), `the panel names N2 (${shown.name})`);
+  check(shown.name.startsWith(`${n2.callsign} (id 2`), `the panel names N2 (${shown.name})`);
+  check(shown.mode.startsWith("route"), `N2 flies its route (mode ${shown.mode})`);
   await page.screenshot({ path: join(artifacts, "follow-n2.png") });
 
   // Range tool: shift-click N1 too.
@@ -158,14 +162,33 @@ try {
 
   // A swarming UAV's Reynolds vectors and dynamic waypoint (the agent decides every 5 s),
   // for the README's picture.
-  await page.evaluate(() => document.getElementById("deselect").click());
-  const swarmId = 100;
-  await page.waitForFunction((i) => window.aerie.state(i)?.detail?.waypoint !== undefined, swarmId, { timeout: 15000 })
-    .catch(() => console.log("note: no dynamic waypoint in the stream yet (detail records missing)"));
-  const sat = await page.evaluate((i) => window.aerie.screenOf(i), swarmId);
+  await page.click("#deselect");
+  await page.click("#home");
+  await page.waitForFunction(() => window.aerie.ids().some((i) => i >= 100 && window.aerie.state(i).detail.result), null, { timeout: 15000 });
+  await page.waitForTimeout(300);
+  // A swarming UAV in the open part of the picture (not under the panel), away from the others.
+  const { swarmId, sat } = await page.evaluate(() => {
+    const ids = window.aerie.ids();
+    const at = ids.map((i) => [i, window.aerie.screenOf(i)]).filter(([, p]) => p && p.x > 40 && p.x < 940 && p.y > 60 && p.y < 700);
+    let best;
+    for (const [i, p] of at) {
+      if (i < 100 || !window.aerie.state(i).detail.result) continue;
+      const gap = Math.min(...at.filter(([j]) => j !== i).map(([, q]) => Math.hypot(q.x - p.x, q.y - p.y)));
+      if (!best || gap > best.gap) best = { swarmId: i, sat: p, gap };
+    }
+    return best ?? {};
+  });
+  check(sat !== undefined, `a swarming UAV (id ${swarmId}) is on screen`);
   if (sat) await page.mouse.click(sat.x, sat.y);
+  await page.waitForFunction((i) => window.aerie.selected === i, swarmId, { timeout: 5000 });
   await page.waitForTimeout(1500);
-  await page.evaluate(() => window.aerie.orbit(3.6, 0.45, 2600));
+  const vectors = await page.evaluate(() => window.aerie.vectorsDrawn());
+  check(["separation", "alignment", "cohesion", "result", "waypoint"].every((v) => vectors.includes(v)) ||
+        ["alignment", "cohesion", "result", "waypoint"].every((v) => vectors.includes(v)),
+        `the Reynolds vectors and the dynamic waypoint of UAV ${swarmId} are drawn (${vectors.join(", ")})`);
+  const swarmMode = await page.evaluate(() => document.getElementById("sel-mode").textContent);
+  check(swarmMode.startsWith("waypoint"), `UAV ${swarmId} chases its dynamic waypoint (mode ${swarmMode})`);
+  await page.evaluate(() => window.aerie.orbit(3.5, 0.7, 5000));
   await page.waitForTimeout(800);
   await page.screenshot({ path: join(artifacts, "demo2.png") });
   if (readmeShot) {

@@ -1,8 +1,9 @@
 #pragma once
 // ViewHandler: `aerie run --view`. An I/O handler (core/io_handler.hpp) that owns a ViewServer
-// and hands it, from the handler's own thread, the newest snapshot as a frame message at most
-// `stream_rate_hz` times a second, plus the run's frame statistics twice a second. It takes
-// the newest snapshot (Delivery::Latest), so a slow viewer or browser never holds up a frame.
+// and hands it, from the handler's own thread, the newest snapshot as a frame message
+// (record/frame_message.hpp: the bytes a recording holds) with its frame statistics, at most
+// `stream_rate_hz` times a second. It takes the newest snapshot (Delivery::Latest), so a slow
+// viewer or browser never holds up a frame; P_rt stays exact (FrameRecord::frames_on_time).
 //
 // open() (main thread, before the first frame) binds the server: a port in use or a bad
 // address refuses the run with a BadInput naming it.
@@ -11,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "aerie/core/io_handler.hpp"
 #include "aerie/view/server.hpp"
@@ -34,18 +36,13 @@ class ViewHandler final : public core::IoHandler {
   const ViewServer& server() const { return *server_; }
 
  private:
+  using Clock = std::chrono::steady_clock;
   void publish(const core::Snapshot& snapshot, const core::FrameRecord& timing);
-  void publish_stats(const core::FrameRecord& timing, bool final_stats);
 
   std::unique_ptr<ViewServer> server_;
   double period_s_ = 0.02;
-  std::chrono::steady_clock::time_point last_frame_{};
-  std::chrono::steady_clock::time_point last_stats_{};
-  // Frame statistics over the frames this handler saw (a Latest handler may miss some).
-  std::uint64_t seen_ = 0;
-  std::uint64_t in_time_ = 0;
-  std::uint64_t late_ = 0;
-  std::int64_t window_max_ns_ = 0;  // the longest update since the last stats message
+  Clock::time_point last_sent_{};
+  std::int64_t window_max_ns_ = 0;  // the longest update since the last frame sent
 };
 
 }  // namespace aerie::view
