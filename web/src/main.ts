@@ -24,6 +24,7 @@ interface AerieWindowState {
   frames_received: number;
   drawn: number;
   fps: number;
+  timing: { update_ms: number; render_ms: number; decode_ms: number }; // smoothed, per call
   selected?: number;
   stats?: Stats;
   playback?: Playback;
@@ -41,6 +42,7 @@ const aerie: AerieWindowState = {
   frames_received: 0,
   drawn: 0,
   fps: 0,
+  timing: { update_ms: 0, render_ms: 0, decode_ms: 0 },
   errors: [],
   state: (id) => scene.state(id),
   ids: () => scene.ids(),
@@ -81,7 +83,9 @@ function connect(): void {
       return;
     }
     try {
+      const t0 = performance.now();
       latest = decodeFrame(e.data as ArrayBuffer);
+      aerie.timing.decode_ms = 0.9 * aerie.timing.decode_ms + 0.1 * (performance.now() - t0);
       aerie.frames_received++;
       dirty = true;
     } catch (err) {
@@ -244,13 +248,31 @@ seek.onchange = () => {
   send({ type: "seek", time_s: Number(seek.value) });
 };
 
+// The view options may also come in the URL: ?trail=60&size=80&labels=0&routes=0&vectors=0&aa=0
+const params = new URLSearchParams(window.location.search);
+for (const [key, box] of [["labels", "labels"], ["routes", "routes"], ["vectors", "vectors"]] as const) {
+  if (params.get(key) === "0") {
+    ($(box) as HTMLInputElement).checked = false;
+    $(box).dispatchEvent(new Event("change"));
+  }
+}
+for (const key of ["trail", "size"] as const) {
+  const v = params.get(key);
+  if (v !== null) {
+    ($(key) as HTMLInputElement).value = v;
+    $(key).dispatchEvent(new Event("input"));
+  }
+}
+
 let fpsFrames = 0;
 let fpsSince = performance.now();
 function loop(): void {
   requestAnimationFrame(loop);
   if (dirty && latest) {
     dirty = false;
+    const t0 = performance.now();
     scene.update(latest);
+    aerie.timing.update_ms = 0.9 * aerie.timing.update_ms + 0.1 * (performance.now() - t0);
     aerie.frame = latest.frame;
     aerie.time_s = latest.time_s;
     aerie.drawn = scene.drawn;
@@ -259,7 +281,9 @@ function loop(): void {
     showSelected();
     showRange();
   }
+  const t1 = performance.now();
   scene.render();
+  aerie.timing.render_ms = 0.9 * aerie.timing.render_ms + 0.1 * (performance.now() - t1);
   fpsFrames++;
   const now = performance.now();
   if (now - fpsSince >= 1000) {

@@ -15,6 +15,9 @@ const TRAIL_POINTS = 60;
 const MAX_LABELS = 100;
 export const ALIGN_S = 20; // seconds of flight the alignment vector is drawn as
 
+// ?aa=0 turns antialiasing off (it costs most of a software renderer's time).
+const SOFTWARE_HINT = new URLSearchParams(window.location.search).get("aa") === "0";
+
 export function nedToThree(n: number, e: number, d: number, out = new THREE.Vector3()): THREE.Vector3 {
   return out.set(e, -d, -n);
 }
@@ -79,7 +82,7 @@ export class SwarmScene {
   frames = 0; // render frames since start
 
   constructor(private container: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ antialias: !SOFTWARE_HINT, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(window.devicePixelRatio);
     this.renderer.setSize(container.clientWidth, container.clientHeight);
     container.appendChild(this.renderer.domElement);

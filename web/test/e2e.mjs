@@ -7,12 +7,11 @@
 //   node web/test/e2e.mjs build/bin/aerie [--readme-shot]
 //
 // --readme-shot also copies the demo 2 screenshot to docs/img/viewer-demo2.png (README).
-import { spawn } from "node:child_process";
 import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
-import { chromium } from "playwright-core";
+import { Checks, launchBrowser, startAerie } from "./harness.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const source = resolve(here, "..", "..");
@@ -22,58 +21,8 @@ const artifacts = join(source, "build", "test-artifacts", "viewer");
 mkdirSync(artifacts, { recursive: true });
 const work = mkdtempSync(join(tmpdir(), "aerie-e2e-"));
 
-let failures = 0;
-let passes = 0;
-function check(ok, what) {
-  if (ok) {
-    passes++;
-    console.log(`ok   ${what}`);
-  } else {
-    failures++;
-    console.log(`FAIL ${what}`);
-  }
-}
-
-// Starts aerie and resolves with the viewer URL it prints and the number of players.
-function startAerie(args) {
-  const child = spawn(aerie, args, { cwd: source, stdio: ["ignore", "pipe", "pipe"] });
-  let out = "";
-  let err = "";
-  const ready = new Promise((resolveReady, reject) => {
-    const timer = setTimeout(() => reject(new Error(`aerie printed no viewer URL in 60 s:\n${out}\n${err}`)), 60000);
-    child.stdout.on("data", (d) => {
-      out += d;
-      const url = out.match(/^viewer: (http:\/\/\S+)$/m);
-      const players = out.match(/: (\d+) players at/);
-      if (url && players) {
-        clearTimeout(timer);
-        resolveReady({ url: url[1], players: Number(players[1]) });
-      }
-    });
-    child.stderr.on("data", (d) => (err += d));
-    child.on("exit", (code) => {
-      clearTimeout(timer);
-      reject(new Error(`aerie exited (${code}) before the viewer was up:\n${out}\n${err}`));
-    });
-  });
-  const exited = new Promise((r) => child.on("exit", (code) => r({ code, out, err })));
-  return { child, ready, exited, output: () => ({ out, err }) };
-}
-
-async function launchBrowser() {
-  const profile = mkdtempSync(join(tmpdir(), "aerie-chromium-"));
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: "/usr/bin/chromium",
-    headless: true,
-    viewport: { width: 1280, height: 800 },
-    args: [
-      "--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
-      "--disable-background-networking", "--disable-component-update", "--disable-sync",
-      "--no-first-run", "--disable-quic",
-    ],
-  });
-  return { context, profile };
-}
+const checks = new Checks();
+const check = (ok, what) => checks.check(ok, what);
 
 function trajectoryRow(csvPath, time, id) {
   const want = time.toFixed(3);
@@ -87,10 +36,10 @@ function trajectoryRow(csvPath, time, id) {
 const firstNumber = (text) => Number(/-?\d+(\.\d+)?/.exec(text)?.[0]);
 
 const csv = join(work, "trajectories.csv");
-const run = startAerie([
+const run = startAerie(aerie, [
   "run", "scenarios/thesis/demo2.epp", "--realtime", "--duration", "0",
   "--trajectories", csv, "--trajectory-rate", "50", "--view", "127.0.0.1:0",
-]);
+], source);
 let browser;
 try {
   const { url, players } = await run.ready;
@@ -213,8 +162,7 @@ try {
     check(Math.abs(speed - row.tas) <= 0.051, `panel speed ${speed} m/s = simulation ${row.tas} m/s`);
   }
 } catch (e) {
-  failures++;
-  console.log(`FAIL ${e.stack ?? e}`);
+  checks.fail(e.stack ?? String(e));
   const { out, err } = run.output();
   console.log(`aerie stdout:\n${out}\naerie stderr:\n${err}`);
 } finally {
@@ -225,5 +173,4 @@ try {
   if (run.child.exitCode === null) run.child.kill("SIGKILL");
   rmSync(work, { recursive: true, force: true });
 }
-console.log(`${passes} passed, ${failures} failed`);
-process.exit(failures === 0 ? 0 : 1);
+checks.finish();
