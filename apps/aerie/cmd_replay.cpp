@@ -1,5 +1,6 @@
 // `aerie replay FILE.mcap [--speed X] [--dis ADDR] [--view]`: play a recording back through
 // the I/O handlers, paced at X times the recorded time (record/replay.hpp).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -15,8 +16,11 @@
 #include "aerie/core/station.hpp"
 #include "aerie/record/recorder.hpp"
 #include "aerie/record/replay.hpp"
+#include "aerie/view/recording.hpp"
+#include "aerie/view/replay_view.hpp"
 #include "command.hpp"
 #include "number_options.hpp"
+#include "view_options.hpp"
 
 // The DIS and viewer handlers come from modules that may not be in this build yet.
 #if __has_include("aerie/disnet/dis_net_io.hpp")
@@ -41,7 +45,49 @@ struct ReplayArgs {
   std::string dis;
   std::string record;  // re-record what is replayed (a check, or a cut of a recording)
   bool quiet = false;
+  ViewFlags view;
 };
+
+// --view: the recording in the browser, whose controls (play, pause, seek, speed, step)
+// drive the playback; it runs until Ctrl-C. The recording is held in memory to seek in it.
+int replay_in_viewer(const ReplayArgs& a, bool speed_given) {
+  view::ViewOptions options;
+  if (!view_options_or_report(a.view, options)) return kExitBadInput;
+  std::unique_ptr<view::Recording> recording;
+  try {
+    recording = std::make_unique<view::Recording>(a.file);
+  } catch (const std::runtime_error& e) {  // FormatError, BadInput, ViewError
+    std::cerr << "aerie: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  view::ReplayView viewer(options, recording->hello(), recording->frame_period_s());
+  if (speed_given) {
+    view::Control c;
+    c.kind = view::Control::Kind::Speed;
+    c.speed = std::clamp(a.speed, view::kMinSpeed, view::kMaxSpeed);
+    viewer.playback().apply(c, view::Playback::Clock::now());
+  }
+  try {
+    viewer.start();
+  } catch (const view::ViewError& e) {
+    std::cerr << "aerie: --view: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  const view::HelloInfo& hello = recording->hello();
+  std::cout << "replaying " << a.file << " in the viewer: " << hello.players.players.size()
+            << " players, " << recording->size() << " frames, t = " << hello.start_s << " to "
+            << hello.end_s << " s" << (recording->truncated() ? " (cut short)" : "")
+            << "; Ctrl-C ends\n";
+  print_view_banner(viewer.server());
+  g_replay_stop.store(false);
+  std::signal(SIGINT, on_replay_signal);
+  std::signal(SIGTERM, on_replay_signal);
+  viewer.run([&recording](double t) { return recording->frame_at(t); }, g_replay_stop);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  viewer.server().stop();
+  return kExitOk;
+}
 
 CommandRun add_replay(CLI::App& sub) {
   auto a = std::make_shared<ReplayArgs>();
@@ -60,12 +106,21 @@ CommandRun add_replay(CLI::App& sub) {
   sub.add_option("--record", a->record, "Record what is replayed into FILE (MCAP)")
       ->type_name("FILE");
   sub.add_flag("--quiet", a->quiet, "Print nothing but errors");
+  add_view_options(sub, a->view);
   sub.footer(
       "Rebuilds the recorded players (ids, sides, callsigns, types, roles) and publishes "
       "each recorded frame as a snapshot at its recorded time, so every I/O handler sees the "
       "run as it was recorded. A recording cut short (a killed run) plays to its last "
       "complete chunk. Ctrl-C stops at the next frame.");
-  return [a]() -> int {
+  return [a, speed]() -> int {
+    if (a->view.wanted()) {
+      if (a->fast || !a->dis.empty() || !a->record.empty()) {
+        std::cerr << "aerie: --view plays the recording under the browser's control; it does "
+                     "not go with --fast, --dis or --record\n";
+        return kExitBadInput;
+      }
+      return replay_in_viewer(*a, speed->count() > 0);
+    }
     std::unique_ptr<record::Replay> replay;
     std::unique_ptr<core::LoadedScenario> s;
     try {

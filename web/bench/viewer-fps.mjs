@@ -32,7 +32,7 @@ try {
     try {
       const page = await context.newPage();
       await page.goto(url + query);
-      await page.waitForFunction((n) => window.aerie?.drawn === n, size, { timeout: 60000 });
+      await page.waitForFunction((n) => window.aerie?.drawn === n, size, { timeout: 60000, polling: 100 });
       await page.waitForTimeout(2000); // warm up
       const r = await page.evaluate(async (s) => {
         const a = window.aerie;

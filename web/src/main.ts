@@ -25,6 +25,8 @@ interface AerieWindowState {
   drawn: number;
   fps: number;
   timing: { update_ms: number; render_ms: number; decode_ms: number }; // smoothed, per call
+  history: [number, number][]; // [performance.now() ms, simulated s] of the last frames received
+  closes: string[]; // "code reason" of each closed connection
   selected?: number;
   stats?: Stats;
   playback?: Playback;
@@ -43,6 +45,8 @@ const aerie: AerieWindowState = {
   drawn: 0,
   fps: 0,
   timing: { update_ms: 0, render_ms: 0, decode_ms: 0 },
+  history: [],
+  closes: [],
   errors: [],
   state: (id) => scene.state(id),
   ids: () => scene.ids(),
@@ -74,6 +78,7 @@ function connect(): void {
   };
   ws.onclose = (e) => {
     aerie.connected = false;
+    aerie.closes.push(`${e.code} ${e.reason}`);
     setConnection(e.reason ? `closed: ${e.reason}` : "disconnected; retrying", false);
     setTimeout(connect, 1000);
   };
@@ -87,6 +92,8 @@ function connect(): void {
       latest = decodeFrame(e.data as ArrayBuffer);
       aerie.timing.decode_ms = 0.9 * aerie.timing.decode_ms + 0.1 * (performance.now() - t0);
       aerie.frames_received++;
+      aerie.history.push([performance.now(), latest.time_s]);
+      if (aerie.history.length > 1000) aerie.history.splice(0, 200);
       dirty = true;
     } catch (err) {
       aerie.errors.push(String(err));

@@ -29,12 +29,18 @@ const replay = startAerie(aerie, ["replay", mcap, "--view", "127.0.0.1:0"], sour
 let browser;
 try {
   const { url } = await replay.ready;
-  browser = await launchBrowser();
+  // A small page without antialiasing: software WebGL on a loaded machine must keep drawing
+  // frames often enough to time the playback by them.
+  browser = await launchBrowser({ width: 800, height: 500 });
   const page = browser.context.pages()[0] ?? (await browser.context.newPage());
-  await page.goto(url);
-  await page.waitForFunction(() => window.aerie?.mode === "replay" && window.aerie.drawn > 0, null, { timeout: 30000 });
+  await page.goto(`${url}?aa=0&trail=0`);
+  await page.waitForFunction(() => window.aerie?.mode === "replay" && window.aerie.drawn > 0, null, { timeout: 30000, polling: 100 });
   const hello = await page.evaluate(() => window.aerie.hello);
-  await page.waitForFunction((n) => window.aerie.drawn === n, hello.players.length, { timeout: 10000 });
+  await page.waitForFunction((n) => window.aerie.drawn === n, hello.players.length, { timeout: 30000, polling: 100 })
+    .catch(async (e) => {
+      console.log(await page.evaluate(() => JSON.stringify({ hello: window.aerie.hello, drawn: window.aerie.drawn, errors: window.aerie.errors, ids: window.aerie.ids() })));
+      throw e;
+    });
   check(true, `the replay draws all ${hello.players.length} players of the recording`);
   check(await page.isVisible("#playback"), "the playback controls are shown");
 
@@ -42,33 +48,57 @@ try {
   const rate = async (speed) => {
     await page.evaluate(() => window.aerie.send({ type: "pause" }));
     await page.evaluate(() => window.aerie.send({ type: "seek", time_s: 5 }));
-    await page.waitForFunction(() => Math.abs(window.aerie.time_s - 5) < 0.05, null, { timeout: 5000 });
+    await page.waitForFunction(() => Math.abs(window.aerie.time_s - 5) < 0.05, null, { timeout: 30000, polling: 100 }).catch(async (e) => {
+      console.log(await page.evaluate(() => JSON.stringify({ t: window.aerie.time_s, p: window.aerie.playback, errors: window.aerie.errors, closes: window.aerie.closes })));
+      throw e;
+    });
     await page.selectOption("#speed", String(speed));
-    await page.waitForFunction((s) => window.aerie.playback?.speed === s, speed, { timeout: 5000 });
+    await page.waitForFunction((s) => window.aerie.playback?.speed === s, speed, { timeout: 30000, polling: 100 });
     await page.click("#play");
-    await page.waitForFunction(() => window.aerie.playback?.playing === true, null, { timeout: 5000 });
-    const a = await page.evaluate(() => ({ sim: window.aerie.time_s, wall: performance.now() }));
-    await page.waitForTimeout(2500);
-    const b = await page.evaluate(() => ({ sim: window.aerie.time_s, wall: performance.now() }));
-    return (b.sim - a.sim) / ((b.wall - a.wall) / 1000);
+    await page.waitForFunction(() => window.aerie.playback?.playing === true, null, { timeout: 30000, polling: 100 });
+    // Simulated time of the frames received in 6 s against the page's clock: the median of
+    // the slopes between frames at least 1 s apart (Theil-Sen), so a page that stalls now
+    // and then under load (software WebGL) does not skew it.
+    const from = await page.evaluate(() => performance.now());
+    await page.waitForTimeout(6000);
+    const points = await page.evaluate((t) => window.aerie.history.filter(([w]) => w >= t), from);
+    const slopes = [];
+    for (let i = 0; i < points.length; i++) {
+      for (let j = i + 1; j < points.length; j++) {
+        if (points[j][0] - points[i][0] >= 1000) slopes.push((points[j][1] - points[i][1]) / ((points[j][0] - points[i][0]) / 1000));
+      }
+    }
+    slopes.sort((a, b) => a - b);
+    const [w0, s0] = points[0];
+    const [w1, s1] = points[points.length - 1];
+    console.log(`  ${speed}x: ${points.length} frames, t = ${s0.toFixed(2)} to ${s1.toFixed(2)} s in ${((w1 - w0) / 1000).toFixed(2)} s`);
+    return slopes[Math.floor(slopes.length / 2)];
   };
   const r1 = await rate(1);
   const r4 = await rate(4);
-  check(Math.abs(r1 - 1) < 0.25, `1x plays ${r1.toFixed(2)} simulated s per s`);
-  check(Math.abs(r4 / r1 - 4) < 0.6, `4x advances simulated time ${(r4 / r1).toFixed(2)} times as fast as 1x`);
+  // Wide bounds: a function check (is 4x four times 1x, not 1x or 16x), not a timing goal,
+  // and the page's clock is all there is to time it by on a loaded machine.
+  check(Math.abs(r1 - 1) < 0.3, `1x plays ${r1.toFixed(2)} simulated s per s`);
+  check(Math.abs(r4 / r1 - 4) < 0.9, `4x advances simulated time ${(r4 / r1).toFixed(2)} times as fast as 1x`);
   await page.screenshot({ path: join(artifacts, "replay.png") });
 
   // Pause holds the time; a step moves one recorded frame.
   await page.click("#play");
-  await page.waitForFunction(() => window.aerie.playback?.playing === false, null, { timeout: 5000 });
+  await page.waitForFunction(() => window.aerie.playback?.playing === false, null, { timeout: 30000, polling: 100 });
+  // The frame at the paused time reaches the page after the answer to the pause.
+  await page.waitForFunction(() => Math.abs(window.aerie.time_s - window.aerie.playback.time_s) < 0.021, null, { timeout: 30000, polling: 100 });
   const held = await page.evaluate(() => window.aerie.time_s);
   await page.waitForTimeout(700);
   check(await page.evaluate((t) => window.aerie.time_s === t, held), `pause holds t = ${held} s`);
   await page.click("#step");
-  await page.waitForFunction((t) => window.aerie.time_s > t, held, { timeout: 5000 });
+  await page.waitForFunction((t) => window.aerie.time_s > t, held, { timeout: 30000, polling: 100 });
   const stepped = await page.evaluate(() => window.aerie.time_s);
-  // One recorded frame: the frame period times the recording's stride (--record-every).
-  check(stepped - held > 0 && stepped - held <= 1.0, `a step moves one recorded frame (${held} -> ${stepped} s)`);
+  const period = 1 / hello.frame_rate_hz; // the recorded rate (the run's, over --record-every)
+  check(Math.abs(stepped - held - period) < 1e-6, `a step moves one recorded frame (${held} -> ${stepped} s, period ${period} s)`);
+  await page.click("#step-back");
+  await page.waitForFunction((t) => window.aerie.time_s < t, stepped, { timeout: 30000, polling: 100 });
+  const back = await page.evaluate(() => window.aerie.time_s);
+  check(Math.abs(back - held) < 1e-6, `a step back returns to ${held} s (${back} s)`);
 } catch (e) {
   checks.fail(e.stack ?? String(e));
   const { out, err } = replay.output();

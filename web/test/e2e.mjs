@@ -52,7 +52,7 @@ try {
   await page.goto(url);
 
   const expected = players; // demo 2: 64 swarming UAVs and the three navigators, all UAVs
-  await page.waitForFunction((n) => window.aerie?.drawn === n, expected, { timeout: 30000 });
+  await page.waitForFunction((n) => window.aerie?.drawn === n, expected, { timeout: 30000, polling: 100 });
   const drawn = await page.evaluate(() => window.aerie.drawn);
   check(drawn === expected, `the page draws ${expected} UAVs (drew ${drawn})`);
   const hello = await page.evaluate(() => window.aerie.hello);
@@ -67,7 +67,7 @@ try {
   const at = await page.evaluate((i) => window.aerie.screenOf(i), id);
   check(at !== undefined, "N2 is on screen");
   await page.mouse.click(at.x, at.y);
-  await page.waitForFunction((i) => window.aerie.selected === i, id, { timeout: 5000 });
+  await page.waitForFunction((i) => window.aerie.selected === i, id, { timeout: 5000, polling: 100 });
   check(true, "a click on N2 selects it");
   await page.waitForTimeout(1500);
   const follow = await page.evaluate((i) => {
@@ -113,7 +113,7 @@ try {
   // for the README's picture.
   await page.click("#deselect");
   await page.click("#home");
-  await page.waitForFunction(() => window.aerie.ids().some((i) => i >= 100 && window.aerie.state(i).detail.result), null, { timeout: 15000 });
+  await page.waitForFunction(() => window.aerie.ids().some((i) => i >= 100 && window.aerie.state(i).detail.result), null, { timeout: 15000, polling: 100 });
   await page.waitForTimeout(300);
   // A swarming UAV in the open part of the picture (not under the panel), away from the others.
   const { swarmId, sat } = await page.evaluate(() => {
@@ -129,7 +129,7 @@ try {
   });
   check(sat !== undefined, `a swarming UAV (id ${swarmId}) is on screen`);
   if (sat) await page.mouse.click(sat.x, sat.y);
-  await page.waitForFunction((i) => window.aerie.selected === i, swarmId, { timeout: 5000 });
+  await page.waitForFunction((i) => window.aerie.selected === i, swarmId, { timeout: 5000, polling: 100 });
   await page.waitForTimeout(1500);
   const vectors = await page.evaluate(() => window.aerie.vectorsDrawn());
   check(["separation", "alignment", "cohesion", "result", "waypoint"].every((v) => vectors.includes(v)) ||

@@ -50,12 +50,12 @@ export function startAerie(aerie, args, cwd) {
   return { child, ready, exited, output: () => ({ out, err }) };
 }
 
-export async function launchBrowser() {
+export async function launchBrowser(viewport = { width: 1280, height: 800 }) {
   const profile = mkdtempSync(join(tmpdir(), "aerie-chromium-"));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: "/usr/bin/chromium",
     headless: true,
-    viewport: { width: 1280, height: 800 },
+    viewport,
     args: [
       "--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
       "--disable-background-networking", "--disable-component-update", "--disable-sync",

@@ -1,7 +1,7 @@
 # The viewer's server: HTTP for the web app's files and a WebSocket stream of frame messages
 # (Boost.Beast, header-only, on a thread of its own), and the I/O handler of `aerie run --view`.
 aerie_add_library(view SOURCES
-  static_files.cpp protocol.cpp server.cpp messages.cpp playback.cpp replay_view.cpp view_handler.cpp web_root.cpp
+  static_files.cpp protocol.cpp server.cpp messages.cpp playback.cpp recording.cpp replay_view.cpp view_handler.cpp web_root.cpp
   DEPS aerie_core aerie_flight aerie_record Threads::Threads)
 target_link_libraries(aerie_view PRIVATE Boost::headers nlohmann_json::nlohmann_json)
 target_compile_definitions(aerie_view PRIVATE AERIE_WEB_DIST_DIR="${CMAKE_SOURCE_DIR}/web/dist")

@@ -25,9 +25,14 @@ void ReplayView::run(const FrameAt& frame_at, const std::atomic<bool>& stop) {
   const auto period = std::chrono::duration<double>(1.0 / server_.options().stream_rate_hz);
   auto next = Playback::Clock::now();
   const RecordedFrame* shown = nullptr;
+  auto next_state = next;
   while (!stop.load()) {
     const PlaybackState state = playback_->state(Playback::Clock::now());
-    server_.publish_text("playback", playback_json(state));
+    // The playback state a few times a second (each control gets its own answer at once).
+    if (Playback::Clock::now() >= next_state) {
+      next_state = Playback::Clock::now() + std::chrono::milliseconds(250);
+      server_.publish_text("playback", playback_json(state));
+    }
     const RecordedFrame* f = frame_at(state.time_s);
     if (f != nullptr && f != shown) {
       shown = f;
