@@ -27,7 +27,6 @@ void Playback::anchor(double time_s, Clock::time_point now) {
 }
 
 std::string Playback::apply(const Control& c, Clock::time_point now) {
-  PlaybackState after;
   {
     const std::lock_guard lock(mutex_);
     const double t = time_locked(now);

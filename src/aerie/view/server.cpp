@@ -139,7 +139,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void run(http::request<http::string_body> request) {
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.read_message_max(kMaxControlBytes);
-    ws_.async_accept(request, [self = shared_from_this()](error_code ec) {
+    request_ = std::move(request);  // kept until the handshake is answered
+    ws_.async_accept(request_, [self = shared_from_this()](error_code ec) {
       if (ec) return;
       self->on_open();
     });
@@ -296,6 +297,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   }
 
   websocket::stream<beast::tcp_stream> ws_;
+  http::request<http::string_body> request_;
   asio::steady_timer timer_;
   ViewServer::Impl& server_;
   beast::flat_buffer input_;
