@@ -37,7 +37,7 @@ endif()
 set(AERIE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Read-only shared reference folder")
 
 # Modules, bottom layer first; each folder is one library and dependencies only point down.
-foreach(module base io edl fdm mavlink core flight record hil dis view)
+foreach(module base io edl fdm mavlink core flight record hil dis disnet view experiment)
   if(EXISTS ${CMAKE_SOURCE_DIR}/src/aerie/${module}/CMakeLists.txt)
     add_subdirectory(src/aerie/${module})
   endif()
@@ -68,7 +68,7 @@ install(DIRECTORY src/aerie DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp" PATTERN "test" EXCLUDE
         PATTERN "channel.hpp" EXCLUDE PATTERN "stream_channel.hpp" EXCLUDE)
 install(DIRECTORY aircraft scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/aerie)
-install(PROGRAMS tools/plot_frames.py DESTINATION ${CMAKE_INSTALL_DATADIR}/aerie/tools)
+install(PROGRAMS tools/plot_frames.py tools/plot_run.py tools/plot_experiment.py DESTINATION ${CMAKE_INSTALL_DATADIR}/aerie/tools)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/aerieConfig.cmake.in
   ${CMAKE_BINARY_DIR}/aerieConfig.cmake

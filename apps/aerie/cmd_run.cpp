@@ -9,6 +9,7 @@
 #include "aerie/core/frame_stats.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/core/station.hpp"
+#include "aerie/disnet/dis_net_io.hpp"
 #include "aerie/record/recorder.hpp"
 #include "aerie/view/view_handler.hpp"
 #include "command.hpp"
@@ -40,6 +41,7 @@ struct RunArgs {
   std::uint64_t seed = 1;
   bool quiet = false;
   OutputFlags outputs;
+  std::string dis;     // --dis ADDR: one DisNetIO with its defaults
   std::string record;  // --record FILE: an McapRecorder
   int record_every = 1;
   ViewFlags view;
@@ -82,6 +84,11 @@ CommandRun add_run(CLI::App& sub) {
       ->check(whole_number_u64())
       ->type_name("N");
   add_output_options(sub, a->outputs);
+  sub.add_option("--dis", a->dis,
+                 "Send the players as DIS Entity State PDUs (version 7, exercise 1, site 1, "
+                 "application 1) to ADDR: HOST:PORT or udp://HOST:PORT, e.g. 127.0.0.1:3000; "
+                 "a broadcast or multicast address works too (a DisNetIO with its defaults)")
+      ->type_name("ADDR");
   auto* record = sub.add_option("--record", a->record,
                                 "Record the run into FILE (MCAP with zstd chunks: players, states, "
                                 "autopilot modes, waypoints, Reynolds vectors, frame statistics; "
@@ -108,22 +115,32 @@ CommandRun add_run(CLI::App& sub) {
       return kExitBadInput;
     }
     core::Simulation& sim = s->sim();
-    add_output_handlers(*s->station, a->outputs, !a->quiet);
-    if (!a->record.empty()) {
-      auto h = std::make_unique<record::McapRecorder>();
-      h->set_file(a->record);
-      h->set_every(a->record_every);
-      s->station->add_io_handler(std::move(h), "--record");
-    }
     view::ViewHandler* viewer = nullptr;
-    if (a->view.wanted()) {
-      view::ViewOptions vo;
-      if (!view_options_or_report(a->view, vo)) return kExitBadInput;
-      auto h = std::make_unique<view::ViewHandler>(vo);
-      viewer = h.get();
-      s->station->add_io_handler(std::move(h), "--view");
-    }
     try {
+      add_output_handlers(*s->station, a->outputs, !a->quiet);
+      if (!a->record.empty()) {
+        auto h = std::make_unique<record::McapRecorder>();
+        h->set_file(a->record);
+        h->set_every(a->record_every);
+        s->station->add_io_handler(std::move(h), "--record");
+      }
+      if (!a->dis.empty()) {
+        const disnet::DisOutput dis = disnet::parse_dis_output(a->dis);
+        if (!dis) {
+          std::cerr << "aerie: --dis: " << dis.error << '\n';
+          return kExitBadInput;
+        }
+        auto h = std::make_unique<disnet::DisNetIO>();
+        h->set_output(a->dis);
+        s->station->add_io_handler(std::move(h), "--dis");
+      }
+      if (a->view.wanted()) {
+        view::ViewOptions vo;
+        if (!view_options_or_report(a->view, vo)) return kExitBadInput;
+        auto h = std::make_unique<view::ViewHandler>(vo);
+        viewer = h.get();
+        s->station->add_io_handler(std::move(h), "--view");
+      }
       start_handlers(*s);
     } catch (const core::BadInput& e) {
       std::cerr << "aerie: " << e.what() << '\n';
@@ -143,6 +160,11 @@ CommandRun add_run(CLI::App& sub) {
         std::cout << ", " << opt.duration_s << " s\n";
       } else {
         std::cout << ", until Ctrl-C\n";
+      }
+      for (const core::IoHandler* h : s->station->all_io_handlers()) {
+        if (const auto* d = dynamic_cast<const disnet::DisNetIO*>(h)) {
+          std::cout << d->describe_output() << '\n';
+        }
       }
     }
     // After the "running" line; flushed, since a script may wait for it.

@@ -13,6 +13,7 @@
 // dynamics model the UAV moves at constant velocity.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "aerie/core/player.hpp"
@@ -31,7 +32,8 @@ class UAV final : public core::Player {
   std::uint8_t tags() const override;
   // The autopilot's mode and waypoint and the agent's vectors (uav_detail.hpp).
   void write_detail(std::span<std::byte> detail) const override;
-  // The agent's type (e.g. "ReynoldsAgent"), "navigator" for a UAV flying a route, else "UAV".
+  // What the UAV is in a swarm run, for outputs, plots and the views: "swarm" (a
+  // ReynoldsAgent), the type of any other agent, "navigator" (a route and no agent), or "uav".
   std::string role() const override;
   void reset(core::Simulation& sim, std::size_t index, std::uint16_t type_index) override;
 

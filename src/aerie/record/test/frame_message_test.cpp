@@ -138,7 +138,7 @@ TEST(FrameMessage, PlayersAndStatsRoundTrip) {
   PlayersMessage m;
   m.frame = 0;
   m.players = {{1, core::Side::Red, true, "n1", "Rascal110", "navigator"},
-               {100, core::Side::Blue, true, "uav100", "", "ReynoldsAgent"}};
+               {100, core::Side::Blue, true, "uav100", "", "swarm"}};
   std::vector<std::uint8_t> b;
   encode_players(m, b);
   // id, side, uav, then the strings with their lengths (NUL counted).
@@ -151,7 +151,7 @@ TEST(FrameMessage, PlayersAndStatsRoundTrip) {
   ASSERT_EQ(d.players.size(), 2U);
   EXPECT_EQ(d.players[1].callsign, "uav100");
   EXPECT_EQ(d.players[1].type, "");
-  EXPECT_EQ(d.players[1].role, "ReynoldsAgent");
+  EXPECT_EQ(d.players[1].role, "swarm");
   EXPECT_EQ(d.players[0].side, core::Side::Red);
 
   core::FrameRecord r;
@@ -271,7 +271,7 @@ TEST(FrameMessage, ASwarmRunPublishesModeWaypointAndVectors) {
   const PlayersMessage pm = players_message(sim);
   ASSERT_EQ(pm.players.size(), 9U);
   EXPECT_EQ(pm.players[0].role, "navigator");
-  EXPECT_EQ(pm.players[5].role, "ReynoldsAgent");
+  EXPECT_EQ(pm.players[5].role, "swarm");
   EXPECT_EQ(pm.players[5].callsign, "uav102");
   EXPECT_TRUE(pm.players[5].uav);
   EXPECT_EQ(pm.players[5].type, "Rascal110");
