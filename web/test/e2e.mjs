@@ -24,11 +24,14 @@ const work = mkdtempSync(join(tmpdir(), "aerie-e2e-"));
 const checks = new Checks();
 const check = (ok, what) => checks.check(ok, what);
 
+// The row of the trajectory CSV (columns found by their header names) at `time` for `id`.
 function trajectoryRow(csvPath, time, id) {
+  const [header, ...lines] = readFileSync(csvPath, "utf8").split("\n");
+  const col = Object.fromEntries(header.split(",").map((name, i) => [name, i]));
   const want = time.toFixed(3);
-  for (const line of readFileSync(csvPath, "utf8").split("\n")) {
+  for (const line of lines) {
     const f = line.split(",");
-    if (f[0] === want && Number(f[1]) === id) return { alt: Number(f[4]), tas: Number(f[11]) };
+    if (f[col.time_s] === want && Number(f[col.id]) === id) return { alt: Number(f[col.alt_m]), tas: Number(f[col.tas_mps]) };
   }
   return undefined;
 }

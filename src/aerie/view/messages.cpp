@@ -47,8 +47,7 @@ HelloInfo live_hello(const core::Simulation& sim) {
     const auto* uav = dynamic_cast<const flight::UAV*>(p);
     if (uav == nullptr || uav->navigation() == nullptr) continue;
     std::vector<Vec3>& route = h.routes[p->id()];
-    for (const flight::DynamicWaypoint& w : uav->navigation()->route())
-      route.push_back(w.ned_m);
+    for (const flight::DynamicWaypoint& w : uav->navigation()->route()) route.push_back(w.ned_m);
   }
   return h;
 }
