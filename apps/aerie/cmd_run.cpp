@@ -11,10 +11,12 @@
 #include "aerie/core/station.hpp"
 #include "aerie/disnet/dis_net_io.hpp"
 #include "aerie/record/recorder.hpp"
+#include "aerie/view/view_handler.hpp"
 #include "command.hpp"
 #include "number_options.hpp"
 #include "run_outputs.hpp"
 #include "scenario_options.hpp"
+#include "view_options.hpp"
 
 namespace aerie::app {
 namespace {
@@ -42,6 +44,7 @@ struct RunArgs {
   std::string dis;     // --dis ADDR: one DisNetIO with its defaults
   std::string record;  // --record FILE: an McapRecorder
   int record_every = 1;
+  ViewFlags view;
 };
 
 // The closing lines say in words what P_rt and the late frames mean when they disagree.
@@ -95,6 +98,7 @@ CommandRun add_run(CLI::App& sub) {
       ->check(CLI::Range(1, 1000000))
       ->needs(record)
       ->type_name("N");
+  add_view_options(sub, a->view);
   sub.add_flag("--quiet", a->quiet, "Do not print the end-of-run report");
   sub.footer(
       "Statistics (thesis eq. 1): the update duration of a frame is all its time-critical "
@@ -111,6 +115,7 @@ CommandRun add_run(CLI::App& sub) {
       return kExitBadInput;
     }
     core::Simulation& sim = s->sim();
+    view::ViewHandler* viewer = nullptr;
     try {
       add_output_handlers(*s->station, a->outputs, !a->quiet);
       if (!a->record.empty()) {
@@ -128,6 +133,13 @@ CommandRun add_run(CLI::App& sub) {
         auto h = std::make_unique<disnet::DisNetIO>();
         h->set_output(a->dis);
         s->station->add_io_handler(std::move(h), "--dis");
+      }
+      if (a->view.wanted()) {
+        view::ViewOptions vo;
+        if (!view_options_or_report(a->view, vo)) return kExitBadInput;
+        auto h = std::make_unique<view::ViewHandler>(vo);
+        viewer = h.get();
+        s->station->add_io_handler(std::move(h), "--view");
       }
       start_handlers(*s);
     } catch (const core::BadInput& e) {
@@ -155,6 +167,8 @@ CommandRun add_run(CLI::App& sub) {
         }
       }
     }
+    // After the "running" line; flushed, since a script may wait for it.
+    if (viewer != nullptr) print_view_banner(viewer->server());
     g_stop_requested.store(false);
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
