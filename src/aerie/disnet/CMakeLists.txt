@@ -1,17 +1,21 @@
-# DIS on the network: DisNetIO sends the players as Entity State PDUs (and, with issue 9,
-# will take remote entities in). On core (the tree and I/O handlers), dis (the codec) and io
-# (the transports); the dead-reckoning and PDU-building parts are pure and tested alone.
-set(AERIE_DISNET_SOURCES dead_reckoning.cpp entity_state.cpp dis_net_io.cpp)
+# DIS on the network: DisNetIO sends the players as Entity State PDUs and takes remote
+# entities in as networked players (RemotePlayers slots). On core (the tree and I/O
+# handlers), dis (the codec), io (the transports) and flight (its UAV tag, so agents see
+# remote players as UAVs); the dead-reckoning, PDU-building and receiving parts are pure and
+# tested alone.
+set(AERIE_DISNET_SOURCES dead_reckoning.cpp entity_state.cpp dis_net_io.cpp remote_entities.cpp
+    remote_player.cpp)
 # An OBJECT library, as flight: DisNetIO registers itself with the Factory from a static
 # initialiser that nothing references, which a static archive would drop at link time.
 add_library(aerie_disnet OBJECT ${AERIE_DISNET_SOURCES})
 add_library(aerie::disnet ALIAS aerie_disnet)
 aerie_module_includes(aerie_disnet disnet)
-target_link_libraries(aerie_disnet PUBLIC aerie_core aerie_dis aerie_io aerie_base
+target_link_libraries(aerie_disnet PUBLIC aerie_core aerie_dis aerie_io aerie_base aerie_flight
                       PRIVATE aerie_options)
 
 aerie_add_test(aerie_disnet_tests
   SOURCES test/dead_reckoning_test.cpp test/entity_state_test.cpp test/dis_net_io_test.cpp
+          test/remote_entities_test.cpp
   DEPS aerie_disnet PREFIX disnet)
 # On a real swarm: the flight layer flies the UAVs (a test-only dependency).
 aerie_add_test(aerie_disnet_swarm_tests SOURCES test/swarm_dis_test.cpp

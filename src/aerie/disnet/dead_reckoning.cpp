@@ -45,9 +45,58 @@ std::string_view dr_algorithm_name(DrAlgorithm algorithm) {
       return "DRM_RVW";
     case DrAlgorithm::Fvw:
       return "DRM_FVW";
+    case DrAlgorithm::Fpb:
+      return "DRM_FPB";
+    case DrAlgorithm::Rpb:
+      return "DRM_RPB";
+    case DrAlgorithm::Rvb:
+      return "DRM_RVB";
+    case DrAlgorithm::Fvb:
+      return "DRM_FVB";
   }
   return "?";
 }
+
+std::optional<DrAlgorithm> dr_algorithm_from_wire(std::uint8_t value) {
+  if (value < static_cast<std::uint8_t>(DrAlgorithm::Static) ||
+      value > static_cast<std::uint8_t>(DrAlgorithm::Fvb)) {
+    return std::nullopt;
+  }
+  return static_cast<DrAlgorithm>(value);
+}
+
+namespace {
+// Body-axis forms: the body-frame velocity and acceleration are carried along by the turning
+// body. Integrated in small steps (midpoint rule): exact for a fixed orientation, and within
+// centimetres over a heartbeat for any rate a UAV turns at.
+Kinematics extrapolate_body(const Kinematics& sent, DrAlgorithm algorithm, double time_s) {
+  Kinematics k = sent;
+  k.time_s = time_s;
+  const double dt = time_s - sent.time_s;
+  const bool second_order = algorithm == DrAlgorithm::Rvb || algorithm == DrAlgorithm::Fvb;
+  const bool rotating = algorithm == DrAlgorithm::Rpb || algorithm == DrAlgorithm::Rvb;
+  const Vec3 v_body0 = sent.body_to_ecef.transposed() * sent.velocity_mps;
+  const Vec3 a_body = second_order ? sent.acceleration_mps2 : Vec3{};
+  const double rate = norm(sent.angular_velocity_body_rad_s);
+  const Vec3 axis = rate > 0.0 ? sent.angular_velocity_body_rad_s / rate : Vec3{};
+  auto orientation_at = [&](double t) {
+    return rotating && rate > 0.0 ? sent.body_to_ecef * axis_angle_matrix(axis, rate * t)
+                                  : sent.body_to_ecef;
+  };
+  constexpr int kMaxSteps = 64;
+  const int steps = std::clamp(static_cast<int>(std::ceil(std::abs(dt) / 0.05)), 1, kMaxSteps);
+  const double h = dt / steps;
+  Vec3 p = sent.location_m;
+  for (int i = 0; i < steps; ++i) {
+    const double mid = (i + 0.5) * h;
+    p += orientation_at(mid) * (v_body0 + a_body * mid) * h;
+  }
+  k.location_m = p;
+  k.body_to_ecef = orientation_at(dt);
+  k.velocity_mps = k.body_to_ecef * (v_body0 + a_body * dt);
+  return k;
+}
+}  // namespace
 
 Kinematics extrapolate(const Kinematics& sent, DrAlgorithm algorithm, double time_s) {
   Kinematics k = sent;
@@ -56,6 +105,7 @@ Kinematics extrapolate(const Kinematics& sent, DrAlgorithm algorithm, double tim
   const bool second_order = algorithm == DrAlgorithm::Rvw || algorithm == DrAlgorithm::Fvw;
   const bool rotating = algorithm == DrAlgorithm::Rpw || algorithm == DrAlgorithm::Rvw;
   if (algorithm == DrAlgorithm::Static) return k;
+  if (algorithm >= DrAlgorithm::Fpb) return extrapolate_body(sent, algorithm, time_s);
   k.location_m = sent.location_m + sent.velocity_mps * dt;
   if (second_order) {
     k.location_m += sent.acceleration_mps2 * (0.5 * dt * dt);

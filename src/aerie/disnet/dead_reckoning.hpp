@@ -19,14 +19,24 @@ namespace aerie::disnet {
 
 // DIS dead-reckoning algorithms (IEEE 1278.1 table E.1, SISO-REF-010 "Dead Reckoning
 // Algorithm"): F/R fixed or rotating orientation, P/V constant rate of position or of
-// velocity, W/B world or body axes. The body-axis ones (6 to 9) are not sent by aerie.
+// velocity, W/B world or body axes. The body-axis ones (6 to 9) are not sent by aerie but
+// are understood on input: their velocity and acceleration stay fixed in the body frame,
+// which turns with the angular velocity (R forms), so a turning body-axis entity flies an arc.
 enum class DrAlgorithm : std::uint8_t {
   Static = 1,  // DRM_STATIC: does not move
   Fpw = 2,     // DRM_FPW: p + v t
   Rpw = 3,     // DRM_RPW: p + v t, orientation turning at the angular velocity
   Rvw = 4,     // DRM_RVW: p + v t + a t^2 / 2, orientation turning
   Fvw = 5,     // DRM_FVW: p + v t + a t^2 / 2, orientation fixed
+  Fpb = 6,     // DRM_FPB: as FPW (a fixed orientation keeps body axes fixed)
+  Rpb = 7,     // DRM_RPB: body-axis velocity constant, orientation turning
+  Rvb = 8,     // DRM_RVB: body-axis velocity and acceleration, orientation turning
+  Fvb = 9,     // DRM_FVB: body-axis acceleration, orientation fixed
 };
+
+// The algorithm of a PDU's dead-reckoning field, if aerie knows it (1 to 9; 0 "other" and
+// anything above 9 are not).
+std::optional<DrAlgorithm> dr_algorithm_from_wire(std::uint8_t value);
 
 // "DRM_FVW" for Fvw, and so on.
 std::string_view dr_algorithm_name(DrAlgorithm algorithm);
@@ -41,7 +51,10 @@ struct Kinematics {
   Vec3 angular_velocity_body_rad_s{};
 };
 
-// The state `sent` extrapolated to `time_s` with `algorithm`, as a receiver computes it.
+// The state `sent` extrapolated to `time_s` with `algorithm`, as a receiver computes it. For
+// the world-axis forms `sent.acceleration_mps2` is in ECEF; for the body-axis forms (6 to 9)
+// it is in body axes, as the PDU carries it (so is their PDU velocity: the receiver turns
+// that into ECEF for Kinematics, whose velocity is always ECEF), and the result's stays so.
 Kinematics extrapolate(const Kinematics& sent, DrAlgorithm algorithm, double time_s);
 
 // The angle of the rotation between two orientations (0 to pi): how far apart they point,

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -11,6 +12,7 @@
 #include "aerie/core/player.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/dis/pdu.hpp"
+#include "aerie/disnet/remote_player.hpp"
 #include "aerie/edl/source.hpp"
 #include "aerie/io/io_service.hpp"
 #include "aerie/io/transport.hpp"
@@ -26,6 +28,7 @@ const core::Registration<DisNetIO, core::IoHandler> kDisNetIOType{
 
 constexpr std::string_view kUdp = "udp://";
 constexpr std::string_view kUdpOut = "udpout://";
+constexpr std::string_view kUdpIn = "udpin://";
 
 // The dotted-quad IPv4 address in `host`, if it is one.
 std::optional<std::array<unsigned, 4>> ipv4(std::string_view host) {
@@ -101,6 +104,30 @@ DisOutput parse_dis_output(std::string_view text) {
   return out;
 }
 
+DisOutput parse_dis_input(std::string_view text) {
+  DisOutput in;
+  std::string url;
+  if (text.starts_with(kUdp)) {
+    url = std::string(kUdpIn) + std::string(text.substr(kUdp.size()));
+  } else if (text.starts_with(kUdpIn)) {
+    url = std::string(text);
+  } else if (text.find("://") != std::string_view::npos) {
+    in.error = "DIS input " + single_quoted(text) +
+               ": DIS comes in as UDP datagrams; give udp://HOST:PORT (a multicast group to "
+               "join, or 0.0.0.0 for this machine's port)";
+    return in;
+  } else {
+    url = std::string(kUdpIn) + std::string(text);
+  }
+  const io::ParsedUrl parsed = io::parse_url(url);
+  if (!parsed) {
+    in.error = "DIS input " + single_quoted(text) + ": " + parsed.error;
+    return in;
+  }
+  in.endpoint = *parsed.endpoint;
+  return in;
+}
+
 std::string_view address_kind(const io::Endpoint& endpoint) {
   const auto v4 = ipv4(endpoint.host);
   if (!v4) return "unicast";
@@ -156,6 +183,16 @@ void DisNetIO::declare_slots(core::SlotTable<DisNetIO>& t) {
                 {"DRM_RVW", DrAlgorithm::Rvw},
                 {"DRM_FVW", DrAlgorithm::Fvw}},
                "Dead-reckoning algorithm the PDUs name, and the sender extrapolates with");
+  t.string("input", &DisNetIO::input_,
+           "Where remote entities' PDUs come from: udp://GROUP:PORT (a multicast group, joined "
+           "on multicastInterface) or udp://0.0.0.0:PORT; empty: no input. They fill the "
+           "scenario's RemotePlayers slots");
+  t.time("remoteTimeout", &DisNetIO::remote_timeout_s_,
+         "A remote entity silent this long leaves (12 s: the DIS heartbeat times 2.4)")
+      .range(1e-3, 3600);
+  t.frequency("maxSenderRate", &DisNetIO::max_sender_rate_hz_,
+              "PDUs a second one sender (address:port) may send; beyond, they are dropped")
+      .range(1, 1e7);
   t.frequency("checkRate", &DisNetIO::check_rate_hz_,
               "Times per simulated second the thresholds are checked (at most every frame)")
       .range(1e-3, 1e4);
@@ -171,6 +208,7 @@ DisNetIO::~DisNetIO() {
 bool DisNetIO::build_slot(const edl::Node& /*form*/, const edl::Slot& slot,
                           core::Builder& /*builder*/) {
   if (slot.name == "output" && slot.value) output_location_ = slot.value->location;
+  if (slot.name == "input" && slot.value) input_location_ = slot.value->location;
   return false;  // the usual conversion sets it
 }
 
@@ -178,6 +216,10 @@ void DisNetIO::validate(edl::Diagnostics& diags) const {
   const edl::Location where = output_location_.line != 0 ? output_location_ : location();
   const DisOutput out = parse_dis_output(output_);
   if (!out) diags.error(where, out.error);
+  if (!input_.empty()) {
+    const DisOutput in = parse_dis_input(input_);
+    if (!in) diags.error(input_location_.line != 0 ? input_location_ : location(), in.error);
+  }
   if (!multicast_interface_.empty() && !ipv4(multicast_interface_)) {
     diags.error(location(), "DisNetIO: multicastInterface " + single_quoted(multicast_interface_) +
                                 " is not an IPv4 address");
@@ -208,6 +250,7 @@ void DisNetIO::open(const core::Simulation& sim) {
   for (const core::Player* p : sim.players()) {
     Entity e;
     e.marking = marking_text(p->label(), p->player_type(), p->id());
+    e.remote = dynamic_cast<const RemotePlayer*>(p) != nullptr;
     entities_.push_back(std::move(e));
     ids_.push_back(p->id());
   }
@@ -235,6 +278,83 @@ void DisNetIO::open(const core::Simulation& sim) {
     io_->stop();
     throw core::BadInput("DIS output " + to_url(endpoint_) + ": " + why);
   }
+  if (!input_.empty()) open_input(sim);
+}
+
+void DisNetIO::open_input(const core::Simulation& sim) {
+  const DisOutput in = parse_dis_input(input_);
+  if (!in) throw core::BadInput(in.error);
+  ReceiveSettings rs;
+  rs.exercise_id = settings_.exercise_id;
+  rs.site_id = settings_.site_id;
+  rs.application_id = settings_.application_id;
+  rs.timeout_s = remote_timeout_s_;
+  rs.max_pdus_per_sender_per_s = max_sender_rate_hz_;
+  remote_slots_.clear();
+  for (core::Player* p : sim.players()) {
+    if (auto* r = dynamic_cast<RemotePlayer*>(p)) {
+      remote_slots_.push_back(r);
+    } else {
+      rs.own_entities.push_back(static_cast<std::uint16_t>(p->id()));
+    }
+  }
+  rs.capacity = remote_slots_.size();
+  remote_ = std::make_unique<RemoteEntities>(std::move(rs));
+
+  io::TransportOptions options;
+  options.multicast_interface = multicast_interface_;
+  input_transport_ = io_->open(in.endpoint, options);
+  // udpin stays Waiting until its first datagram: wait for the bind (a local port) or a failure.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (input_transport_->local_port() == 0 && input_transport_->counters().errors == 0 &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (input_transport_->local_port() == 0) {
+    std::string why = input_transport_->last_error();
+    if (why.empty()) why = "the socket did not bind within 3 s";
+    input_transport_.reset();
+    transport_.reset();
+    io_->stop();
+    throw core::BadInput("DIS input " + to_url(in.endpoint) + ": " + why);
+  }
+}
+
+std::uint16_t DisNetIO::input_port() const {
+  return input_transport_ ? input_transport_->local_port() : 0;
+}
+
+void DisNetIO::receive(const core::Snapshot& snapshot) {
+  if (!input_transport_ || !remote_) return;
+  packets_.clear();
+  input_transport_->drain(packets_);
+  events_.clear();
+  const double now = snapshot.time_s();
+  for (const io::Packet& p : packets_) {
+    remote_->receive(p.bytes, p.from.to_string(), now, events_);
+  }
+  remote_->expire(now, events_);
+  if (events_.empty()) return;
+  // Applied on the main thread at the next frame start, in order: the slots' last word wins.
+  std::vector<std::pair<RemotePlayer*, std::optional<RemoteState>>> changes;
+  changes.reserve(events_.size());
+  for (RemoteEvent& e : events_) {
+    RemotePlayer* slot = remote_slots_[e.slot];
+    if (e.kind == RemoteEvent::Kind::Leave) {
+      changes.emplace_back(slot, std::nullopt);
+    } else {
+      changes.emplace_back(slot, std::move(e.state));
+    }
+  }
+  post({0, [changes = std::move(changes)](core::Simulation& /*sim*/) {
+          for (const auto& [slot, state] : changes) {
+            if (state) {
+              slot->fill(*state);
+            } else {
+              slot->empty();
+            }
+          }
+        }});
 }
 
 std::string DisNetIO::describe_output() const {
@@ -257,10 +377,12 @@ std::string DisNetIO::describe_output() const {
 
 void DisNetIO::on_start(const core::Snapshot& initial) {
   process(initial);
+  receive(initial);
 }
 
 void DisNetIO::on_snapshot(const core::Snapshot& published, const core::FrameRecord& /*t*/) {
   process(published);
+  receive(published);
 }
 
 void DisNetIO::process(const core::Snapshot& snapshot) {
@@ -269,6 +391,7 @@ void DisNetIO::process(const core::Snapshot& snapshot) {
   for (std::size_t i = 0; i < n; ++i) {
     const core::PlayerState& state = snapshot[i];
     Entity& e = entities_[i];
+    if (e.remote) continue;  // its owner publishes it
     if (!state.alive()) {
       if (e.present) {
         // Shown destroyed, then gone: a viewer may keep the wreck until the Remove arrives.
@@ -366,6 +489,7 @@ void DisNetIO::on_finish(const core::RunReport& /*report*/) {
     fail("DIS output " + to_url(endpoint_) + ": " + why);
   }
   transport_.reset();
+  input_transport_.reset();
   io_->stop();
 }
 
@@ -389,6 +513,26 @@ std::string DisNetIO::console_report() const {
     << c.bytes << " bytes (entity state: " << c.first << " first, " << c.threshold << " threshold, "
     << c.heartbeat << " heartbeat, " << c.change << " change; " << c.remove << " remove entity), "
     << c.drops << " send drops\n";
+  if (remote_) {
+    const ReceiveCounters& r = remote_->counters();
+    s << "DIS input " << input_ << ": " << r.datagrams << " datagrams, " << r.entity_states
+      << " entity states, " << r.arrivals << " arrivals, " << r.departures << " removed, "
+      << r.timeouts << " timed out, " << remote_->present()
+      << " present at the end; ignored: " << r.own << " own, " << r.other_exercise
+      << " other exercise, " << r.other_type << " other type, " << r.no_slot << " no free slot; "
+      << r.bad << " bad\n";
+    const StalenessFigures f = remote_->staleness();
+    if (f.samples > 0) {
+      s << "  dead-reckoning error at the next PDU (" << f.samples << "): mean " << f.mean_m
+        << " m, p99 " << f.p99_m << " m, max " << f.max_m << " m; PDU gap mean " << f.mean_gap_s
+        << " s, max " << f.max_gap_s << " s\n";
+    }
+    for (const auto& [from, st] : remote_->senders()) {
+      if (st.dropped == 0) continue;
+      s << "  from " << from << ": " << st.dropped << " dropped (" << st.flood
+        << " flood), last: " << st.last_error << '\n';
+    }
+  }
   return s.str();
 }
 

@@ -26,7 +26,15 @@
 // multicastTTL and multicastInterface) works as well. Checked by validate(), so a bad
 // address is a scenario error at its place (file:line:col) before anything runs.
 //
-// Issue 9 will add the input side here (remote entities as players); the names leave room.
+// Input (issue 9): `input: "udp://239.1.2.3:3000"` (a multicast group, joined on
+// multicastInterface), `udp://0.0.0.0:3000` (unicast and broadcast to this machine's port).
+// The datagrams arrive on the I/O thread (an udpin transport's inbox); each snapshot the
+// handler's thread drains them, decodes and filters them (remote_entities.hpp: exercise,
+// own PDUs looping back, bad input per sender) and posts the arrivals, updates and
+// departures as one frame input, which fills and empties the RemotePlayers slots of the
+// scenario (remote_player.hpp) at the next frame start. An entity silent for remoteTimeout
+// leaves. DIS has no time management, so a run with input is real-time only (docs/
+// federation.md); a PDU's state is taken at its receipt time.
 
 #include <atomic>
 #include <cstdint>
@@ -40,7 +48,9 @@
 #include "aerie/core/io_handler.hpp"
 #include "aerie/disnet/dead_reckoning.hpp"
 #include "aerie/disnet/entity_state.hpp"
+#include "aerie/disnet/remote_entities.hpp"
 #include "aerie/edl/syntax.hpp"
+#include "aerie/io/transport.hpp"
 #include "aerie/io/url.hpp"
 
 namespace aerie::io {
@@ -57,6 +67,9 @@ struct DisOutput {
   explicit operator bool() const { return error.empty(); }
 };
 DisOutput parse_dis_output(std::string_view text);
+// The udpin endpoint of a DIS input text (udp://HOST:PORT, udpin://HOST:PORT or HOST:PORT;
+// HOST a multicast group to join, or a local address, 0.0.0.0 for all), or an error.
+DisOutput parse_dis_input(std::string_view text);
 // "unicast", "broadcast" or "multicast" (IPv4 address classes; names count as unicast).
 std::string_view address_kind(const io::Endpoint& endpoint);
 
@@ -71,6 +84,8 @@ struct DisNetCounters {
   std::uint64_t remove = 0;  // Remove Entity
   std::uint64_t drops = 0;   // refused by the transport's queue, or lost without a peer
 };
+
+class RemotePlayer;
 
 class DisNetIO final : public core::IoHandler {
  public:
@@ -97,6 +112,12 @@ class DisNetIO final : public core::IoHandler {
   std::string describe_output() const;
   DisNetCounters counters() const;
   const EntitySettings& settings() const { return settings_; }
+  void set_input(std::string input) { input_ = std::move(input); }
+  const std::string& input() const { return input_; }
+  // The input's local port once bound (0 without input): for tests that bind port 0.
+  std::uint16_t input_port() const;
+  // After the run (main thread): what the input saw. Null without input.
+  const RemoteEntities* remote_entities() const { return remote_.get(); }
 
  private:
   struct Entity {
@@ -105,7 +126,10 @@ class DisNetIO final : public core::IoHandler {
     DeadReckonedEntity network;
     bool present = false;  // an Entity State went out and no Remove Entity since
     std::uint32_t appearance = 0;
+    bool remote = false;  // a RemotePlayer slot: never sent
   };
+  void receive(const core::Snapshot& snapshot);
+  void open_input(const core::Simulation& sim);
   void process(const core::Snapshot& snapshot);
   void send_entity_state(const core::PlayerState& state, const Kinematics& k, Entity& e);
   void send_remove(std::uint16_t entity, double time_s);
@@ -132,6 +156,10 @@ class DisNetIO final : public core::IoHandler {
   DrAlgorithm dead_reckoning_ = DrAlgorithm::Fvw;
   double check_rate_hz_ = 50.0;
   edl::Location output_location_{};
+  std::string input_;
+  double remote_timeout_s_ = 12.0;
+  double max_sender_rate_hz_ = 2000.0;
+  edl::Location input_location_{};
 
   // Run state.
   std::uint64_t stride_ = 1;
@@ -144,6 +172,11 @@ class DisNetIO final : public core::IoHandler {
   std::uint32_t request_id_ = 0;
   std::unique_ptr<io::IoService> io_;
   std::unique_ptr<io::Transport> transport_;
+  std::unique_ptr<io::Transport> input_transport_;
+  std::unique_ptr<RemoteEntities> remote_;
+  std::vector<RemotePlayer*> remote_slots_;
+  std::vector<io::Packet> packets_;
+  std::vector<RemoteEvent> events_;
 
   std::atomic<std::uint64_t> pdus_{0};
   std::atomic<std::uint64_t> bytes_{0};

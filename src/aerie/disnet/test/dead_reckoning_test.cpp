@@ -39,6 +39,40 @@ TEST(Extrapolate, FollowsEachAlgorithm) {
   EXPECT_NEAR(x_axis.y, 1.0, 1e-12);
 }
 
+TEST(Extrapolate, BodyAxisFormsCarryTheVelocityRoundWithTheBody) {
+  Kinematics k;
+  k.location_m = {1000, 2000, 3000};
+  k.velocity_mps = {20, 0, 0};                  // ECEF, along body x (identity orientation)
+  k.angular_velocity_body_rad_s = {0, 0, 0.5};  // yaw 0.5 rad/s: a circle of 40 m radius
+  k.time_s = 0;
+  // FPB: a fixed orientation keeps body axes fixed, the same as FPW.
+  const Kinematics fpb = extrapolate(k, DrAlgorithm::Fpb, 3);
+  EXPECT_NEAR(norm(fpb.location_m - extrapolate(k, DrAlgorithm::Fpw, 3).location_m), 0, 1e-9);
+  // RPB: half a turn (pi / 0.5 s) puts it one diameter across, heading back.
+  const double half = units::kPi / 0.5;
+  const Kinematics rpb = extrapolate(k, DrAlgorithm::Rpb, half);
+  EXPECT_NEAR(rpb.location_m.x, 1000, 0.05);
+  EXPECT_NEAR(rpb.location_m.y, 2080, 0.05);
+  EXPECT_NEAR(rpb.velocity_mps.x, -20, 1e-9);
+  // A whole turn comes back to the start; RPW would have gone 251 m straight on.
+  const Kinematics round = extrapolate(k, DrAlgorithm::Rpb, 2 * half);
+  EXPECT_NEAR(norm(round.location_m - k.location_m), 0, 0.1);
+  EXPECT_NEAR(norm(extrapolate(k, DrAlgorithm::Rpw, 2 * half).location_m - k.location_m),
+              20 * 2 * half, 1e-6);
+  // FVB: a body-axis acceleration along x with a fixed orientation is FVW's.
+  k.acceleration_mps2 = {2, 0, 0};
+  const Kinematics fvb = extrapolate(k, DrAlgorithm::Fvb, 4);
+  EXPECT_NEAR(fvb.location_m.x, 1000 + 80 + 16, 1e-6);
+  EXPECT_NEAR(fvb.velocity_mps.x, 28, 1e-9);
+  // RVB: the acceleration turns with the body too (speed grows along the arc).
+  const Kinematics rvb = extrapolate(k, DrAlgorithm::Rvb, half);
+  EXPECT_NEAR(norm(rvb.velocity_mps), 20 + 2 * half, 1e-9);
+  EXPECT_EQ(dr_algorithm_from_wire(8), DrAlgorithm::Rvb);
+  EXPECT_FALSE(dr_algorithm_from_wire(0));
+  EXPECT_FALSE(dr_algorithm_from_wire(10));
+  EXPECT_EQ(dr_algorithm_name(DrAlgorithm::Rpb), "DRM_RPB");
+}
+
 TEST(AngularVelocity, RecoversTheRateThatTurnedTheBody) {
   Kinematics k;
   k.body_to_ecef = dis::body_to_ecef_matrix({0.2, -0.1, 1.0}, 0.7, -1.8);

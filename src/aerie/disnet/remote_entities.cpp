@@ -1,0 +1,272 @@
+#include "aerie/disnet/remote_entities.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "aerie/dis/orientation.hpp"
+
+namespace aerie::disnet {
+
+namespace {
+constexpr std::string_view kOtherSenders = "other";
+// An aircraft's envelope, generously: below the Dead Sea to the edge of space, and faster
+// than any UAV by far. Anything outside is a broken or hostile sender.
+constexpr double kMinAltitude_m = -1000.0;
+constexpr double kMaxAltitude_m = 100000.0;
+constexpr double kMaxSpeed_mps = 3000.0;
+constexpr double kMaxAcceleration_mps2 = 1000.0;
+constexpr double kMaxAngularRate_rad_s = 100.0;
+constexpr double kMinGeocentric_m = 6.0e6;  // keeps the geodetic conversion well away from 0
+constexpr double kMaxGeocentric_m = 7.0e6;
+
+std::uint16_t length_field(std::span<const std::uint8_t> pdu) {
+  return static_cast<std::uint16_t>((pdu[8] << 8U) | pdu[9]);
+}
+}  // namespace
+
+Kinematics received_kinematics(const dis::EntityStatePdu& pdu, DrAlgorithm algorithm,
+                               double time_s) {
+  Kinematics k;
+  k.time_s = time_s;
+  k.location_m = pdu.location_ecef_m;
+  k.acceleration_mps2 = pdu.dead_reckoning.linear_acceleration_mps2;
+  k.angular_velocity_body_rad_s = pdu.dead_reckoning.angular_velocity_body_rad_s;
+  const Mat3 ecef_to_body = dis::euler_321_matrix(
+      pdu.orientation.phi_rad, pdu.orientation.theta_rad, pdu.orientation.psi_rad);
+  k.body_to_ecef = ecef_to_body.transposed();
+  k.velocity_mps = algorithm >= DrAlgorithm::Fpb ? k.body_to_ecef * pdu.linear_velocity_ecef_mps
+                                                 : pdu.linear_velocity_ecef_mps;
+  return k;
+}
+
+std::string implausible(const dis::EntityStatePdu& pdu) {
+  const double r = norm(pdu.location_ecef_m);
+  if (!(r >= kMinGeocentric_m && r <= kMaxGeocentric_m)) {
+    return "location " + std::to_string(r / 1000.0) + " km from the Earth's centre";
+  }
+  const double alt = dis::geodetic_from_location(pdu.location_ecef_m).alt_m;
+  if (!(alt >= kMinAltitude_m && alt <= kMaxAltitude_m)) {
+    return "altitude " + std::to_string(alt) + " m is no aircraft's";
+  }
+  if (!(norm(pdu.linear_velocity_ecef_mps) <= kMaxSpeed_mps)) return "speed beyond 3000 m/s";
+  if (!(norm(pdu.dead_reckoning.linear_acceleration_mps2) <= kMaxAcceleration_mps2)) {
+    return "acceleration beyond 1000 m/s^2";
+  }
+  if (!(norm(pdu.dead_reckoning.angular_velocity_body_rad_s) <= kMaxAngularRate_rad_s)) {
+    return "angular velocity beyond 100 rad/s";
+  }
+  return {};
+}
+
+RemoteEntities::RemoteEntities(ReceiveSettings settings) : settings_(std::move(settings)) {
+  std::sort(settings_.own_entities.begin(), settings_.own_entities.end());
+  slots_.resize(settings_.capacity);
+}
+
+SenderStats& RemoteEntities::sender(std::string_view from, double now_s, bool& flooded) {
+  auto it = senders_.find(from);
+  if (it == senders_.end()) {
+    const std::string key =
+        senders_.size() < kMaxTrackedSenders ? std::string(from) : std::string(kOtherSenders);
+    it = senders_.try_emplace(key).first;
+  }
+  Window& w = windows_[it->first];
+  if (now_s < w.start_s || now_s - w.start_s >= 1.0) {
+    w.start_s = now_s;
+    w.count = 0.0;
+  }
+  w.count += 1.0;
+  flooded = w.count > settings_.max_pdus_per_sender_per_s;
+  return it->second;
+}
+
+void RemoteEntities::refuse(SenderStats& sender, std::string why) {
+  ++sender.dropped;
+  ++counters_.bad;
+  sender.last_error = std::move(why);
+}
+
+void RemoteEntities::receive(std::span<const std::uint8_t> datagram, std::string_view from,
+                             double now_s, std::vector<RemoteEvent>& out) {
+  ++counters_.datagrams;
+  bool flooded = false;
+  SenderStats& s = sender(from, now_s, flooded);
+  if (datagram.size() > settings_.max_datagram_bytes) {
+    refuse(s, "datagram of " + std::to_string(datagram.size()) + " bytes (at most " +
+                  std::to_string(settings_.max_datagram_bytes) + ")");
+    return;
+  }
+  while (!datagram.empty()) {
+    if (datagram.size() < dis::kHeaderSize) {
+      refuse(s, "DIS header needs 12 bytes, got " + std::to_string(datagram.size()));
+      return;
+    }
+    const std::size_t length = length_field(datagram);
+    if (length < dis::kHeaderSize || length > datagram.size()) {
+      refuse(s, "length field says " + std::to_string(length) + " bytes, datagram has " +
+                    std::to_string(datagram.size()));
+      return;
+    }
+    if (flooded) {
+      ++s.flood;
+      refuse(s,
+             "more than " + std::to_string(settings_.max_pdus_per_sender_per_s) + " PDUs a second");
+    } else if (!handle(datagram, s, now_s, out)) {  // decode checks the length field itself
+      return;  // after a refused PDU the rest of the datagram cannot be trusted
+    }
+    datagram = datagram.subspan(length);
+    if (!datagram.empty()) sender(from, now_s, flooded);  // each PDU counts
+  }
+}
+
+bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s, double now_s,
+                            std::vector<RemoteEvent>& out) {
+  const std::uint8_t version = bytes[0];
+  if (version != dis::kProtocolVersion6 && version != dis::kProtocolVersion7) {
+    refuse(s, "DIS protocol version " + std::to_string(version) + " (understood: 6, 7)");
+    return false;
+  }
+  if (bytes[1] != settings_.exercise_id) {
+    ++counters_.other_exercise;
+    return true;
+  }
+  const auto type = static_cast<dis::PduType>(bytes[2]);
+  if (type != dis::PduType::kEntityState && type != dis::PduType::kRemoveEntity) {
+    ++counters_.other_type;
+    return true;
+  }
+  const dis::DecodeResult r = dis::decode(bytes);
+  if (!r) {
+    refuse(s, r.error);
+    return false;
+  }
+  if (const auto* rm = std::get_if<dis::RemoveEntityPdu>(&*r.pdu)) {
+    // A Remove Entity names the entity it removes as its receiver; the sender is its
+    // simulation (site, application, 0).
+    if (own(rm->receiving_id)) {
+      ++counters_.own;
+      return true;
+    }
+    ++s.pdus;
+    const auto slot = find(rm->receiving_id);
+    if (!slot) return true;
+    slots_[*slot].used = false;
+    ++counters_.removes;
+    ++counters_.departures;
+    out.push_back({RemoteEvent::Kind::Leave, *slot, {}});
+    return true;
+  }
+  const auto& es = std::get<dis::EntityStatePdu>(*r.pdu);
+  if (own(es.entity_id)) {
+    ++counters_.own;
+    return true;
+  }
+  const auto algorithm = dr_algorithm_from_wire(es.dead_reckoning.algorithm);
+  if (!algorithm) {
+    refuse(s, "dead-reckoning algorithm " + std::to_string(es.dead_reckoning.algorithm) +
+                  " (understood: 1 to 9)");
+    return true;
+  }
+  if (std::string why = implausible(es); !why.empty()) {
+    refuse(s, "Entity State of " + std::to_string(es.entity_id.site) + ":" +
+                  std::to_string(es.entity_id.application) + ":" +
+                  std::to_string(es.entity_id.entity) + ": " + why);
+    return true;
+  }
+  ++s.pdus;
+  ++counters_.entity_states;
+  RemoteState state;
+  state.entity_id = es.entity_id;
+  state.force_id = es.force_id;
+  state.entity_type = es.entity_type;
+  state.marking = std::string(dis::marking_text(es.marking));
+  state.appearance = es.appearance;
+  state.algorithm = *algorithm;
+  state.sent = received_kinematics(es, *algorithm, now_s);
+
+  RemoteEvent::Kind kind = RemoteEvent::Kind::Update;
+  auto slot = find(es.entity_id);
+  if (slot) {
+    const Slot& old = slots_[*slot];
+    const Kinematics guess = extrapolate(old.state.sent, old.state.algorithm, now_s);
+    const double error = norm(guess.location_m - state.sent.location_m);
+    ++error_count_;
+    error_sum_m_ += error;
+    error_max_m_ = std::max(error_max_m_, error);
+    if (errors_m_.size() < kMaxErrorSamples) errors_m_.push_back(error);  // for p99
+    const double gap = now_s - old.receipt_s;
+    gap_sum_s_ += gap;
+    gap_max_s_ = std::max(gap_max_s_, gap);
+  } else {
+    for (std::size_t i = 0; i < slots_.size() && !slot; ++i) {
+      if (!slots_[i].used) slot = i;
+    }
+    if (!slot) {
+      ++counters_.no_slot;
+      return true;
+    }
+    kind = RemoteEvent::Kind::Arrive;
+    ++counters_.arrivals;
+  }
+  Slot& target = slots_[*slot];
+  target.used = true;
+  target.state = state;
+  target.receipt_s = now_s;
+  out.push_back({kind, *slot, std::move(state)});
+  return true;
+}
+
+void RemoteEntities::expire(double now_s, std::vector<RemoteEvent>& out) {
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    Slot& s = slots_[i];
+    if (!s.used || now_s - s.receipt_s < settings_.timeout_s) continue;
+    s.used = false;
+    ++counters_.timeouts;
+    out.push_back({RemoteEvent::Kind::Leave, i, {}});
+  }
+}
+
+bool RemoteEntities::own(const dis::EntityId& id) const {
+  return id.site == settings_.site_id && id.application == settings_.application_id &&
+         std::binary_search(settings_.own_entities.begin(), settings_.own_entities.end(),
+                            id.entity);
+}
+
+std::optional<std::size_t> RemoteEntities::find(const dis::EntityId& id) const {
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    if (slots_[i].used && slots_[i].state.entity_id == id) return i;
+  }
+  return std::nullopt;
+}
+
+StalenessFigures RemoteEntities::staleness() const {
+  StalenessFigures f;
+  f.samples = error_count_;
+  if (errors_m_.empty()) return f;
+  std::vector<double> e = errors_m_;
+  const auto p99 =
+      std::min(e.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(e.size())));
+  std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(p99), e.end());
+  f.mean_m = error_sum_m_ / static_cast<double>(error_count_);
+  f.p99_m = e[p99];
+  f.max_m = error_max_m_;
+  f.mean_gap_s = gap_sum_s_ / static_cast<double>(error_count_);
+  f.max_gap_s = gap_max_s_;
+  return f;
+}
+
+std::size_t RemoteEntities::present() const {
+  return static_cast<std::size_t>(
+      std::count_if(slots_.begin(), slots_.end(), [](const Slot& s) { return s.used; }));
+}
+
+const RemoteState* RemoteEntities::in_slot(std::size_t slot) const {
+  return slot < slots_.size() && slots_[slot].used ? &slots_[slot].state : nullptr;
+}
+
+double RemoteEntities::last_receipt_s(std::size_t slot) const {
+  return slot < slots_.size() ? slots_[slot].receipt_s : 0.0;
+}
+
+}  // namespace aerie::disnet

@@ -1,0 +1,157 @@
+#pragma once
+// The receiving side of DIS, without sockets or threads: datagrams in, decisions out. Each
+// datagram is split into its PDUs (a datagram may carry several, each with its length field)
+// and each PDU is decoded with the dis codec, then checked and filtered:
+//   - other exercises, and PDU types other than Entity State and Remove Entity: counted, ignored;
+//   - our own PDUs looping back (multicast loopback, a broadcast we hear): same site and
+//     application and one of our entity ids; counted, ignored;
+//   - bad input (truncated, lying length field, wrong version, non-finite numbers, a location
+//     no aircraft has, absurd speeds, an unknown dead-reckoning algorithm, an oversized
+//     datagram, more PDUs a second than the flood limit): counted per sender (address:port)
+//     with the last reason, dropped.
+// What is left turns into arrivals (a remote entity gets a free slot), updates and departures
+// (Remove Entity, or silence for the timeout), in the order they happened. Slots are the
+// capacity the simulation reserved (remote_player.hpp); an arrival with no free slot is
+// counted and ignored until one frees.
+//
+// Times are the receiver's simulation seconds (`now_s`); the state of a PDU is taken as valid
+// at its receipt (relative timestamps: the sender's clock is not ours), so the extrapolation
+// runs from the receipt time. Dead-reckoning error: when an entity's next Entity State
+// arrives, how far the extrapolation of the previous one was from it (the staleness cost).
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "aerie/dis/pdu.hpp"
+#include "aerie/disnet/dead_reckoning.hpp"
+
+namespace aerie::disnet {
+
+struct ReceiveSettings {
+  std::uint8_t exercise_id = 1;
+  std::uint16_t site_id = 1;
+  std::uint16_t application_id = 1;
+  std::vector<std::uint16_t> own_entities;  // our entity ids (the loopback filter), sorted
+  std::size_t capacity = 0;                 // remote slots
+  double timeout_s = 12.0;                  // silence after which an entity leaves
+  double max_pdus_per_sender_per_s = 2000.0;
+  std::size_t max_datagram_bytes = 8192;  // larger is no DIS a UDP network carries
+};
+
+// What a remote entity is, as its last Entity State said.
+struct RemoteState {
+  dis::EntityId entity_id{};
+  std::uint8_t force_id = 0;
+  dis::EntityType entity_type{};
+  std::string marking;
+  std::uint32_t appearance = 0;
+  DrAlgorithm algorithm = DrAlgorithm::Fpw;
+  Kinematics sent{};  // ECEF, at the receipt time (see the file comment)
+};
+
+struct RemoteEvent {
+  enum class Kind : std::uint8_t { Arrive, Update, Leave };
+  Kind kind = Kind::Update;
+  std::size_t slot = 0;
+  RemoteState state;  // Arrive, Update
+};
+
+struct SenderStats {
+  std::uint64_t pdus = 0;     // accepted
+  std::uint64_t dropped = 0;  // bad input or flood
+  std::uint64_t flood = 0;    // of those, over the rate limit
+  std::string last_error;
+};
+
+struct ReceiveCounters {
+  std::uint64_t datagrams = 0;
+  std::uint64_t entity_states = 0;  // accepted
+  std::uint64_t removes = 0;        // accepted, for an entity we had
+  std::uint64_t other_exercise = 0;
+  std::uint64_t other_type = 0;
+  std::uint64_t own = 0;
+  std::uint64_t bad = 0;  // bad input and floods, all senders
+  std::uint64_t no_slot = 0;
+  std::uint64_t arrivals = 0;
+  std::uint64_t timeouts = 0;
+  std::uint64_t departures = 0;  // by Remove Entity
+};
+
+// Dead-reckoning error figures (metres) and PDU ages, over the run.
+struct StalenessFigures {
+  std::size_t samples = 0;
+  double mean_m = 0.0;
+  double p99_m = 0.0;
+  double max_m = 0.0;
+  double mean_gap_s = 0.0;  // between successive Entity States of one entity
+  double max_gap_s = 0.0;
+};
+
+class RemoteEntities {
+ public:
+  static constexpr std::size_t kMaxTrackedSenders = 256;
+
+  explicit RemoteEntities(ReceiveSettings settings);
+
+  // One datagram from `from` received at `now_s`: its events are appended to `out`.
+  void receive(std::span<const std::uint8_t> datagram, std::string_view from, double now_s,
+               std::vector<RemoteEvent>& out);
+  // Entities silent for the timeout at `now_s` leave.
+  void expire(double now_s, std::vector<RemoteEvent>& out);
+
+  const ReceiveCounters& counters() const { return counters_; }
+  // Senders by address:port (the first kMaxTrackedSenders; later ones count under "other").
+  const std::map<std::string, SenderStats, std::less<>>& senders() const { return senders_; }
+  StalenessFigures staleness() const;
+  std::size_t present() const;
+  // The entity in `slot` and the time its last PDU came, if the slot is in use.
+  const RemoteState* in_slot(std::size_t slot) const;
+  double last_receipt_s(std::size_t slot) const;
+
+ private:
+  struct Slot {
+    bool used = false;
+    RemoteState state;
+    double receipt_s = 0.0;
+  };
+  // False when the PDU itself was unreadable (not just refused for its content).
+  bool handle(std::span<const std::uint8_t> pdu, SenderStats& sender, double now_s,
+              std::vector<RemoteEvent>& out);
+  void refuse(SenderStats& sender, std::string why);
+  bool own(const dis::EntityId& id) const;
+  std::optional<std::size_t> find(const dis::EntityId& id) const;
+  SenderStats& sender(std::string_view from, double now_s, bool& flooded);
+
+  ReceiveSettings settings_;
+  ReceiveCounters counters_;
+  std::vector<Slot> slots_;
+  std::map<std::string, SenderStats, std::less<>> senders_;
+  struct Window {
+    double start_s = -1.0;
+    double count = 0.0;
+  };
+  std::map<std::string, Window, std::less<>> windows_;
+  static constexpr std::size_t kMaxErrorSamples = 1U << 20U;  // p99 from the first million
+  std::vector<double> errors_m_;
+  std::uint64_t error_count_ = 0;
+  double error_sum_m_ = 0.0;
+  double error_max_m_ = 0.0;
+  double gap_sum_s_ = 0.0;
+  double gap_max_s_ = 0.0;
+};
+
+// The kinematics of an Entity State PDU at time `time_s`, for the receiver: velocity in ECEF
+// whatever the algorithm (body-axis forms carry it in body axes), acceleration as carried.
+Kinematics received_kinematics(const dis::EntityStatePdu& pdu, DrAlgorithm algorithm,
+                               double time_s);
+
+// Why an Entity State's numbers are no aircraft's ("" if they are fine).
+std::string implausible(const dis::EntityStatePdu& pdu);
+
+}  // namespace aerie::disnet

@@ -1,0 +1,267 @@
+#include "aerie/disnet/remote_entities.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "aerie/base/geodesy.hpp"
+#include "aerie/base/units.hpp"
+#include "aerie/dis/orientation.hpp"
+#include "aerie/disnet/remote_player.hpp"
+
+namespace aerie::disnet {
+namespace {
+
+using units::kDegToRad;
+using Bytes = std::vector<std::uint8_t>;
+
+constexpr double kLat = 39 * kDegToRad;
+constexpr double kLon = -105 * kDegToRad;
+
+// An Entity State of entity (site, app, id) at 3000 m over (39, -105), flying north at 25 m/s.
+dis::EntityStatePdu state_pdu(std::uint16_t site, std::uint16_t app, std::uint16_t id,
+                              std::uint8_t exercise = 1) {
+  dis::EntityStatePdu p;
+  p.header.exercise_id = exercise;
+  p.entity_id = {site, app, id};
+  p.force_id = 2;
+  p.entity_type = {1, 2, 225, 50, 0, 0, 0};
+  p.location_ecef_m = geo::geodetic_to_ecef({kLat, kLon, 3000});
+  p.linear_velocity_ecef_mps = dis::ned_to_ecef_velocity({25, 0, 0}, kLat, kLon);
+  p.orientation = dis::dis_orientation_from_ned({0, 0, 0}, kLat, kLon);
+  p.dead_reckoning.algorithm = static_cast<std::uint8_t>(DrAlgorithm::Fpw);
+  p.marking = dis::make_marking("bandit");
+  return p;
+}
+
+Bytes bytes_of(const dis::Pdu& pdu) {
+  Bytes b(dis::kEntityStateSize);
+  b.resize(dis::encode(pdu, b));
+  return b;
+}
+
+ReceiveSettings settings(std::size_t capacity = 4) {
+  ReceiveSettings s;
+  s.exercise_id = 1;
+  s.site_id = 1;
+  s.application_id = 1;
+  s.own_entities = {1, 2, 3};
+  s.capacity = capacity;
+  return s;
+}
+
+TEST(RemoteEntities, AnEntityArrivesIsUpdatedAndItsDeadReckoningErrorMeasured) {
+  RemoteEntities r(settings());
+  std::vector<RemoteEvent> ev;
+  r.receive(bytes_of(state_pdu(2, 9, 44)), "10.0.0.2:3000", 1.0, ev);
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].kind, RemoteEvent::Kind::Arrive);
+  EXPECT_EQ(ev[0].slot, 0U);
+  EXPECT_EQ(ev[0].state.entity_id, (dis::EntityId{2, 9, 44}));
+  EXPECT_EQ(ev[0].state.force_id, 2);
+  EXPECT_EQ(ev[0].state.marking, "bandit");
+  EXPECT_EQ(ev[0].state.algorithm, DrAlgorithm::Fpw);
+  EXPECT_DOUBLE_EQ(ev[0].state.sent.time_s, 1.0);
+
+  // 5 s later the entity is 125 m north and reports 130 m: the estimate was 5 m short.
+  dis::EntityStatePdu next = state_pdu(2, 9, 44);
+  next.location_ecef_m =
+      geo::geodetic_to_ecef(geo::LocalFrame({kLat, kLon, 3000}).to_geodetic({130, 0, 0}));
+  ev.clear();
+  r.receive(bytes_of(next), "10.0.0.2:3000", 6.0, ev);
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].kind, RemoteEvent::Kind::Update);
+  EXPECT_EQ(ev[0].slot, 0U);
+  const StalenessFigures f = r.staleness();
+  EXPECT_EQ(f.samples, 1U);
+  EXPECT_NEAR(f.mean_m, 5.0, 0.05);
+  EXPECT_NEAR(f.max_m, 5.0, 0.05);
+  EXPECT_DOUBLE_EQ(f.max_gap_s, 5.0);
+  EXPECT_EQ(r.counters().entity_states, 2U);
+  EXPECT_EQ(r.counters().arrivals, 1U);
+  EXPECT_EQ(r.senders().at("10.0.0.2:3000").pdus, 2U);
+}
+
+TEST(RemoteEntities, OwnPdusOtherExercisesAndOtherTypesAreCountedAndIgnored) {
+  RemoteEntities r(settings());
+  std::vector<RemoteEvent> ev;
+  r.receive(bytes_of(state_pdu(1, 1, 2)), "127.0.0.1:5000", 0, ev);  // ours, looped back
+  dis::RemoveEntityPdu own_remove;
+  own_remove.receiving_id = {1, 1, 3};
+  r.receive(bytes_of(own_remove), "127.0.0.1:5000", 0, ev);
+  r.receive(bytes_of(state_pdu(2, 1, 1, /*exercise=*/2)), "10.0.0.2:3000", 0, ev);
+  Bytes fire = bytes_of(state_pdu(2, 1, 1));
+  fire[2] = 2;  // Fire PDU
+  r.receive(fire, "10.0.0.2:3000", 0, ev);
+  EXPECT_TRUE(ev.empty());
+  EXPECT_EQ(r.counters().own, 2U);
+  EXPECT_EQ(r.counters().other_exercise, 1U);
+  EXPECT_EQ(r.counters().other_type, 1U);
+  EXPECT_EQ(r.counters().bad, 0U);
+  // Our site and application, but an entity id that is not ours: another node's.
+  r.receive(bytes_of(state_pdu(1, 1, 7)), "10.0.0.3:3000", 0, ev);
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].kind, RemoteEvent::Kind::Arrive);
+}
+
+TEST(RemoteEntities, RemoveEntityAndSilenceMakeAnEntityLeaveAndRejoiningIsANewArrival) {
+  RemoteEntities r(settings());
+  std::vector<RemoteEvent> ev;
+  r.receive(bytes_of(state_pdu(2, 1, 10)), "a:1", 0, ev);
+  r.receive(bytes_of(state_pdu(2, 1, 11)), "a:1", 0, ev);
+  ASSERT_EQ(ev.size(), 2U);
+  EXPECT_EQ(ev[1].slot, 1U);
+  ev.clear();
+  dis::RemoveEntityPdu rm;
+  rm.originating_id = {2, 1, 0};
+  rm.receiving_id = {2, 1, 10};
+  r.receive(bytes_of(rm), "a:1", 3, ev);
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].kind, RemoteEvent::Kind::Leave);
+  EXPECT_EQ(ev[0].slot, 0U);
+  ev.clear();
+  r.expire(11.9, ev);
+  EXPECT_TRUE(ev.empty());  // 11 is 11.9 s silent: not yet
+  r.expire(12.0, ev);
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].slot, 1U);
+  EXPECT_EQ(r.counters().timeouts, 1U);
+  EXPECT_EQ(r.counters().departures, 1U);
+  EXPECT_EQ(r.present(), 0U);
+  ev.clear();
+  r.receive(bytes_of(state_pdu(2, 1, 11)), "a:1", 20, ev);
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].kind, RemoteEvent::Kind::Arrive);
+  EXPECT_EQ(r.staleness().samples, 0U);  // a new arrival has nothing to compare with
+}
+
+TEST(RemoteEntities, MoreEntitiesThanSlotsAreCountedUntilOneFrees) {
+  RemoteEntities r(settings(1));
+  std::vector<RemoteEvent> ev;
+  r.receive(bytes_of(state_pdu(2, 1, 10)), "a:1", 0, ev);
+  r.receive(bytes_of(state_pdu(2, 1, 11)), "a:1", 0, ev);
+  EXPECT_EQ(ev.size(), 1U);
+  EXPECT_EQ(r.counters().no_slot, 1U);
+  r.expire(20, ev);
+  r.receive(bytes_of(state_pdu(2, 1, 11)), "a:1", 20, ev);
+  ASSERT_EQ(ev.size(), 3U);
+  EXPECT_EQ(ev[2].kind, RemoteEvent::Kind::Arrive);
+  EXPECT_EQ(ev[2].state.entity_id.entity, 11);
+}
+
+TEST(RemoteEntities, TwoPdusInOneDatagramAreBothTaken) {
+  RemoteEntities r(settings());
+  Bytes d = bytes_of(state_pdu(2, 1, 10));
+  const Bytes second = bytes_of(state_pdu(2, 1, 11));
+  d.insert(d.end(), second.begin(), second.end());
+  std::vector<RemoteEvent> ev;
+  r.receive(d, "a:1", 0, ev);
+  EXPECT_EQ(ev.size(), 2U);
+}
+
+TEST(RemoteEntities, BadInputIsCountedPerSenderWithItsReasonAndDropped) {
+  RemoteEntities r(settings());
+  std::vector<RemoteEvent> ev;
+  const Bytes good = bytes_of(state_pdu(2, 1, 10));
+
+  r.receive(Bytes(good.begin(), good.begin() + 7), "bad:1", 0, ev);
+  EXPECT_EQ(r.senders().at("bad:1").last_error, "DIS header needs 12 bytes, got 7");
+  r.receive(Bytes(good.begin(), good.begin() + 100), "bad:1", 0, ev);
+  EXPECT_EQ(r.senders().at("bad:1").last_error, "length field says 144 bytes, datagram has 100");
+  Bytes liar = good;
+  liar[9] = 20;  // says 20 bytes: shorter than an Entity State
+  r.receive(liar, "bad:1", 0, ev);
+  EXPECT_NE(r.senders().at("bad:1").last_error.find("length field says 20"), std::string::npos);
+  Bytes v5 = good;
+  v5[0] = 5;
+  r.receive(v5, "bad:1", 0, ev);
+  EXPECT_EQ(r.senders().at("bad:1").last_error, "DIS protocol version 5 (understood: 6, 7)");
+  r.receive(Bytes(9000, 0), "bad:1", 0, ev);
+  EXPECT_EQ(r.senders().at("bad:1").last_error, "datagram of 9000 bytes (at most 8192)");
+
+  // A NaN location: patch the float64 X (bytes 48..55) with a quiet NaN.
+  Bytes nan = good;
+  for (int i = 0; i < 8; ++i) nan[48 + i] = i < 2 ? 0x7f : 0xff;
+  nan[49] = 0xf8;
+  r.receive(nan, "bad:2", 0, ev);
+  EXPECT_EQ(r.senders().at("bad:2").last_error, "Entity State PDU: location is not finite");
+  dis::EntityStatePdu centre = state_pdu(2, 1, 10);
+  centre.location_ecef_m = {1, 0, 0};
+  r.receive(bytes_of(centre), "bad:2", 0, ev);
+  EXPECT_NE(r.senders().at("bad:2").last_error.find("km from the Earth's centre"),
+            std::string::npos);
+  dis::EntityStatePdu orbit = state_pdu(2, 1, 10);
+  orbit.location_ecef_m = geo::geodetic_to_ecef({kLat, kLon, 400000});
+  r.receive(bytes_of(orbit), "bad:2", 0, ev);
+  EXPECT_NE(r.senders().at("bad:2").last_error.find("is no aircraft's"), std::string::npos);
+  dis::EntityStatePdu fast = state_pdu(2, 1, 10);
+  fast.linear_velocity_ecef_mps = {1e5, 0, 0};
+  r.receive(bytes_of(fast), "bad:2", 0, ev);
+  EXPECT_EQ(r.senders().at("bad:2").last_error, "Entity State of 2:1:10: speed beyond 3000 m/s");
+  dis::EntityStatePdu odd = state_pdu(2, 1, 10);
+  odd.dead_reckoning.algorithm = 11;
+  r.receive(bytes_of(odd), "bad:2", 0, ev);
+  EXPECT_EQ(r.senders().at("bad:2").last_error, "dead-reckoning algorithm 11 (understood: 1 to 9)");
+
+  EXPECT_TRUE(ev.empty());
+  EXPECT_EQ(r.senders().at("bad:1").dropped, 5U);
+  EXPECT_EQ(r.senders().at("bad:2").dropped, 5U);
+  EXPECT_EQ(r.counters().bad, 10U);
+  EXPECT_EQ(r.present(), 0U);
+  // The bad senders change nothing for a good one.
+  r.receive(good, "good:1", 0, ev);
+  EXPECT_EQ(ev.size(), 1U);
+}
+
+TEST(RemoteEntities, AFloodIsCutAtTheRateLimitPerSender) {
+  ReceiveSettings s = settings();
+  s.max_pdus_per_sender_per_s = 100;
+  RemoteEntities r(s);
+  std::vector<RemoteEvent> ev;
+  const Bytes pdu = bytes_of(state_pdu(2, 1, 10));
+  for (int i = 0; i < 1000; ++i) r.receive(pdu, "flood:1", 0.5, ev);
+  r.receive(bytes_of(state_pdu(2, 1, 20)), "calm:1", 0.5, ev);
+  EXPECT_EQ(r.senders().at("flood:1").pdus, 100U);
+  EXPECT_EQ(r.senders().at("flood:1").flood, 900U);
+  EXPECT_EQ(r.senders().at("calm:1").pdus, 1U);
+  EXPECT_EQ(r.present(), 2U);
+  // A new second, a new allowance.
+  r.receive(pdu, "flood:1", 1.6, ev);
+  EXPECT_EQ(r.senders().at("flood:1").pdus, 101U);
+}
+
+TEST(RemoteEntities, SendersPastTheTrackedLimitShareOneLine) {
+  RemoteEntities r(settings());
+  std::vector<RemoteEvent> ev;
+  for (std::size_t i = 0; i < RemoteEntities::kMaxTrackedSenders + 50; ++i) {
+    r.receive(Bytes(3, 0), "10.0.0." + std::to_string(i) + ":1", 0, ev);
+  }
+  EXPECT_EQ(r.senders().size(), RemoteEntities::kMaxTrackedSenders + 1);
+  EXPECT_EQ(r.senders().at("other").dropped, 50U);
+}
+
+TEST(RemotePlayer, ItsStateIsTheDeadReckonedEntityInTheLocalFrame) {
+  RemoteEntities r(settings());
+  std::vector<RemoteEvent> ev;
+  dis::EntityStatePdu p = state_pdu(2, 1, 10);
+  p.orientation = dis::dis_orientation_from_ned({10 * kDegToRad, 2 * kDegToRad, 0}, kLat, kLon);
+  r.receive(bytes_of(p), "a:1", 2.0, ev);
+  ASSERT_EQ(ev.size(), 1U);
+  const geo::LocalFrame ref({kLat, kLon, 0});
+  core::PlayerState s;
+  write_state(ev[0].state, 6.0, ref, s);  // 4 s later: 100 m north
+  EXPECT_NEAR(s.pos_ned_m.x, 100.0, 0.05);
+  EXPECT_NEAR(s.pos_ned_m.y, 0.0, 0.05);
+  EXPECT_NEAR(s.alt_m, 3000.0, 0.01);
+  EXPECT_NEAR(s.vel_ned_mps.x, 25.0, 1e-3);
+  EXPECT_NEAR(s.phi_rad, 10 * kDegToRad, 1e-5);
+  EXPECT_NEAR(s.theta_rad, 2 * kDegToRad, 2e-5);  // 100 m on, the local level tilts 1.6e-5
+  EXPECT_NEAR(s.psi_rad, 0.0, 1e-4);
+  EXPECT_EQ(s.side, core::Side::Red);
+}
+
+}  // namespace
+}  // namespace aerie::disnet
