@@ -15,7 +15,7 @@ target_link_libraries(aerie_disnet PUBLIC aerie_core aerie_dis aerie_io aerie_ba
 
 aerie_add_test(aerie_disnet_tests
   SOURCES test/dead_reckoning_test.cpp test/entity_state_test.cpp test/dis_net_io_test.cpp
-          test/remote_entities_test.cpp
+          test/remote_entities_test.cpp test/remote_network_test.cpp
   DEPS aerie_disnet PREFIX disnet)
 # On a real swarm: the flight layer flies the UAVs (a test-only dependency).
 aerie_add_test(aerie_disnet_swarm_tests SOURCES test/swarm_dis_test.cpp
