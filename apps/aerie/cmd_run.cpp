@@ -37,8 +37,28 @@ struct RunArgs {
   std::uint64_t seed = 1;
   bool quiet = false;
   OutputFlags outputs;
-  std::string dis;  // --dis ADDR: one DisNetIO with its defaults
+  std::string dis;   // --dis ADDR: one DisNetIO with its defaults
+  std::string node;  // --node K/N: this process is node K of a federation of N
 };
+
+// "K/N" with 1 <= K <= N, or an error message.
+std::string parse_node(const std::string& text, int& k, int& n) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used_k = 0;
+    std::size_t used_n = 0;
+    k = std::stoi(text.substr(0, slash), &used_k);
+    n = std::stoi(text.substr(slash + 1), &used_n);
+    if (used_k != slash || used_n != text.size() - slash - 1) throw std::invalid_argument("junk");
+  } catch (const std::exception&) {
+    return "--node '" + text + "': give K/N, e.g. 1/2 (node 1 of 2)";
+  }
+  if (n < 1 || n > 65535 || k < 1 || k > n) {
+    return "--node '" + text + "': K must be 1 to N";
+  }
+  return {};
+}
 
 // The closing lines say in words what P_rt and the late frames mean when they disagree.
 std::string explain_timing(const core::StatsSummary& s, bool realtime) {
@@ -82,6 +102,11 @@ CommandRun add_run(CLI::App& sub) {
                  "application 1) to ADDR: HOST:PORT or udp://HOST:PORT, e.g. 127.0.0.1:3000; "
                  "a broadcast or multicast address works too (a DisNetIO with its defaults)")
       ->type_name("ADDR");
+  sub.add_option("--node", a->node,
+                 "Run node K of a federation of N over DIS: every node reads the same scenario "
+                 "and seed, simulates the players whose index modulo N is K-1 and takes the "
+                 "others from the network (needs --dis or a DisNetIO; real time only)")
+      ->type_name("K/N");
   sub.add_flag("--quiet", a->quiet, "Do not print the end-of-run report");
   sub.footer(
       "Statistics (thesis eq. 1): the update duration of a frame is all its time-critical "
@@ -109,6 +134,32 @@ CommandRun add_run(CLI::App& sub) {
         auto h = std::make_unique<disnet::DisNetIO>();
         h->set_output(a->dis);
         s->station->add_io_handler(std::move(h), "--dis");
+      }
+      if (!a->node.empty()) {
+        int k = 1;
+        int n = 1;
+        if (const std::string why = parse_node(a->node, k, n); !why.empty()) {
+          std::cerr << "aerie: " << why << '\n';
+          return kExitBadInput;
+        }
+        if (a->fast) {
+          // DIS carries no time management: a node running ahead would extrapolate the
+          // others' states into a future they have not flown (docs/federation.md).
+          std::cerr << "aerie: --node: a DIS federation runs in real time only (no --fast): DIS "
+                       "has no time management to keep nodes in step\n";
+          return kExitBadInput;
+        }
+        int found = 0;
+        for (core::IoHandler* h : s->station->all_io_handlers()) {
+          if (auto* d = dynamic_cast<disnet::DisNetIO*>(h)) {
+            d->set_node(k, n);
+            ++found;
+          }
+        }
+        if (found == 0) {
+          std::cerr << "aerie: --node: needs a DisNetIO (--dis ADDR, or the scenario's networks)\n";
+          return kExitBadInput;
+        }
       }
       start_handlers(*s);
     } catch (const core::BadInput& e) {

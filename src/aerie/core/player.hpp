@@ -24,6 +24,15 @@ namespace aerie::core {
 
 class Station;
 
+// Where a player's state comes from when it is not simulated here (a federation's other node
+// owns it, disnet/remote_player.hpp): step_tc calls update_state instead of update_tc, so the
+// player's own systems no longer move it. Set up before the first frame; main thread only.
+class StateSource {
+ public:
+  virtual ~StateSource() = default;
+  virtual void update_state(const FrameContext& ctx, PlayerState& state) = 0;
+};
+
 class Player : public Component {
  public:
   static void declare_slots(SlotTable<Player>& t);
@@ -70,9 +79,16 @@ class Player : public Component {
 
   // The scheduler's entry point for frame k.
   void step_tc(const FrameContext& ctx) {
-    update_tc(ctx);
+    if (state_source_ != nullptr) {
+      state_source_->update_state(ctx, state_);
+    } else {
+      update_tc(ctx);
+    }
     state_.time_s = ctx.time_s;
   }
+  // See StateSource; null (the default) simulates the player here. Not owned.
+  void set_state_source(StateSource* source) { state_source_ = source; }
+  bool simulated_here() const { return state_source_ == nullptr; }
 
   void validate(edl::Diagnostics& diags) const override;
 
@@ -99,6 +115,7 @@ class Player : public Component {
   std::vector<System*> systems_slot_;  // the `systems` slot: direct children
 
   PlayerState state_{};
+  StateSource* state_source_ = nullptr;
   Simulation* simulation_ = nullptr;
   std::size_t index_ = 0;
   std::vector<System*> all_systems_;

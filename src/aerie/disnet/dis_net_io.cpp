@@ -187,6 +187,12 @@ void DisNetIO::declare_slots(core::SlotTable<DisNetIO>& t) {
            "Where remote entities' PDUs come from: udp://GROUP:PORT (a multicast group, joined "
            "on multicastInterface) or udp://0.0.0.0:PORT; empty: no input. They fill the "
            "scenario's RemotePlayers slots");
+  t.integer("node", &DisNetIO::node_, "This node's number in a federation (1 to nodes)")
+      .range(1, 65535);
+  t.integer("nodes", &DisNetIO::nodes_,
+            "Nodes of the federation; each simulates the players whose index modulo nodes "
+            "is node-1 and takes the others from the network")
+      .range(1, 65535);
   t.time("remoteTimeout", &DisNetIO::remote_timeout_s_,
          "A remote entity silent this long leaves (12 s: the DIS heartbeat times 2.4)")
       .range(1e-3, 3600);
@@ -220,6 +226,10 @@ void DisNetIO::validate(edl::Diagnostics& diags) const {
     const DisOutput in = parse_dis_input(input_);
     if (!in) diags.error(input_location_.line != 0 ? input_location_ : location(), in.error);
   }
+  if (node_ > nodes_) {
+    diags.error(location(), "DisNetIO: node " + std::to_string(node_) + " of " +
+                                std::to_string(nodes_) + ": node must be 1 to nodes");
+  }
   if (!multicast_interface_.empty() && !ipv4(multicast_interface_)) {
     diags.error(location(), "DisNetIO: multicastInterface " + single_quoted(multicast_interface_) +
                                 " is not an IPv4 address");
@@ -245,15 +255,38 @@ void DisNetIO::open(const core::Simulation& sim) {
   stride_ = static_cast<std::uint64_t>(
       std::max(1.0, std::round(sim.frame_rate_hz() / std::max(check_rate_hz_, 1e-9))));
 
+  if (node_ < 1 || node_ > nodes_) {
+    throw core::BadInput("DisNetIO: node " + std::to_string(node_) + " of " +
+                         std::to_string(nodes_) + ": node must be 1 to nodes");
+  }
   entities_.clear();
   ids_.clear();
-  for (const core::Player* p : sim.players()) {
+  bound_feeds_.clear();
+  bound_ids_.clear();
+  std::size_t share_index = 0;
+  for (core::Player* p : sim.players()) {
     Entity e;
     e.marking = marking_text(p->label(), p->player_type(), p->id());
     e.remote = dynamic_cast<const RemotePlayer*>(p) != nullptr;
+    if (!e.remote && nodes_ > 1) {
+      const bool ours =
+          share_index % static_cast<std::size_t>(nodes_) == static_cast<std::size_t>(node_ - 1);
+      ++share_index;
+      if (!ours) {
+        // Another node's: it keeps its place, fed from the network.
+        auto feed = std::make_unique<RemoteFeed>(
+            static_cast<std::uint8_t>((p->tags() & core::player_flags::kTagMask) | kRemoteTag));
+        p->set_state_source(feed.get());
+        p->state().flags = 0;  // until its owner's first PDU
+        bound_feeds_.push_back(std::move(feed));
+        bound_ids_.push_back(static_cast<std::uint16_t>(p->id()));
+        e.remote = true;
+      }
+    }
     entities_.push_back(std::move(e));
     ids_.push_back(p->id());
   }
+  if (nodes_ > 1 && input_.empty()) input_ = output_;
 
   io::TransportOptions options;
   options.multicast_ttl = multicast_ttl_;
@@ -291,14 +324,17 @@ void DisNetIO::open_input(const core::Simulation& sim) {
   rs.timeout_s = remote_timeout_s_;
   rs.max_pdus_per_sender_per_s = max_sender_rate_hz_;
   remote_slots_.clear();
-  for (core::Player* p : sim.players()) {
+  for (std::size_t i = 0; i < sim.players().size(); ++i) {
+    core::Player* p = sim.players()[i];
     if (auto* r = dynamic_cast<RemotePlayer*>(p)) {
-      remote_slots_.push_back(r);
-    } else {
+      remote_slots_.push_back(&r->feed());
+    } else if (!entities_[i].remote) {
       rs.own_entities.push_back(static_cast<std::uint16_t>(p->id()));
     }
   }
   rs.capacity = remote_slots_.size();
+  rs.bound_entities = bound_ids_;
+  for (const auto& f : bound_feeds_) remote_slots_.push_back(f.get());
   remote_ = std::make_unique<RemoteEntities>(std::move(rs));
 
   io::TransportOptions options;
@@ -336,10 +372,10 @@ void DisNetIO::receive(const core::Snapshot& snapshot) {
   remote_->expire(now, events_);
   if (events_.empty()) return;
   // Applied on the main thread at the next frame start, in order: the slots' last word wins.
-  std::vector<std::pair<RemotePlayer*, std::optional<RemoteState>>> changes;
+  std::vector<std::pair<RemoteFeed*, std::optional<RemoteState>>> changes;
   changes.reserve(events_.size());
   for (RemoteEvent& e : events_) {
-    RemotePlayer* slot = remote_slots_[e.slot];
+    RemoteFeed* slot = remote_slots_[e.slot];
     if (e.kind == RemoteEvent::Kind::Leave) {
       changes.emplace_back(slot, std::nullopt);
     } else {

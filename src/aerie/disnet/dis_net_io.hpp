@@ -35,6 +35,14 @@
 // scenario (remote_player.hpp) at the next frame start. An entity silent for remoteTimeout
 // leaves. DIS has no time management, so a run with input is real-time only (docs/
 // federation.md); a PDU's state is taken at its receipt time.
+//
+// Federation (`node: K nodes: N`, or `aerie run --node K/N`): every node reads the same
+// scenario and builds the same players from the same seed, then simulates only its share,
+// round-robin by player index (RemotePlayers slots not counted): the players whose index
+// modulo N is K-1. Every other player is fed from the network (a RemoteFeed: the Entity
+// States its owner sends under the same site, application and id), and is not alive until
+// its owner's first PDU arrives. Without an input the output address is the input too (a
+// multicast group or a broadcast address all nodes share).
 
 #include <atomic>
 #include <cstdint>
@@ -85,7 +93,7 @@ struct DisNetCounters {
   std::uint64_t drops = 0;   // refused by the transport's queue, or lost without a peer
 };
 
-class RemotePlayer;
+class RemoteFeed;
 
 class DisNetIO final : public core::IoHandler {
  public:
@@ -113,6 +121,11 @@ class DisNetIO final : public core::IoHandler {
   DisNetCounters counters() const;
   const EntitySettings& settings() const { return settings_; }
   void set_input(std::string input) { input_ = std::move(input); }
+  // Node `node` (1 to nodes) of a federation of `nodes`: see the file comment.
+  void set_node(int node, int nodes) {
+    node_ = node;
+    nodes_ = nodes;
+  }
   const std::string& input() const { return input_; }
   // The input's local port once bound (0 without input): for tests that bind port 0.
   std::uint16_t input_port() const;
@@ -157,6 +170,8 @@ class DisNetIO final : public core::IoHandler {
   double check_rate_hz_ = 50.0;
   edl::Location output_location_{};
   std::string input_;
+  int node_ = 1;
+  int nodes_ = 1;
   double remote_timeout_s_ = 12.0;
   double max_sender_rate_hz_ = 2000.0;
   edl::Location input_location_{};
@@ -174,7 +189,9 @@ class DisNetIO final : public core::IoHandler {
   std::unique_ptr<io::Transport> transport_;
   std::unique_ptr<io::Transport> input_transport_;
   std::unique_ptr<RemoteEntities> remote_;
-  std::vector<RemotePlayer*> remote_slots_;
+  std::vector<RemoteFeed*> remote_slots_;  // RemotePlayers', then the bound ones
+  std::vector<std::unique_ptr<RemoteFeed>> bound_feeds_;
+  std::vector<std::uint16_t> bound_ids_;
   std::vector<io::Packet> packets_;
   std::vector<RemoteEvent> events_;
 

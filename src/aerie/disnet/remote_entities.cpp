@@ -61,7 +61,17 @@ std::string implausible(const dis::EntityStatePdu& pdu) {
 
 RemoteEntities::RemoteEntities(ReceiveSettings settings) : settings_(std::move(settings)) {
   std::sort(settings_.own_entities.begin(), settings_.own_entities.end());
-  slots_.resize(settings_.capacity);
+  slots_.resize(settings_.capacity + settings_.bound_entities.size());
+}
+
+std::optional<std::size_t> RemoteEntities::bound_slot(const dis::EntityId& id) const {
+  if (id.site != settings_.site_id || id.application != settings_.application_id) {
+    return std::nullopt;
+  }
+  const auto& b = settings_.bound_entities;
+  const auto it = std::find(b.begin(), b.end(), id.entity);
+  if (it == b.end()) return std::nullopt;
+  return settings_.capacity + static_cast<std::size_t>(it - b.begin());
 }
 
 SenderStats& RemoteEntities::sender(std::string_view from, double now_s, bool& flooded) {
@@ -198,8 +208,12 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
     const double gap = now_s - old.receipt_s;
     gap_sum_s_ += gap;
     gap_max_s_ = std::max(gap_max_s_, gap);
+  } else if (const auto bound = bound_slot(es.entity_id)) {
+    slot = bound;
+    kind = RemoteEvent::Kind::Arrive;
+    ++counters_.arrivals;
   } else {
-    for (std::size_t i = 0; i < slots_.size() && !slot; ++i) {
+    for (std::size_t i = 0; i < settings_.capacity && !slot; ++i) {
       if (!slots_[i].used) slot = i;
     }
     if (!slot) {

@@ -11,8 +11,9 @@
 //     with the last reason, dropped.
 // What is left turns into arrivals (a remote entity gets a free slot), updates and departures
 // (Remove Entity, or silence for the timeout), in the order they happened. Slots are the
-// capacity the simulation reserved (remote_player.hpp); an arrival with no free slot is
-// counted and ignored until one frees.
+// capacity the simulation reserved (remote_player.hpp), then one bound slot for each player
+// another node of the federation owns (same site and application, its id); an arrival with no
+// free slot is counted and ignored until one frees.
 //
 // Times are the receiver's simulation seconds (`now_s`); the state of a PDU is taken as valid
 // at its receipt (relative timestamps: the sender's clock is not ours), so the extrapolation
@@ -38,8 +39,11 @@ struct ReceiveSettings {
   std::uint16_t site_id = 1;
   std::uint16_t application_id = 1;
   std::vector<std::uint16_t> own_entities;  // our entity ids (the loopback filter), sorted
-  std::size_t capacity = 0;                 // remote slots
-  double timeout_s = 12.0;                  // silence after which an entity leaves
+  std::size_t capacity = 0;                 // remote slots any entity may fill
+  // Slots capacity, capacity+1, ...: our site and application's entities with these ids
+  // (players another node of the federation owns) and no other.
+  std::vector<std::uint16_t> bound_entities;
+  double timeout_s = 12.0;  // silence after which an entity leaves
   double max_pdus_per_sender_per_s = 2000.0;
   std::size_t max_datagram_bytes = 8192;  // larger is no DIS a UDP network carries
 };
@@ -126,6 +130,7 @@ class RemoteEntities {
   void refuse(SenderStats& sender, std::string why);
   bool own(const dis::EntityId& id) const;
   std::optional<std::size_t> find(const dis::EntityId& id) const;
+  std::optional<std::size_t> bound_slot(const dis::EntityId& id) const;
   SenderStats& sender(std::string_view from, double now_s, bool& flooded);
 
   ReceiveSettings settings_;

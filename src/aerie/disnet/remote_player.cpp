@@ -61,6 +61,19 @@ void write_state(const RemoteState& remote, double time_s, const geo::LocalFrame
 
 void RemotePlayer::declare_slots(core::SlotTable<RemotePlayer>& /*t*/) {}
 
+void RemoteFeed::update_state(const core::FrameContext& ctx, core::PlayerState& state) {
+  if (!remote_) {
+    state.flags = 0;
+    return;
+  }
+  write_state(*remote_, ctx.time_s, ctx.simulation.reference(), state);
+  state.flags = static_cast<std::uint8_t>(core::player_flags::kAlive | tags_);
+}
+
+std::uint8_t RemotePlayer::flight_uav_tag() {
+  return flight::kUavTag;
+}
+
 std::uint8_t RemotePlayer::tags() const {
   return flight::kUavTag | kRemoteTag;
 }
@@ -68,16 +81,7 @@ std::uint8_t RemotePlayer::tags() const {
 void RemotePlayer::reset(core::Simulation& sim, std::size_t index, std::uint16_t type_index) {
   core::Player::reset(sim, index, type_index);
   state().flags = 0;  // empty until an entity arrives
-}
-
-void RemotePlayer::update_tc(const core::FrameContext& ctx) {
-  core::PlayerState& s = state();
-  if (!remote_) {
-    s.flags = 0;
-    return;
-  }
-  write_state(*remote_, ctx.time_s, simulation()->reference(), s);
-  s.flags = static_cast<std::uint8_t>(core::player_flags::kAlive | tags());
+  set_state_source(&feed_);
 }
 
 void RemotePlayers::declare_slots(core::SlotTable<RemotePlayers>& t) {

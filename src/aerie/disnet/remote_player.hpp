@@ -40,6 +40,23 @@ inline bool is_remote(const core::PlayerState& s) {
   return s.has_tag(kRemoteTag);
 }
 
+// What fills one slot: a RemotePlayer's own, or one DisNetIO sets on a player another node
+// of the federation owns (--node K/N), so that player keeps its place, id and type but its
+// state comes from the network. Empty: not alive.
+class RemoteFeed final : public core::StateSource {
+ public:
+  explicit RemoteFeed(std::uint8_t tags) : tags_(tags) {}
+  // Main thread, between frames (DisNetIO's inputs).
+  void fill(const RemoteState& state) { remote_ = state; }
+  void empty() { remote_.reset(); }
+  const std::optional<RemoteState>& remote() const { return remote_; }
+  void update_state(const core::FrameContext& ctx, core::PlayerState& state) override;
+
+ private:
+  std::uint8_t tags_;
+  std::optional<RemoteState> remote_;
+};
+
 class RemotePlayer final : public core::Player {
  public:
   static void declare_slots(core::SlotTable<RemotePlayer>& t);
@@ -47,16 +64,12 @@ class RemotePlayer final : public core::Player {
   std::uint8_t tags() const override;
   void reset(core::Simulation& sim, std::size_t index, std::uint16_t type_index) override;
 
-  // Main thread, between frames (DisNetIO's inputs).
-  void fill(const RemoteState& state) { remote_ = state; }
-  void empty() { remote_.reset(); }
-  const std::optional<RemoteState>& remote() const { return remote_; }
-
- protected:
-  void update_tc(const core::FrameContext& ctx) override;
+  RemoteFeed& feed() { return feed_; }
+  const std::optional<RemoteState>& remote() const { return feed_.remote(); }
 
  private:
-  std::optional<RemoteState> remote_;
+  RemoteFeed feed_{static_cast<std::uint8_t>(flight_uav_tag() | kRemoteTag)};
+  static std::uint8_t flight_uav_tag();
 };
 
 class RemotePlayers final : public core::Player {
