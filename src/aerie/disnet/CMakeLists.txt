@@ -47,3 +47,15 @@ aerie_expect(disnet.cli.dis_refuses_a_port_out_of_range 2
   "aerie: --dis: DIS output '127.0.0.1:0': port 0 out of range for udpout"
   $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
   --dis 127.0.0.1:0)
+
+# A federation of two aerie processes on loopback multicast (real time: 60 s and 30 s).
+if(AERIE_BUILD_TESTS)
+  add_test(NAME disnet.federation.two_nodes_hold_one_swarm
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/two_nodes.sh $<TARGET_FILE:aerie>
+                   ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp 239.255.42.11:3011 60 hold)
+  add_test(NAME disnet.federation.a_killed_node_times_out
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/two_nodes.sh $<TARGET_FILE:aerie>
+                   ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp 239.255.42.12:3012 30 kill)
+  set_tests_properties(disnet.federation.two_nodes_hold_one_swarm
+                       disnet.federation.a_killed_node_times_out PROPERTIES TIMEOUT 150)
+endif()
