@@ -30,6 +30,11 @@ if(AERIE_BUILD_TESTS)
                   $<TARGET_FILE:disnet_synthetic_sender>)
   aerie_node_test(disnet.open_dis.aerie_run ${check} run $<TARGET_FILE:aerie>
                   ${CMAKE_CURRENT_SOURCE_DIR}/test/dis_players.edl)
+  # open-dis as another simulator's entity: aerie's Reynolds UAVs flock toward it (two real-
+  # time runs of 40 s, with and without it).
+  aerie_node_test(disnet.open_dis.peer_entity_is_flocked_toward
+                  ${CMAKE_CURRENT_SOURCE_DIR}/test/open_dis_peer.cjs $<TARGET_FILE:aerie>
+                  ${CMAKE_CURRENT_SOURCE_DIR}/test/peer.epp 239.255.42.20 3020 40)
 endif()
 
 # The command line: a bad address is refused before anything runs, exit code 2.
