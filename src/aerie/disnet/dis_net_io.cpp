@@ -324,10 +324,12 @@ void DisNetIO::open_input(const core::Simulation& sim) {
   rs.timeout_s = remote_timeout_s_;
   rs.max_pdus_per_sender_per_s = max_sender_rate_hz_;
   remote_slots_.clear();
+  slot_player_ids_.clear();
   for (std::size_t i = 0; i < sim.players().size(); ++i) {
     core::Player* p = sim.players()[i];
     if (auto* r = dynamic_cast<RemotePlayer*>(p)) {
       remote_slots_.push_back(&r->feed());
+      slot_player_ids_.push_back(p->id());
     } else if (!entities_[i].remote) {
       rs.own_entities.push_back(static_cast<std::uint16_t>(p->id()));
     }
@@ -335,6 +337,7 @@ void DisNetIO::open_input(const core::Simulation& sim) {
   rs.capacity = remote_slots_.size();
   rs.bound_entities = bound_ids_;
   for (const auto& f : bound_feeds_) remote_slots_.push_back(f.get());
+  slot_player_ids_.insert(slot_player_ids_.end(), bound_ids_.begin(), bound_ids_.end());
   remote_ = std::make_unique<RemoteEntities>(std::move(rs));
 
   io::TransportOptions options;
@@ -562,6 +565,24 @@ std::string DisNetIO::console_report() const {
       s << "  dead-reckoning error at the next PDU (" << f.samples << "): mean " << f.mean_m
         << " m, p99 " << f.p99_m << " m, max " << f.max_m << " m; PDU gap mean " << f.mean_gap_s
         << " s, max " << f.max_gap_s << " s\n";
+    }
+    // Which players came from the network, and how old their last PDU was at the end.
+    std::ostringstream ids;
+    std::size_t n = 0;
+    double age_sum = 0.0;
+    double age_max = 0.0;
+    for (std::size_t slot = 0; slot < slot_player_ids_.size(); ++slot) {
+      if (remote_->in_slot(slot) == nullptr) continue;
+      const double age = last_time_s_ - remote_->last_receipt_s(slot);
+      ids << (n == 0 ? "" : " ") << slot_player_ids_[slot];
+      ++n;
+      age_sum += age;
+      age_max = std::max(age_max, age);
+    }
+    if (n > 0) {
+      s << "  networked players at the end (" << n << "): " << ids.str()
+        << "; age of their last PDU: mean " << age_sum / static_cast<double>(n) << " s, max "
+        << age_max << " s\n";
     }
     for (const auto& [from, st] : remote_->senders()) {
       if (st.dropped == 0) continue;

@@ -192,6 +192,7 @@ class DisNetIO final : public core::IoHandler {
   std::vector<RemoteFeed*> remote_slots_;  // RemotePlayers', then the bound ones
   std::vector<std::unique_ptr<RemoteFeed>> bound_feeds_;
   std::vector<std::uint16_t> bound_ids_;
+  std::vector<std::uint32_t> slot_player_ids_;  // by slot: the player it fills
   std::vector<io::Packet> packets_;
   std::vector<RemoteEvent> events_;
 
