@@ -64,3 +64,21 @@ if(AERIE_BUILD_TESTS)
   set_tests_properties(disnet.federation.two_nodes_hold_one_swarm
                        disnet.federation.a_killed_node_times_out PROPERTIES TIMEOUT 150)
 endif()
+
+# --node: refused with the reason before anything runs.
+aerie_expect(disnet.cli.node_must_be_within_the_federation 2
+  "aerie: --node '3/2': K must be 1 to N"
+  $<TARGET_FILE:aerie> run --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --node 3/2 --dis udp://239.255.42.30:3030)
+aerie_expect(disnet.cli.node_refuses_fast 2
+  "aerie: --node: a DIS federation runs in real time only \\(no --fast\\)"
+  $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --node 1/2 --dis udp://239.255.42.30:3030)
+aerie_expect(disnet.cli.node_needs_a_dis_net_io 2
+  "aerie: --node: needs a DisNetIO \\(--dis ADDR, or the scenario's networks\\)"
+  $<TARGET_FILE:aerie> run --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --node 1/2)
+aerie_expect(disnet.cli.node_takes_k_slash_n 2
+  "aerie: --node 'two': give K/N, e.g. 1/2 \\(node 1 of 2\\)"
+  $<TARGET_FILE:aerie> run --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --node two --dis udp://239.255.42.30:3030)
