@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <utility>
 
 #include "aerie/dis/orientation.hpp"
@@ -9,6 +10,10 @@
 namespace aerie::disnet {
 
 namespace {
+std::uint64_t key(const dis::EntityId& id) {
+  return (std::uint64_t{id.site} << 32U) | (std::uint64_t{id.application} << 16U) | id.entity;
+}
+
 constexpr std::string_view kOtherSenders = "other";
 // An aircraft's envelope, generously: below the Dead Sea to the edge of space, and faster
 // than any UAV by far. Anything outside is a broken or hostile sender.
@@ -62,6 +67,16 @@ std::string implausible(const dis::EntityStatePdu& pdu) {
 RemoteEntities::RemoteEntities(ReceiveSettings settings) : settings_(std::move(settings)) {
   std::sort(settings_.own_entities.begin(), settings_.own_entities.end());
   slots_.resize(settings_.capacity + settings_.bound_entities.size());
+  for (std::size_t i = settings_.capacity; i > 0; --i) free_.push_back(i - 1);
+}
+
+void RemoteEntities::release(std::size_t slot) {
+  slots_[slot].used = false;
+  slot_of_.erase(key(slots_[slot].state.entity_id));
+  if (slot < settings_.capacity) {
+    // Keep the lowest free slot last, so arrivals fill slots in order (deterministic).
+    free_.insert(std::upper_bound(free_.begin(), free_.end(), slot, std::greater<>()), slot);
+  }
 }
 
 std::optional<std::size_t> RemoteEntities::bound_slot(const dis::EntityId& id) const {
@@ -161,7 +176,7 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
     ++s.pdus;
     const auto slot = find(rm->receiving_id);
     if (!slot) return true;
-    slots_[*slot].used = false;
+    release(*slot);
     ++counters_.removes;
     ++counters_.departures;
     out.push_back({RemoteEvent::Kind::Leave, *slot, {}});
@@ -213,16 +228,16 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
     kind = RemoteEvent::Kind::Arrive;
     ++counters_.arrivals;
   } else {
-    for (std::size_t i = 0; i < settings_.capacity && !slot; ++i) {
-      if (!slots_[i].used) slot = i;
-    }
-    if (!slot) {
+    if (free_.empty()) {
       ++counters_.no_slot;
       return true;
     }
+    slot = free_.back();
+    free_.pop_back();
     kind = RemoteEvent::Kind::Arrive;
     ++counters_.arrivals;
   }
+  if (kind == RemoteEvent::Kind::Arrive) slot_of_[key(es.entity_id)] = *slot;
   Slot& target = slots_[*slot];
   target.used = true;
   target.state = state;
@@ -235,7 +250,7 @@ void RemoteEntities::expire(double now_s, std::vector<RemoteEvent>& out) {
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     Slot& s = slots_[i];
     if (!s.used || now_s - s.receipt_s < settings_.timeout_s) continue;
-    s.used = false;
+    release(i);
     ++counters_.timeouts;
     out.push_back({RemoteEvent::Kind::Leave, i, {}});
   }
@@ -248,10 +263,9 @@ bool RemoteEntities::own(const dis::EntityId& id) const {
 }
 
 std::optional<std::size_t> RemoteEntities::find(const dis::EntityId& id) const {
-  for (std::size_t i = 0; i < slots_.size(); ++i) {
-    if (slots_[i].used && slots_[i].state.entity_id == id) return i;
-  }
-  return std::nullopt;
+  const auto it = slot_of_.find(key(id));
+  if (it == slot_of_.end()) return std::nullopt;
+  return it->second;
 }
 
 StalenessFigures RemoteEntities::staleness() const {
@@ -271,8 +285,7 @@ StalenessFigures RemoteEntities::staleness() const {
 }
 
 std::size_t RemoteEntities::present() const {
-  return static_cast<std::size_t>(
-      std::count_if(slots_.begin(), slots_.end(), [](const Slot& s) { return s.used; }));
+  return slot_of_.size();
 }
 
 const RemoteState* RemoteEntities::in_slot(std::size_t slot) const {

@@ -27,6 +27,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "aerie/dis/pdu.hpp"
@@ -128,6 +129,7 @@ class RemoteEntities {
   bool handle(std::span<const std::uint8_t> pdu, SenderStats& sender, double now_s,
               std::vector<RemoteEvent>& out);
   void refuse(SenderStats& sender, std::string why);
+  void release(std::size_t slot);
   bool own(const dis::EntityId& id) const;
   std::optional<std::size_t> find(const dis::EntityId& id) const;
   std::optional<std::size_t> bound_slot(const dis::EntityId& id) const;
@@ -136,6 +138,8 @@ class RemoteEntities {
   ReceiveSettings settings_;
   ReceiveCounters counters_;
   std::vector<Slot> slots_;
+  std::unordered_map<std::uint64_t, std::size_t> slot_of_;  // entity id -> slot in use
+  std::vector<std::size_t> free_;                           // free shared slots, lowest last
   std::map<std::string, SenderStats, std::less<>> senders_;
   struct Window {
     double start_s = -1.0;
