@@ -1,17 +1,21 @@
-# DIS on the network: DisNetIO sends the players as Entity State PDUs (and, with issue 9,
-# will take remote entities in). On core (the tree and I/O handlers), dis (the codec) and io
-# (the transports); the dead-reckoning and PDU-building parts are pure and tested alone.
-set(AERIE_DISNET_SOURCES dead_reckoning.cpp entity_state.cpp dis_net_io.cpp)
+# DIS on the network: DisNetIO sends the players as Entity State PDUs and takes remote
+# entities in as networked players (RemotePlayers slots). On core (the tree and I/O
+# handlers), dis (the codec), io (the transports) and flight (its UAV tag, so agents see
+# remote players as UAVs); the dead-reckoning, PDU-building and receiving parts are pure and
+# tested alone.
+set(AERIE_DISNET_SOURCES dead_reckoning.cpp entity_state.cpp dis_net_io.cpp remote_entities.cpp
+    remote_player.cpp)
 # An OBJECT library, as flight: DisNetIO registers itself with the Factory from a static
 # initialiser that nothing references, which a static archive would drop at link time.
 add_library(aerie_disnet OBJECT ${AERIE_DISNET_SOURCES})
 add_library(aerie::disnet ALIAS aerie_disnet)
 aerie_module_includes(aerie_disnet disnet)
-target_link_libraries(aerie_disnet PUBLIC aerie_core aerie_dis aerie_io aerie_base
+target_link_libraries(aerie_disnet PUBLIC aerie_core aerie_dis aerie_io aerie_base aerie_flight
                       PRIVATE aerie_options)
 
 aerie_add_test(aerie_disnet_tests
   SOURCES test/dead_reckoning_test.cpp test/entity_state_test.cpp test/dis_net_io_test.cpp
+          test/remote_entities_test.cpp test/remote_network_test.cpp
   DEPS aerie_disnet PREFIX disnet)
 # On a real swarm: the flight layer flies the UAVs (a test-only dependency).
 aerie_add_test(aerie_disnet_swarm_tests SOURCES test/swarm_dis_test.cpp
@@ -26,6 +30,11 @@ if(AERIE_BUILD_TESTS)
                   $<TARGET_FILE:disnet_synthetic_sender>)
   aerie_node_test(disnet.open_dis.aerie_run ${check} run $<TARGET_FILE:aerie>
                   ${CMAKE_CURRENT_SOURCE_DIR}/test/dis_players.edl)
+  # open-dis as another simulator's entity: aerie's Reynolds UAVs flock toward it (two real-
+  # time runs of 40 s, with and without it).
+  aerie_node_test(disnet.open_dis.peer_entity_is_flocked_toward
+                  ${CMAKE_CURRENT_SOURCE_DIR}/test/open_dis_peer.cjs $<TARGET_FILE:aerie>
+                  ${CMAKE_CURRENT_SOURCE_DIR}/test/peer.epp 239.255.42.20 3020 40)
 endif()
 
 # The command line: a bad address is refused before anything runs, exit code 2.
@@ -43,3 +52,33 @@ aerie_expect(disnet.cli.dis_refuses_a_port_out_of_range 2
   "aerie: --dis: DIS output '127.0.0.1:0': port 0 out of range for udpout"
   $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
   --dis 127.0.0.1:0)
+
+# A federation of two aerie processes on loopback multicast (real time: 60 s and 30 s).
+if(AERIE_BUILD_TESTS)
+  add_test(NAME disnet.federation.two_nodes_hold_one_swarm
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/two_nodes.sh $<TARGET_FILE:aerie>
+                   ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp 239.255.42.11:3011 60 hold)
+  add_test(NAME disnet.federation.a_killed_node_times_out
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/two_nodes.sh $<TARGET_FILE:aerie>
+                   ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp 239.255.42.12:3012 30 kill)
+  set_tests_properties(disnet.federation.two_nodes_hold_one_swarm
+                       disnet.federation.a_killed_node_times_out PROPERTIES TIMEOUT 150)
+endif()
+
+# --node: refused with the reason before anything runs.
+aerie_expect(disnet.cli.node_must_be_within_the_federation 2
+  "aerie: --node '3/2': K must be 1 to N"
+  $<TARGET_FILE:aerie> run --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --node 3/2 --dis udp://239.255.42.30:3030)
+aerie_expect(disnet.cli.node_refuses_fast 2
+  "aerie: --node: a DIS federation runs in real time only \\(no --fast\\)"
+  $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --node 1/2 --dis udp://239.255.42.30:3030)
+aerie_expect(disnet.cli.node_needs_a_dis_net_io 2
+  "aerie: --node: needs a DisNetIO \\(--dis ADDR, or the scenario's networks\\)"
+  $<TARGET_FILE:aerie> run --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --node 1/2)
+aerie_expect(disnet.cli.node_takes_k_slash_n 2
+  "aerie: --node 'two': give K/N, e.g. 1/2 \\(node 1 of 2\\)"
+  $<TARGET_FILE:aerie> run --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --node two --dis udp://239.255.42.30:3030)
