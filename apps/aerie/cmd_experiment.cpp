@@ -200,8 +200,9 @@ RunnerResult run_all(const ex::Spec& spec, const std::vector<const ex::PlannedRu
     if (it == running.end()) continue;
     const ex::PlannedRun* run = it->second;
     running.erase(it);
-    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && ex::run_done(dir, *run);
-    if (ok) {
+    // Finished means what a resume reads: the run's metrics file is there (a run stopped by
+    // Ctrl-C after writing it still counts; one that exits 0 without it does not).
+    if (ex::run_done(dir, *run)) {
       ++r.finished;
     } else if (!g_experiment_stop.load()) {
       ++r.failed;
