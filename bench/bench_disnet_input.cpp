@@ -27,8 +27,11 @@ std::vector<std::vector<std::uint8_t>> datagrams(std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     dis::EntityStatePdu p;
     p.entity_id = {2, 1, static_cast<std::uint16_t>(i + 1)};
-    geo::Geodetic g = ref.to_geodetic(
-        {static_cast<double>(i % 100) * 50.0, static_cast<double>(i / 100) * 50.0, 0});
+    // A grid of 100 columns, 50 m apart.
+    const std::size_t row = i / 100;
+    const std::size_t column = i % 100;
+    geo::Geodetic g =
+        ref.to_geodetic({static_cast<double>(column) * 50.0, static_cast<double>(row) * 50.0, 0});
     g.alt_m = 4000;
     p.location_ecef_m = geo::geodetic_to_ecef(g);
     p.linear_velocity_ecef_mps = dis::ned_to_ecef_velocity({23, 0, 0}, g.lat_rad, g.lon_rad);
