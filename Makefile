@@ -25,7 +25,9 @@ test: build format-check
 test-asan: deps
 	@cmake --preset asan-ubsan >/dev/null
 	@cmake --build --preset asan-ubsan -j $(JOBS)
-	ctest --preset asan-ubsan -j $(JOBS)
+	@# The `realtime` tests (multi-process runs paced to the wall clock, a browser) run in the
+	@# release suite; under the sanitizers they would mostly wait for the clock.
+	ctest --preset asan-ubsan -j $(JOBS) -LE realtime
 
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs -r clang-format -i

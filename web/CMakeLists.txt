@@ -29,14 +29,14 @@ if(AERIE_BUILD_TESTS)
   add_test(NAME view.e2e.browser
            COMMAND ${AERIE_NODE_FOR_WEB} ${web}/test/e2e.mjs $<TARGET_FILE:aerie>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(view.e2e.browser PROPERTIES TIMEOUT 300
+  set_tests_properties(view.e2e.browser PROPERTIES TIMEOUT 300 LABELS realtime
                        PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
   # A recording in the viewer needs `aerie replay` (the record module's command).
   if(EXISTS ${CMAKE_SOURCE_DIR}/apps/aerie/cmd_replay.cpp)
     add_test(NAME view.e2e.replay
              COMMAND ${AERIE_NODE_FOR_WEB} ${web}/test/e2e-replay.mjs $<TARGET_FILE:aerie>
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(view.e2e.replay PROPERTIES TIMEOUT 300
+    set_tests_properties(view.e2e.replay PROPERTIES TIMEOUT 300 LABELS realtime
                          PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
   endif()
 endif()

@@ -35,6 +35,7 @@ if(AERIE_BUILD_TESTS)
   aerie_node_test(disnet.open_dis.peer_entity_is_flocked_toward
                   ${CMAKE_CURRENT_SOURCE_DIR}/test/open_dis_peer.cjs $<TARGET_FILE:aerie>
                   ${CMAKE_CURRENT_SOURCE_DIR}/test/peer.epp 239.255.42.20 3020 40)
+  set_tests_properties(disnet.open_dis.peer_entity_is_flocked_toward PROPERTIES LABELS realtime)
 endif()
 
 # The command line: a bad address is refused before anything runs, exit code 2.
@@ -62,7 +63,8 @@ if(AERIE_BUILD_TESTS)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/two_nodes.sh $<TARGET_FILE:aerie>
                    ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp 239.255.42.12:3012 30 kill)
   set_tests_properties(disnet.federation.two_nodes_hold_one_swarm
-                       disnet.federation.a_killed_node_times_out PROPERTIES TIMEOUT 150)
+                       disnet.federation.a_killed_node_times_out PROPERTIES TIMEOUT 150
+                       LABELS realtime)
 endif()
 
 # --node: refused with the reason before anything runs.
