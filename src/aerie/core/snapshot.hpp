@@ -26,6 +26,24 @@ class Simulation;
 
 // Force sides as in OpenEaagles.
 enum class Side : std::uint8_t { Blue, Red, Yellow, Cyan, Gray, White };
+// The scenario's word for a side (the `side` slot's values), for outputs and the views.
+inline const char* side_name(Side s) {
+  switch (s) {
+    case Side::Blue:
+      return "blue";
+    case Side::Red:
+      return "red";
+    case Side::Yellow:
+      return "yellow";
+    case Side::Cyan:
+      return "cyan";
+    case Side::Gray:
+      return "gray";
+    case Side::White:
+      return "white";
+  }
+  return "blue";
+}
 
 namespace player_flags {
 inline constexpr std::uint8_t kAlive = 1U << 0U;

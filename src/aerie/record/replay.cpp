@@ -36,24 +36,6 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-const char* side_name(core::Side s) {
-  switch (s) {
-    case core::Side::Blue:
-      return "blue";
-    case core::Side::Red:
-      return "red";
-    case core::Side::Yellow:
-      return "yellow";
-    case core::Side::Cyan:
-      return "cyan";
-    case core::Side::Gray:
-      return "gray";
-    case core::Side::White:
-      return "white";
-  }
-  return "blue";
-}
-
 double number(const std::map<std::string, std::string>& m, const char* key, double fallback) {
   const auto it = m.find(key);
   if (it == m.end()) return fallback;
@@ -153,7 +135,7 @@ std::unique_ptr<core::LoadedScenario> Replay::build() {
   for (const PlayerInfo& p : players_.players) {
     s << "    ";
     if (is_identifier(p.callsign)) s << p.callsign << ": ";
-    s << "( ReplayPlayer id: " << p.id << " side: " << side_name(p.side)
+    s << "( ReplayPlayer id: " << p.id << " side: " << core::side_name(p.side)
       << " type: " << quoted(p.type) << " role: " << quoted(p.role)
       << " uav: " << (p.uav ? "true" : "false") << " )\n";
   }

@@ -14,24 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-const char* side_name(core::Side side) {
-  switch (side) {
-    case core::Side::Blue:
-      return "blue";
-    case core::Side::Red:
-      return "red";
-    case core::Side::Yellow:
-      return "yellow";
-    case core::Side::Cyan:
-      return "cyan";
-    case core::Side::Gray:
-      return "gray";
-    case core::Side::White:
-      return "white";
-  }
-  return "blue";
-}
-
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 }  // namespace
@@ -63,7 +45,7 @@ std::string hello_json(const HelloInfo& info) {
                        {"callsign", p.callsign},
                        {"type", p.type},
                        {"role", p.role},
-                       {"side", side_name(p.side)},
+                       {"side", core::side_name(p.side)},
                        {"uav", p.uav},
                        {"route", std::move(route)}});
   }
