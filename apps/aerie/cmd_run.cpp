@@ -45,7 +45,9 @@ struct RunArgs {
   std::string record;  // --record FILE: an McapRecorder
   int record_every = 1;
   ViewFlags view;
-  std::string node;  // --node K/N: this process is node K of a federation of N
+  std::string node;            // --node K/N: this process is node K of a federation of N
+  std::string dis_input;       // --dis-input ADDR: where --dis's remote entities come from
+  std::string dis_timestamps;  // --dis-timestamps relative|absolute
 };
 
 // "K/N" with 1 <= K <= N, or an error message.
@@ -104,11 +106,12 @@ CommandRun add_run(CLI::App& sub) {
       ->check(whole_number_u64())
       ->type_name("N");
   add_output_options(sub, a->outputs);
-  sub.add_option("--dis", a->dis,
-                 "Send the players as DIS Entity State PDUs (version 7, exercise 1, site 1, "
-                 "application 1) to ADDR: HOST:PORT or udp://HOST:PORT, e.g. 127.0.0.1:3000; "
-                 "a broadcast or multicast address works too (a DisNetIO with its defaults)")
-      ->type_name("ADDR");
+  auto* dis_option =
+      sub.add_option("--dis", a->dis,
+                     "Send the players as DIS Entity State PDUs (version 7, exercise 1, site 1, "
+                     "application 1) to ADDR: HOST:PORT or udp://HOST:PORT, e.g. 127.0.0.1:3000; "
+                     "a broadcast or multicast address works too (a DisNetIO with its defaults)")
+          ->type_name("ADDR");
   auto* record = sub.add_option("--record", a->record,
                                 "Record the run into FILE (MCAP with zstd chunks: players, states, "
                                 "autopilot modes, waypoints, Reynolds vectors, frame statistics; "
@@ -124,6 +127,16 @@ CommandRun add_run(CLI::App& sub) {
                  "and seed, simulates the players whose index modulo N is K-1 and takes the "
                  "others from the network (needs --dis or a DisNetIO; real time only)")
       ->type_name("K/N");
+  sub.add_option("--dis-input", a->dis_input,
+                 "Take remote entities from ADDR (udp://GROUP:PORT or udp://0.0.0.0:PORT) into "
+                 "--dis's DisNetIO; with --node the default is the --dis address")
+      ->needs(dis_option)
+      ->type_name("ADDR");
+  sub.add_option("--dis-timestamps", a->dis_timestamps,
+                 "DIS timestamps of every DisNetIO: relative (default; a received state is "
+                 "taken at its receipt) or absolute (clocks synchronised: UTC)")
+      ->check(CLI::IsMember({"relative", "absolute"}))
+      ->type_name("KIND");
   sub.add_flag("--quiet", a->quiet, "Do not print the end-of-run report");
   sub.footer(
       "Statistics (thesis eq. 1): the update duration of a frame is all its time-critical "
@@ -157,6 +170,14 @@ CommandRun add_run(CLI::App& sub) {
         }
         auto h = std::make_unique<disnet::DisNetIO>();
         h->set_output(a->dis);
+        if (!a->dis_input.empty()) {
+          const disnet::DisOutput in = disnet::parse_dis_input(a->dis_input);
+          if (!in) {
+            std::cerr << "aerie: --dis-input: " << in.error << '\n';
+            return kExitBadInput;
+          }
+          h->set_input(a->dis_input);
+        }
         s->station->add_io_handler(std::move(h), "--dis");
       }
       if (a->view.wanted()) {
@@ -190,6 +211,13 @@ CommandRun add_run(CLI::App& sub) {
         if (found == 0) {
           std::cerr << "aerie: --node: needs a DisNetIO (--dis ADDR, or the scenario's networks)\n";
           return kExitBadInput;
+        }
+      }
+      for (core::IoHandler* h : s->station->all_io_handlers()) {
+        if (auto* d = dynamic_cast<disnet::DisNetIO*>(h)) {
+          if (!a->dis_timestamps.empty())
+            d->set_absolute_timestamps(a->dis_timestamps == "absolute");
+          d->enroll_summary(sim);  // its figures in --summary's "dis" section
         }
       }
       start_handlers(*s);

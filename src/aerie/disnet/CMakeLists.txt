@@ -11,12 +11,12 @@ add_library(aerie_disnet OBJECT ${AERIE_DISNET_SOURCES})
 add_library(aerie::disnet ALIAS aerie_disnet)
 aerie_module_includes(aerie_disnet disnet)
 target_link_libraries(aerie_disnet PUBLIC aerie_core aerie_dis aerie_io aerie_base aerie_flight
-                      PRIVATE aerie_options)
+                      PRIVATE aerie_options nlohmann_json::nlohmann_json)
 
 aerie_add_test(aerie_disnet_tests
   SOURCES test/dead_reckoning_test.cpp test/entity_state_test.cpp test/dis_net_io_test.cpp
           test/remote_entities_test.cpp test/remote_network_test.cpp
-  DEPS aerie_disnet PREFIX disnet)
+  DEPS aerie_disnet aerie_flight nlohmann_json::nlohmann_json PREFIX disnet)
 # On a real swarm: the flight layer flies the UAVs (a test-only dependency).
 aerie_add_test(aerie_disnet_swarm_tests SOURCES test/swarm_dis_test.cpp
   DEPS aerie_disnet aerie_flight PREFIX disnet)

@@ -8,8 +8,11 @@
 #include <sstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "aerie/core/factory.hpp"
 #include "aerie/core/player.hpp"
+#include "aerie/core/service.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/dis/pdu.hpp"
 #include "aerie/disnet/remote_player.hpp"
@@ -199,6 +202,11 @@ void DisNetIO::declare_slots(core::SlotTable<DisNetIO>& t) {
   t.frequency("maxSenderRate", &DisNetIO::max_sender_rate_hz_,
               "PDUs a second one sender (address:port) may send; beyond, they are dropped")
       .range(1, 1e7);
+  t.identifier("timestamps", &DisNetIO::absolute_timestamps_,
+               {{"relative", false}, {"absolute", true}},
+               "DIS timestamps: relative (clocks not synchronised: a received state is taken at "
+               "its receipt) or absolute (clocks synchronised: sent as UTC, a received state "
+               "taken at the time its timestamp names)");
   t.frequency("checkRate", &DisNetIO::check_rate_hz_,
               "Times per simulated second the thresholds are checked (at most every frame)")
       .range(1e-3, 1e4);
@@ -338,10 +346,15 @@ void DisNetIO::open_input(const core::Simulation& sim) {
   rs.bound_entities = bound_ids_;
   for (const auto& f : bound_feeds_) remote_slots_.push_back(f.get());
   slot_player_ids_.insert(slot_player_ids_.end(), bound_ids_.begin(), bound_ids_.end());
-  remote_ = std::make_unique<RemoteEntities>(std::move(rs));
+  rs.absolute_timestamps = absolute_timestamps_;
+  remote_ = std::make_unique<RemoteEntities>(rs);
 
   io::TransportOptions options;
   options.multicast_interface = multicast_interface_;
+  // Stamped on the I/O thread as each datagram arrives (not when the handler gets to it).
+  options.on_receive = [this](std::span<const std::uint8_t> bytes, const io::PeerAddress& from) {
+    on_datagram(bytes, from);
+  };
   input_transport_ = io_->open(in.endpoint, options);
   // udpin stays Waiting until its first datagram: wait for the bind (a local port) or a failure.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
@@ -363,14 +376,40 @@ std::uint16_t DisNetIO::input_port() const {
   return input_transport_ ? input_transport_->local_port() : 0;
 }
 
+namespace {
+double steady_now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+double utc_now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+void DisNetIO::on_datagram(std::span<const std::uint8_t> bytes, const io::PeerAddress& from) {
+  const double steady = steady_now_s();
+  const double utc = utc_now_s();
+  const std::lock_guard<std::mutex> lock(inbox_mutex_);
+  if (inbox_.size() >= kMaxInbox) {
+    inbox_drops_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  inbox_.push_back({std::vector<std::uint8_t>(bytes.begin(), bytes.end()), from, steady, utc});
+}
+
 void DisNetIO::receive(const core::Snapshot& snapshot) {
   if (!input_transport_ || !remote_) return;
-  packets_.clear();
-  input_transport_->drain(packets_);
+  taken_.clear();
+  {
+    const std::lock_guard<std::mutex> lock(inbox_mutex_);
+    std::swap(taken_, inbox_);
+  }
   events_.clear();
   const double now = snapshot.time_s();
-  for (const io::Packet& p : packets_) {
-    remote_->receive(p.bytes, p.from.to_string(), now, events_);
+  for (const Arrived& a : taken_) {
+    // When the frames lag the wall clock this may be past `now`: the state is then dated
+    // where the simulation will be when it catches up, which is when it was true.
+    const Receipt at{clock_.sim_time(a.steady_s), a.utc_s};
+    remote_->receive(a.bytes, a.from.to_string(), at, events_);
   }
   remote_->expire(now, events_);
   if (events_.empty()) return;
@@ -415,17 +454,24 @@ std::string DisNetIO::describe_output() const {
 }
 
 void DisNetIO::on_start(const core::Snapshot& initial) {
+  clock_.observe(initial.time_s(), steady_now_s());
   process(initial);
   receive(initial);
 }
 
 void DisNetIO::on_snapshot(const core::Snapshot& published, const core::FrameRecord& /*t*/) {
+  clock_.observe(published.time_s(), steady_now_s());
   process(published);
   receive(published);
 }
 
 void DisNetIO::process(const core::Snapshot& snapshot) {
   last_time_s_ = snapshot.time_s();
+  if (absolute_timestamps_) {
+    // The UTC time of this snapshot's states: now, less how long ago they were valid.
+    const double ago = steady_now_s() - clock_.steady_time(snapshot.time_s());
+    absolute_stamp_ = dis_absolute_timestamp(utc_now_s() - ago);
+  }
   const std::size_t n = std::min(snapshot.size(), entities_.size());
   for (std::size_t i = 0; i < n; ++i) {
     const core::PlayerState& state = snapshot[i];
@@ -470,7 +516,8 @@ void DisNetIO::process(const core::Snapshot& snapshot) {
 }
 
 void DisNetIO::send_entity_state(const core::PlayerState& state, const Kinematics& k, Entity& e) {
-  const dis::EntityStatePdu pdu = entity_state_pdu(settings_, state, k, e.marking);
+  dis::EntityStatePdu pdu = entity_state_pdu(settings_, state, k, e.marking);
+  if (absolute_timestamps_) pdu.header.timestamp = absolute_stamp_;
   std::array<std::uint8_t, dis::kEntityStateSize> buffer{};
   const std::size_t size = dis::encode(pdu, buffer);
   e.appearance = pdu.appearance;
@@ -484,7 +531,8 @@ void DisNetIO::send_entity_state(const core::PlayerState& state, const Kinematic
 }
 
 void DisNetIO::send_remove(std::uint16_t entity, double time_s) {
-  const dis::RemoveEntityPdu pdu = remove_entity_pdu(settings_, entity, ++request_id_, time_s);
+  dis::RemoveEntityPdu pdu = remove_entity_pdu(settings_, entity, ++request_id_, time_s);
+  if (absolute_timestamps_) pdu.header.timestamp = absolute_stamp_;
   std::array<std::uint8_t, dis::kRemoveEntitySize> buffer{};
   const std::size_t size = dis::encode(pdu, buffer);
   if (size != 0 && send(std::span<const std::uint8_t>(buffer.data(), size))) {
@@ -503,6 +551,16 @@ bool DisNetIO::send(std::span<const std::uint8_t> bytes) {
 }
 
 void DisNetIO::on_finish(const core::RunReport& /*report*/) {
+  // However this ends, the summary must not wait for us in vain.
+  struct HandIn {
+    DisNetIO& dis;
+    explicit HandIn(DisNetIO& d) : dis(d) {}
+    HandIn(const HandIn&) = delete;
+    HandIn& operator=(const HandIn&) = delete;
+    ~HandIn() {
+      if (dis.summary_ != nullptr) dis.summary_->hand_in(&dis, dis.summary_json());
+    }
+  } const hand_in{*this};
   for (std::size_t i = 0; i < entities_.size(); ++i) {
     if (!entities_[i].present) continue;
     send_remove(static_cast<std::uint16_t>(ids_[i]), last_time_s_);
@@ -566,6 +624,15 @@ std::string DisNetIO::console_report() const {
         << " m, p99 " << f.p99_m << " m, max " << f.max_m << " m; PDU gap mean " << f.mean_gap_s
         << " s, max " << f.max_gap_s << " s\n";
     }
+    if (absolute_timestamps_) {
+      s << "  absolute timestamps: age at receipt mean " << f.mean_age_at_receipt_s << " s, max "
+        << f.max_age_at_receipt_s << " s (" << f.aged << " PDUs); " << r.receipt_fallbacks
+        << " taken at receipt, " << r.out_of_order << " out of order\n";
+    }
+    if (inbox_drops_.load() > 0) {
+      s << "  " << inbox_drops_.load() << " datagrams dropped: more than " << kMaxInbox
+        << " between two checks\n";
+    }
     // Which players came from the network, and how old their last PDU was at the end.
     std::ostringstream ids;
     std::size_t n = 0;
@@ -591,6 +658,134 @@ std::string DisNetIO::console_report() const {
     }
   }
   return s.str();
+}
+
+}  // namespace aerie::disnet
+
+namespace aerie::disnet {
+
+void DisSummary::enroll(const DisNetIO* dis) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& e : entries_) {
+    if (e.first == dis) return;
+  }
+  entries_.emplace_back(dis, std::string());
+}
+
+void DisSummary::hand_in(const DisNetIO* dis, std::string json) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = std::find_if(entries_.begin(), entries_.end(),
+                                 [dis](const auto& e) { return e.first == dis; });
+    if (it != entries_.end()) it->second = std::move(json);
+  }
+  handed_in_.notify_all();
+}
+
+std::string DisSummary::summary_json() const {
+  std::unique_lock<std::mutex> lock(mutex_);
+  handed_in_.wait_for(lock, std::chrono::seconds(10), [this] {
+    return std::all_of(entries_.begin(), entries_.end(),
+                       [](const auto& e) { return !e.second.empty(); });
+  });
+  nlohmann::json all = nlohmann::json::array();
+  for (const auto& e : entries_) {
+    all.push_back(e.second.empty() ? nlohmann::json{{"error", "DisNetIO did not finish in 10 s"}}
+                                   : nlohmann::json::parse(e.second, nullptr, false));
+  }
+  return all.dump();
+}
+
+void DisNetIO::enroll_summary(core::Simulation& sim) {
+  summary_ = &sim.service<DisSummary>();
+  summary_->enroll(this);
+}
+
+namespace {
+nlohmann::json error_json(std::uint64_t samples, double mean, double p99, double max) {
+  return {{"samples", samples}, {"mean", mean}, {"p99", p99}, {"max", max}};
+}
+std::string entity_text(const dis::EntityId& id) {
+  return std::to_string(id.site) + ":" + std::to_string(id.application) + ":" +
+         std::to_string(id.entity);
+}
+}  // namespace
+
+std::string DisNetIO::summary_json() const {
+  const DisNetCounters c = counters();
+  nlohmann::json j;
+  j["output"] = output_;
+  j["input"] = input_;
+  j["node"] = node_;
+  j["nodes"] = nodes_;
+  j["timestamps"] = absolute_timestamps_ ? "absolute" : "relative";
+  j["sent"] = {{"pdus", c.pdus},           {"bytes", c.bytes},         {"first", c.first},
+               {"threshold", c.threshold}, {"heartbeat", c.heartbeat}, {"change", c.change},
+               {"remove", c.remove},       {"drops", c.drops}};
+  if (!remote_) return j.dump();
+  const ReceiveCounters& r = remote_->counters();
+  j["received"] = {{"datagrams", r.datagrams},
+                   {"entity_states", r.entity_states},
+                   {"arrivals", r.arrivals},
+                   {"removed", r.departures},
+                   {"timed_out", r.timeouts},
+                   {"present_at_end", remote_->present()},
+                   {"own", r.own},
+                   {"other_exercise", r.other_exercise},
+                   {"other_type", r.other_type},
+                   {"no_free_slot", r.no_slot},
+                   {"bad", r.bad},
+                   {"inbox_drops", inbox_drops_.load()},
+                   {"taken_at_receipt", r.receipt_fallbacks},
+                   {"out_of_order", r.out_of_order}};
+  const StalenessFigures f = remote_->staleness();
+  j["dead_reckoning_error_m"] = error_json(f.samples, f.mean_m, f.p99_m, f.max_m);
+  j["pdu_gap_s"] = {{"mean", f.mean_gap_s}, {"max", f.max_gap_s}};
+  if (absolute_timestamps_) {
+    j["age_at_receipt_s"] = {
+        {"samples", f.aged}, {"mean", f.mean_age_at_receipt_s}, {"max", f.max_age_at_receipt_s}};
+  }
+  // Every player that was remote at some time in the run, by its player id.
+  nlohmann::json players = nlohmann::json::array();
+  std::size_t at_end = 0;
+  double age_sum = 0.0;
+  double age_max = 0.0;
+  for (std::size_t slot = 0; slot < slot_player_ids_.size(); ++slot) {
+    const auto p = remote_->slot_figures(slot, last_time_s_);
+    if (!p) continue;
+    if (p->present) {
+      ++at_end;
+      age_sum += p->last_pdu_age_s;
+      age_max = std::max(age_max, p->last_pdu_age_s);
+    }
+    players.push_back({{"id", slot_player_ids_[slot]},
+                       {"entity", entity_text(p->last_entity)},
+                       {"marking", p->last_marking},
+                       {"present_at_end", p->present},
+                       {"arrivals", p->arrivals},
+                       {"entity_states", p->entity_states},
+                       {"last_pdu_age_s", p->last_pdu_age_s},
+                       {"mean_state_age_s", p->mean_state_age_s},
+                       {"held_s", p->held_s},
+                       {"dead_reckoning_error_m", error_json(p->error_samples, p->error_mean_m,
+                                                             p->error_p99_m, p->error_max_m)},
+                       {"pdu_gap_s", {{"mean", p->gap_mean_s}, {"max", p->gap_max_s}}}});
+  }
+  j["last_pdu_age_at_end_s"] = {{"players", at_end},
+                                {"mean", at_end == 0 ? 0.0 : age_sum / static_cast<double>(at_end)},
+                                {"max", age_max}};
+  j["remote_players"] = std::move(players);
+  nlohmann::json senders = nlohmann::json::array();
+  for (const auto& [from, st] : remote_->senders()) {
+    if (st.dropped == 0) continue;
+    senders.push_back({{"from", from},
+                       {"pdus", st.pdus},
+                       {"dropped", st.dropped},
+                       {"flood", st.flood},
+                       {"last_error", st.last_error}});
+  }
+  j["senders_with_drops"] = std::move(senders);
+  return j.dump();
 }
 
 }  // namespace aerie::disnet

@@ -34,7 +34,17 @@
 // departures as one frame input, which fills and empties the RemotePlayers slots of the
 // scenario (remote_player.hpp) at the next frame start. An entity silent for remoteTimeout
 // leaves. DIS has no time management, so a run with input is real-time only (docs/
-// federation.md); a PDU's state is taken at its receipt time.
+// federation.md). Each datagram is stamped on the I/O thread as it arrives (the transport's
+// on_receive callback puts it in DisNetIO's own inbox with the steady and UTC clocks), and
+// that moment becomes simulation time through a WallClockMap (wall_clock_map.hpp). With
+// `timestamps: relative` (the default) a PDU's state is taken at its receipt; with
+// `timestamps: absolute` (clocks synchronised, e.g. by NTP or PTP) DisNetIO sends absolute
+// timestamps (the UTC time of each state) and takes a received state at the time its
+// timestamp names (remote_entities.hpp).
+//
+// Summary: enroll_summary(sim), before the handlers open, makes the run summary (--summary)
+// carry a "dis" section: one object per enrolled DisNetIO with what it sent and received,
+// the dead-reckoning error figures, and each networked player (summary_json()).
 //
 // Federation (`node: K nodes: N`, or `aerie run --node K/N`): every node reads the same
 // scenario and builds the same players from the same seed, then simulates only its share,
@@ -45,8 +55,10 @@
 // multicast group or a broadcast address all nodes share).
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <string>
 #include <string_view>
@@ -54,9 +66,11 @@
 
 #include "aerie/base/units.hpp"
 #include "aerie/core/io_handler.hpp"
+#include "aerie/core/service.hpp"
 #include "aerie/disnet/dead_reckoning.hpp"
 #include "aerie/disnet/entity_state.hpp"
 #include "aerie/disnet/remote_entities.hpp"
+#include "aerie/disnet/wall_clock_map.hpp"
 #include "aerie/edl/syntax.hpp"
 #include "aerie/io/transport.hpp"
 #include "aerie/io/url.hpp"
@@ -94,6 +108,26 @@ struct DisNetCounters {
 };
 
 class RemoteFeed;
+class DisNetIO;
+
+// The run summary's "dis" section (core/service.hpp): the summary of every enrolled DisNetIO.
+// The summary is written on its own handler thread when the run ends, while DisNetIO's
+// thread may still be finishing: summary_json() waits (at most 10 s) until each enrolled
+// DisNetIO has finished and handed in its text.
+class DisSummary final : public core::Service {
+ public:
+  // Set-up (main thread).
+  void enroll(const DisNetIO* dis);
+  // DisNetIO's thread, at its on_finish.
+  void hand_in(const DisNetIO* dis, std::string json);
+  std::string summary_key() const override { return "dis"; }
+  std::string summary_json() const override;
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::condition_variable handed_in_;
+  std::vector<std::pair<const DisNetIO*, std::string>> entries_;
+};
 
 class DisNetIO final : public core::IoHandler {
  public:
@@ -127,6 +161,13 @@ class DisNetIO final : public core::IoHandler {
     nodes_ = nodes;
   }
   const std::string& input() const { return input_; }
+  // Absolute DIS timestamps (clocks synchronised) rather than relative ones (the default).
+  void set_absolute_timestamps(bool absolute) { absolute_timestamps_ = absolute; }
+  bool absolute_timestamps() const { return absolute_timestamps_; }
+  // Set-up, before the handlers open: this handler's figures go into the run summary.
+  void enroll_summary(core::Simulation& sim);
+  // After the run (its thread has finished): the JSON object of the summary's "dis" section.
+  std::string summary_json() const;
   // The input's local port once bound (0 without input): for tests that bind port 0.
   std::uint16_t input_port() const;
   // After the run (main thread): what the input saw. Null without input.
@@ -141,6 +182,14 @@ class DisNetIO final : public core::IoHandler {
     std::uint32_t appearance = 0;
     bool remote = false;  // a RemotePlayer slot: never sent
   };
+  struct Arrived {
+    std::vector<std::uint8_t> bytes;
+    io::PeerAddress from;
+    double steady_s = 0.0;
+    double utc_s = 0.0;
+  };
+  static constexpr std::size_t kMaxInbox = 8192;  // datagrams between two checks
+  void on_datagram(std::span<const std::uint8_t> bytes, const io::PeerAddress& from);
   void receive(const core::Snapshot& snapshot);
   void open_input(const core::Simulation& sim);
   void process(const core::Snapshot& snapshot);
@@ -174,6 +223,7 @@ class DisNetIO final : public core::IoHandler {
   int nodes_ = 1;
   double remote_timeout_s_ = 12.0;
   double max_sender_rate_hz_ = 2000.0;
+  bool absolute_timestamps_ = false;
   edl::Location input_location_{};
 
   // Run state.
@@ -184,6 +234,7 @@ class DisNetIO final : public core::IoHandler {
   std::vector<Entity> entities_;  // by snapshot index
   std::vector<std::uint32_t> ids_;
   double last_time_s_ = 0.0;
+  std::uint32_t absolute_stamp_ = 1;  // of the snapshot being processed (absolute timestamps)
   std::uint32_t request_id_ = 0;
   std::unique_ptr<io::IoService> io_;
   std::unique_ptr<io::Transport> transport_;
@@ -193,8 +244,13 @@ class DisNetIO final : public core::IoHandler {
   std::vector<std::unique_ptr<RemoteFeed>> bound_feeds_;
   std::vector<std::uint16_t> bound_ids_;
   std::vector<std::uint32_t> slot_player_ids_;  // by slot: the player it fills
-  std::vector<io::Packet> packets_;
   std::vector<RemoteEvent> events_;
+  WallClockMap clock_;
+  std::mutex inbox_mutex_;
+  std::vector<Arrived> inbox_;  // the I/O thread's, under inbox_mutex_
+  std::vector<Arrived> taken_;  // the handler's
+  std::atomic<std::uint64_t> inbox_drops_{0};
+  DisSummary* summary_ = nullptr;
 
   std::atomic<std::uint64_t> pdus_{0};
   std::atomic<std::uint64_t> bytes_{0};

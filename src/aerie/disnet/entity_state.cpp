@@ -54,9 +54,20 @@ std::string marking_text(std::string_view label, std::string_view type, std::uin
   return text;
 }
 
+namespace {
+constexpr double kUnitsPerSecond = 2147483648.0 / 3600.0;  // 2^31 units an hour
+}  // namespace
+
+std::uint32_t dis_absolute_timestamp(double utc_s) {
+  return dis_timestamp(utc_s) | 1U;
+}
+
+double dis_timestamp_past_hour_s(std::uint32_t timestamp) {
+  return static_cast<double>(timestamp >> 1U) / kUnitsPerSecond;
+}
+
 std::uint32_t dis_timestamp(double time_s) {
   // 2^31 units an hour, in bits 1..31; bit 0 = 0 says relative.
-  constexpr double kUnitsPerSecond = 2147483648.0 / 3600.0;
   double past_hour = std::fmod(time_s, 3600.0);
   if (!(past_hour >= 0.0)) past_hour = 0.0;
   auto units = static_cast<std::uint32_t>(past_hour * kUnitsPerSecond);

@@ -48,6 +48,10 @@ std::string marking_text(std::string_view label, std::string_view type, std::uin
 
 // DIS relative timestamp for a simulation time.
 std::uint32_t dis_timestamp(double time_s);
+// DIS absolute timestamp (bit 0 = 1) for a UTC time in seconds since 1970.
+std::uint32_t dis_absolute_timestamp(double utc_s);
+// The seconds past the hour a timestamp of either kind says.
+double dis_timestamp_past_hour_s(std::uint32_t timestamp);
 
 // Location, velocity and orientation in ECEF from the published state (rates left zero).
 Kinematics kinematics_of(const core::PlayerState& state);

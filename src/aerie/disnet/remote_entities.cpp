@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "aerie/dis/orientation.hpp"
+#include "aerie/disnet/entity_state.hpp"
 
 namespace aerie::disnet {
 
@@ -64,13 +65,35 @@ std::string implausible(const dis::EntityStatePdu& pdu) {
   return {};
 }
 
+void SeriesStats::add(double v) {
+  ++count_;
+  sum_ += v;
+  max_ = std::max(max_, v);
+  if (values_.size() < cap_) values_.push_back(v);
+}
+
+double SeriesStats::p99() const {
+  if (values_.empty()) return 0.0;
+  std::vector<double> e = values_;
+  const auto k =
+      std::min(e.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(e.size())));
+  std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(k), e.end());
+  return e[k];
+}
+
 RemoteEntities::RemoteEntities(ReceiveSettings settings) : settings_(std::move(settings)) {
   std::sort(settings_.own_entities.begin(), settings_.own_entities.end());
   slots_.resize(settings_.capacity + settings_.bound_entities.size());
   for (std::size_t i = settings_.capacity; i > 0; --i) free_.push_back(i - 1);
 }
 
-void RemoteEntities::release(std::size_t slot) {
+void RemoteEntities::release(std::size_t slot, double now_s) {
+  Slot& s = slots_[slot];
+  const double age = std::max(0.0, now_s - s.state.sent.time_s);
+  const double tail = std::max(0.0, now_s - s.receipt_s);
+  s.age_integral_s2 += tail * (age + (age - tail)) / 2.0;  // the age grows from age-tail to age
+  s.held_s += tail;
+  s.left_age_s = age;
   slots_[slot].used = false;
   slot_of_.erase(key(slots_[slot].state.entity_id));
   if (slot < settings_.capacity) {
@@ -113,7 +136,8 @@ void RemoteEntities::refuse(SenderStats& sender, std::string why) {
 }
 
 void RemoteEntities::receive(std::span<const std::uint8_t> datagram, std::string_view from,
-                             double now_s, std::vector<RemoteEvent>& out) {
+                             Receipt at, std::vector<RemoteEvent>& out) {
+  const double now_s = at.sim_s;
   ++counters_.datagrams;
   bool flooded = false;
   SenderStats& s = sender(from, now_s, flooded);
@@ -137,7 +161,7 @@ void RemoteEntities::receive(std::span<const std::uint8_t> datagram, std::string
       ++s.flood;
       refuse(s,
              "more than " + std::to_string(settings_.max_pdus_per_sender_per_s) + " PDUs a second");
-    } else if (!handle(datagram, s, now_s, out)) {  // decode checks the length field itself
+    } else if (!handle(datagram, s, at, out)) {  // decode checks the length field itself
       return;  // after a refused PDU the rest of the datagram cannot be trusted
     }
     datagram = datagram.subspan(length);
@@ -145,8 +169,29 @@ void RemoteEntities::receive(std::span<const std::uint8_t> datagram, std::string
   }
 }
 
-bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s, double now_s,
+double RemoteEntities::valid_time(std::uint32_t timestamp, Receipt at) {
+  if (!settings_.absolute_timestamps) return at.sim_s;
+  if ((timestamp & 1U) == 0 || !std::isfinite(at.utc_s)) {
+    ++counters_.receipt_fallbacks;
+    return at.sim_s;
+  }
+  // Both past the hour; an age of more than half an hour either way is the other hour's.
+  double age = std::fmod(at.utc_s, 3600.0) - dis_timestamp_past_hour_s(timestamp);
+  if (age >= 1800.0) age -= 3600.0;
+  if (age < -1800.0) age += 3600.0;
+  if (std::abs(age) > settings_.timeout_s) {
+    ++counters_.receipt_fallbacks;  // clocks not synchronised after all
+    return at.sim_s;
+  }
+  ++aged_;
+  age_sum_s_ += age;
+  age_max_s_ = std::max(age_max_s_, age);
+  return at.sim_s - age;
+}
+
+bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s, Receipt at,
                             std::vector<RemoteEvent>& out) {
+  const double now_s = at.sim_s;
   const std::uint8_t version = bytes[0];
   if (version != dis::kProtocolVersion6 && version != dis::kProtocolVersion7) {
     refuse(s, "DIS protocol version " + std::to_string(version) + " (understood: 6, 7)");
@@ -176,7 +221,7 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
     ++s.pdus;
     const auto slot = find(rm->receiving_id);
     if (!slot) return true;
-    release(*slot);
+    release(*slot, now_s);
     ++counters_.removes;
     ++counters_.departures;
     out.push_back({RemoteEvent::Kind::Leave, *slot, {}});
@@ -199,6 +244,12 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
                   std::to_string(es.entity_id.entity) + ": " + why);
     return true;
   }
+  const double valid_s = valid_time(es.header.timestamp, at);
+  auto slot = find(es.entity_id);
+  if (slot && valid_s < slots_[*slot].state.sent.time_s) {
+    ++counters_.out_of_order;  // an older state than the one held: a reordered datagram
+    return true;
+  }
   ++s.pdus;
   ++counters_.entity_states;
   RemoteState state;
@@ -208,21 +259,25 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
   state.marking = std::string(dis::marking_text(es.marking));
   state.appearance = es.appearance;
   state.algorithm = *algorithm;
-  state.sent = received_kinematics(es, *algorithm, now_s);
+  state.sent = received_kinematics(es, *algorithm, valid_s);
 
   RemoteEvent::Kind kind = RemoteEvent::Kind::Update;
-  auto slot = find(es.entity_id);
   if (slot) {
-    const Slot& old = slots_[*slot];
-    const Kinematics guess = extrapolate(old.state.sent, old.state.algorithm, now_s);
+    Slot& old = slots_[*slot];
+    const Kinematics guess = extrapolate(old.state.sent, old.state.algorithm, valid_s);
     const double error = norm(guess.location_m - state.sent.location_m);
-    ++error_count_;
-    error_sum_m_ += error;
-    error_max_m_ = std::max(error_max_m_, error);
-    if (errors_m_.size() < kMaxErrorSamples) errors_m_.push_back(error);  // for p99
-    const double gap = now_s - old.receipt_s;
+    errors_m_.add(error);
+    old.errors.add(error);
+    const double gap = valid_s - old.state.sent.time_s;
     gap_sum_s_ += gap;
     gap_max_s_ = std::max(gap_max_s_, gap);
+    old.gap_sum_s += gap;
+    old.gap_max_s = std::max(old.gap_max_s, gap);
+    // The state's age over the time since the last receipt: from its age then to its age now.
+    const double held = std::max(0.0, now_s - old.receipt_s);
+    const double age_now = std::max(0.0, now_s - old.state.sent.time_s);
+    old.age_integral_s2 += held * (age_now + std::max(0.0, age_now - held)) / 2.0;
+    old.held_s += held;
   } else if (const auto bound = bound_slot(es.entity_id)) {
     slot = bound;
     kind = RemoteEvent::Kind::Arrive;
@@ -242,6 +297,8 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
   target.used = true;
   target.state = state;
   target.receipt_s = now_s;
+  ++target.entity_states;
+  if (kind == RemoteEvent::Kind::Arrive) ++target.arrivals;
   out.push_back({kind, *slot, std::move(state)});
   return true;
 }
@@ -250,7 +307,7 @@ void RemoteEntities::expire(double now_s, std::vector<RemoteEvent>& out) {
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     Slot& s = slots_[i];
     if (!s.used || now_s - s.receipt_s < settings_.timeout_s) continue;
-    release(i);
+    release(i, now_s);
     ++counters_.timeouts;
     out.push_back({RemoteEvent::Kind::Leave, i, {}});
   }
@@ -270,17 +327,51 @@ std::optional<std::size_t> RemoteEntities::find(const dis::EntityId& id) const {
 
 StalenessFigures RemoteEntities::staleness() const {
   StalenessFigures f;
-  f.samples = error_count_;
-  if (errors_m_.empty()) return f;
-  std::vector<double> e = errors_m_;
-  const auto p99 =
-      std::min(e.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(e.size())));
-  std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(p99), e.end());
-  f.mean_m = error_sum_m_ / static_cast<double>(error_count_);
-  f.p99_m = e[p99];
-  f.max_m = error_max_m_;
-  f.mean_gap_s = gap_sum_s_ / static_cast<double>(error_count_);
+  f.aged = aged_;
+  if (aged_ > 0) {
+    f.mean_age_at_receipt_s = age_sum_s_ / static_cast<double>(aged_);
+    f.max_age_at_receipt_s = age_max_s_;
+  }
+  f.samples = errors_m_.count();
+  if (f.samples == 0) return f;
+  f.mean_m = errors_m_.mean();
+  f.p99_m = errors_m_.p99();
+  f.max_m = errors_m_.max();
+  f.mean_gap_s = gap_sum_s_ / static_cast<double>(f.samples);
   f.max_gap_s = gap_max_s_;
+  return f;
+}
+
+std::optional<SlotFigures> RemoteEntities::slot_figures(std::size_t slot, double now_s) const {
+  if (slot >= slots_.size() || slots_[slot].arrivals == 0) return std::nullopt;
+  const Slot& s = slots_[slot];
+  SlotFigures f;
+  f.arrivals = s.arrivals;
+  f.entity_states = s.entity_states;
+  f.last_entity = s.state.entity_id;
+  f.last_marking = s.state.marking;
+  f.present = s.used;
+  double integral = s.age_integral_s2;
+  f.held_s = s.held_s;
+  if (s.used) {
+    // The time since the last receipt counts too.
+    const double age = std::max(0.0, now_s - s.state.sent.time_s);
+    const double tail = std::max(0.0, now_s - s.receipt_s);
+    integral += tail * (age + std::max(0.0, age - tail)) / 2.0;
+    f.held_s += tail;
+    f.last_pdu_age_s = age;
+  } else {
+    f.last_pdu_age_s = s.left_age_s;
+  }
+  f.mean_state_age_s = f.held_s > 0.0 ? integral / f.held_s : 0.0;
+  f.error_samples = s.errors.count();
+  f.error_mean_m = s.errors.mean();
+  f.error_p99_m = s.errors.p99();
+  f.error_max_m = s.errors.max();
+  if (f.error_samples > 0) {
+    f.gap_mean_s = s.gap_sum_s / static_cast<double>(f.error_samples);
+    f.gap_max_s = s.gap_max_s;
+  }
   return f;
 }
 

@@ -15,13 +15,22 @@
 // another node of the federation owns (same site and application, its id); an arrival with no
 // free slot is counted and ignored until one frees.
 //
-// Times are the receiver's simulation seconds (`now_s`); the state of a PDU is taken as valid
-// at its receipt (relative timestamps: the sender's clock is not ours), so the extrapolation
-// runs from the receipt time. Dead-reckoning error: when an entity's next Entity State
-// arrives, how far the extrapolation of the previous one was from it (the staleness cost).
+// Times are the receiver's simulation seconds. A datagram comes with its receipt time (taken
+// on the I/O thread when it arrived, mapped to simulation time by the caller) and, for
+// absolute timestamps, the UTC time of that receipt. The state of a PDU is valid
+//   - relative timestamps (the default; the sender's clock is not ours): at its receipt;
+//   - absolute timestamps (clocks synchronised, bit 0 of the timestamp set): at the time the
+//     timestamp names, i.e. the receipt time less the PDU's age (receipt UTC minus the
+//     timestamp, both taken past the hour). A PDU with a relative timestamp, or one whose age
+//     is beyond the timeout (clocks not synchronised after all), falls back to its receipt
+//     and is counted; one older than the state already held is counted and ignored.
+// The extrapolation runs from that time. Dead-reckoning error: when an entity's next Entity
+// State arrives, how far the extrapolation of the previous one to the new one's time was from
+// it (the staleness cost); per slot and over all.
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <span>
@@ -47,6 +56,14 @@ struct ReceiveSettings {
   double timeout_s = 12.0;  // silence after which an entity leaves
   double max_pdus_per_sender_per_s = 2000.0;
   std::size_t max_datagram_bytes = 8192;  // larger is no DIS a UDP network carries
+  bool absolute_timestamps = false;       // see the file comment
+};
+
+// When a datagram arrived: simulation seconds, and UTC seconds since 1970 (absolute
+// timestamps only; NaN when not known).
+struct Receipt {
+  double sim_s = 0.0;
+  double utc_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 // What a remote entity is, as its last Entity State said.
@@ -57,7 +74,7 @@ struct RemoteState {
   std::string marking;
   std::uint32_t appearance = 0;
   DrAlgorithm algorithm = DrAlgorithm::Fpw;
-  Kinematics sent{};  // ECEF, at the receipt time (see the file comment)
+  Kinematics sent{};  // ECEF, at the time the state is valid (see the file comment)
 };
 
 struct RemoteEvent {
@@ -86,6 +103,28 @@ struct ReceiveCounters {
   std::uint64_t arrivals = 0;
   std::uint64_t timeouts = 0;
   std::uint64_t departures = 0;  // by Remove Entity
+  // Absolute timestamps: PDUs taken at their receipt instead (a relative timestamp, an age
+  // beyond the timeout), and PDUs older than the state held (ignored).
+  std::uint64_t receipt_fallbacks = 0;
+  std::uint64_t out_of_order = 0;
+};
+
+// Mean, p99 and maximum of a series (dead-reckoning errors), p99 from the first `cap` values.
+class SeriesStats {
+ public:
+  explicit SeriesStats(std::size_t cap) : cap_(cap) {}
+  void add(double v);
+  std::uint64_t count() const { return count_; }
+  double mean() const { return count_ == 0 ? 0.0 : sum_ / static_cast<double>(count_); }
+  double max() const { return max_; }
+  double p99() const;
+
+ private:
+  std::size_t cap_;
+  std::vector<double> values_;
+  std::uint64_t count_ = 0;
+  double sum_ = 0.0;
+  double max_ = 0.0;
 };
 
 // Dead-reckoning error figures (metres) and PDU ages, over the run.
@@ -96,6 +135,28 @@ struct StalenessFigures {
   double max_m = 0.0;
   double mean_gap_s = 0.0;  // between successive Entity States of one entity
   double max_gap_s = 0.0;
+  // Absolute timestamps: the PDUs' age at receipt (latency plus clock offset).
+  std::size_t aged = 0;
+  double mean_age_at_receipt_s = 0.0;
+  double max_age_at_receipt_s = 0.0;
+};
+
+// One slot over the run (a slot may hold several entities, one after the other).
+struct SlotFigures {
+  std::uint64_t arrivals = 0;
+  std::uint64_t entity_states = 0;
+  dis::EntityId last_entity{};  // the entity it held last
+  std::string last_marking;
+  bool present = false;           // holds an entity now
+  double last_pdu_age_s = 0.0;    // at `now_s` if present, else when it was emptied
+  double mean_state_age_s = 0.0;  // the age of its state, averaged over the time it was held
+  double held_s = 0.0;            // how long it held an entity
+  std::uint64_t error_samples = 0;
+  double error_mean_m = 0.0;
+  double error_p99_m = 0.0;
+  double error_max_m = 0.0;
+  double gap_mean_s = 0.0;
+  double gap_max_s = 0.0;
 };
 
 class RemoteEntities {
@@ -104,9 +165,13 @@ class RemoteEntities {
 
   explicit RemoteEntities(ReceiveSettings settings);
 
-  // One datagram from `from` received at `now_s`: its events are appended to `out`.
-  void receive(std::span<const std::uint8_t> datagram, std::string_view from, double now_s,
+  // One datagram from `from` received at `at`: its events are appended to `out`.
+  void receive(std::span<const std::uint8_t> datagram, std::string_view from, Receipt at,
                std::vector<RemoteEvent>& out);
+  void receive(std::span<const std::uint8_t> datagram, std::string_view from, double now_s,
+               std::vector<RemoteEvent>& out) {
+    receive(datagram, from, Receipt{now_s}, out);
+  }
   // Entities silent for the timeout at `now_s` leave.
   void expire(double now_s, std::vector<RemoteEvent>& out);
 
@@ -118,18 +183,33 @@ class RemoteEntities {
   // The entity in `slot` and the time its last PDU came, if the slot is in use.
   const RemoteState* in_slot(std::size_t slot) const;
   double last_receipt_s(std::size_t slot) const;
+  std::size_t slots() const { return slots_.size(); }
+  // What `slot` went through, ages taken at `now_s`; null if it never held an entity.
+  std::optional<SlotFigures> slot_figures(std::size_t slot, double now_s) const;
 
  private:
   struct Slot {
     bool used = false;
     RemoteState state;
     double receipt_s = 0.0;
+    // Over the run.
+    std::uint64_t arrivals = 0;
+    std::uint64_t entity_states = 0;
+    SeriesStats errors{kMaxSlotErrorSamples};
+    double gap_sum_s = 0.0;
+    double gap_max_s = 0.0;
+    double age_integral_s2 = 0.0;  // of the state's age over the time held
+    double held_s = 0.0;
+    double left_age_s = 0.0;  // the state's age when the slot was last emptied
   };
+  static constexpr std::size_t kMaxSlotErrorSamples = 4096;
+  // The state's time for a PDU stamped `timestamp` received at `at`.
+  double valid_time(std::uint32_t timestamp, Receipt at);
   // False when the PDU itself was unreadable (not just refused for its content).
-  bool handle(std::span<const std::uint8_t> pdu, SenderStats& sender, double now_s,
+  bool handle(std::span<const std::uint8_t> pdu, SenderStats& sender, Receipt at,
               std::vector<RemoteEvent>& out);
   void refuse(SenderStats& sender, std::string why);
-  void release(std::size_t slot);
+  void release(std::size_t slot, double now_s);
   bool own(const dis::EntityId& id) const;
   std::optional<std::size_t> find(const dis::EntityId& id) const;
   std::optional<std::size_t> bound_slot(const dis::EntityId& id) const;
@@ -147,12 +227,12 @@ class RemoteEntities {
   };
   std::map<std::string, Window, std::less<>> windows_;
   static constexpr std::size_t kMaxErrorSamples = 1U << 20U;  // p99 from the first million
-  std::vector<double> errors_m_;
-  std::uint64_t error_count_ = 0;
-  double error_sum_m_ = 0.0;
-  double error_max_m_ = 0.0;
+  SeriesStats errors_m_{kMaxErrorSamples};
   double gap_sum_s_ = 0.0;
   double gap_max_s_ = 0.0;
+  std::uint64_t aged_ = 0;
+  double age_sum_s_ = 0.0;
+  double age_max_s_ = 0.0;
 };
 
 // The kinematics of an Entity State PDU at time `time_s`, for the receiver: velocity in ECEF

@@ -10,6 +10,7 @@
 #include "aerie/base/geodesy.hpp"
 #include "aerie/base/units.hpp"
 #include "aerie/dis/orientation.hpp"
+#include "aerie/disnet/entity_state.hpp"
 #include "aerie/disnet/remote_player.hpp"
 
 namespace aerie::disnet {
@@ -83,6 +84,96 @@ TEST(RemoteEntities, AnEntityArrivesIsUpdatedAndItsDeadReckoningErrorMeasured) {
   EXPECT_EQ(r.counters().entity_states, 2U);
   EXPECT_EQ(r.counters().arrivals, 1U);
   EXPECT_EQ(r.senders().at("10.0.0.2:3000").pdus, 2U);
+}
+
+// The entity of state_pdu, `north_m` north of (39, -105).
+dis::EntityStatePdu north_of_origin(std::uint16_t id, double north_m) {
+  dis::EntityStatePdu p = state_pdu(2, 9, id);
+  p.location_ecef_m =
+      geo::geodetic_to_ecef(geo::LocalFrame({kLat, kLon, 3000}).to_geodetic({north_m, 0, 0}));
+  return p;
+}
+
+TEST(RemoteEntities, EachSlotSaysWhoWasThereHowStaleAndHowFarOffItsEstimateWas) {
+  RemoteEntities r(settings());
+  std::vector<RemoteEvent> ev;
+  // Flying north at 25 m/s: at t = 2 it reports 30 m (estimate 25 m: 5 m off), at t = 3
+  // 55 m (estimate from 30 m: exact), then nothing.
+  r.receive(bytes_of(north_of_origin(44, 0)), "10.0.0.2:3000", 1.0, ev);
+  r.receive(bytes_of(north_of_origin(44, 30)), "10.0.0.2:3000", 2.0, ev);
+  r.receive(bytes_of(north_of_origin(44, 55)), "10.0.0.2:3000", 3.0, ev);
+  EXPECT_FALSE(r.slot_figures(1, 4.0));  // never held an entity
+  const auto f = r.slot_figures(0, 4.0);
+  ASSERT_TRUE(f);
+  EXPECT_TRUE(f->present);
+  EXPECT_EQ(f->last_entity, (dis::EntityId{2, 9, 44}));
+  EXPECT_EQ(f->last_marking, "bandit");
+  EXPECT_EQ(f->arrivals, 1U);
+  EXPECT_EQ(f->entity_states, 3U);
+  EXPECT_DOUBLE_EQ(f->last_pdu_age_s, 1.0);
+  EXPECT_DOUBLE_EQ(f->held_s, 3.0);
+  EXPECT_NEAR(f->mean_state_age_s, 0.5, 1e-9);  // a saw tooth from 0 to 1 s, three times
+  EXPECT_EQ(f->error_samples, 2U);
+  EXPECT_NEAR(f->error_mean_m, 2.5, 0.05);
+  EXPECT_NEAR(f->error_max_m, 5.0, 0.05);
+  EXPECT_NEAR(f->error_p99_m, 5.0, 0.05);
+  EXPECT_DOUBLE_EQ(f->gap_max_s, 1.0);
+  // Silent past the 12 s timeout: it left, aged 12 s; its figures stay.
+  r.expire(15.0, ev);
+  const auto left = r.slot_figures(0, 20.0);
+  ASSERT_TRUE(left);
+  EXPECT_FALSE(left->present);
+  EXPECT_DOUBLE_EQ(left->last_pdu_age_s, 12.0);
+  EXPECT_DOUBLE_EQ(left->held_s, 14.0);
+  // Its second coming is a second arrival in the same slot.
+  r.receive(bytes_of(north_of_origin(44, 0)), "10.0.0.2:3000", 21.0, ev);
+  EXPECT_EQ(r.slot_figures(0, 21.0)->arrivals, 2U);
+}
+
+// Entity 44 stamped with the absolute time `utc_s`.
+Bytes stamped(double utc_s, double north_m = 0) {
+  dis::EntityStatePdu p = north_of_origin(44, north_m);
+  p.header.timestamp = dis_absolute_timestamp(utc_s);
+  return bytes_of(p);
+}
+
+TEST(RemoteEntities, AbsoluteTimestampsPlaceAStateAtItsTimestampRelativeOnesAtItsReceipt) {
+  constexpr double kUtc = 1.7e9 + 1234.5;  // some time in 2023, 20 min 34.5 s past an hour
+  ReceiveSettings absolute = settings();
+  absolute.absolute_timestamps = true;
+  RemoteEntities a(absolute);
+  RemoteEntities rel(settings());
+  std::vector<RemoteEvent> ev;
+  // Sent 0.25 s before it arrived at simulation time 10.
+  a.receive(stamped(kUtc - 0.25), "10.0.0.2:3000", Receipt{10.0, kUtc}, ev);
+  rel.receive(stamped(kUtc - 0.25), "10.0.0.2:3000", Receipt{10.0, kUtc}, ev);
+  ASSERT_NE(a.in_slot(0), nullptr);
+  EXPECT_NEAR(a.in_slot(0)->sent.time_s, 9.75, 1e-5);  // 1.7 us timestamp units
+  EXPECT_DOUBLE_EQ(rel.in_slot(0)->sent.time_s, 10.0);
+  EXPECT_NEAR(a.staleness().mean_age_at_receipt_s, 0.25, 1e-5);
+  // So the player is drawn 0.25 s further along: 6.25 m at 25 m/s.
+  const Kinematics k = extrapolate(a.in_slot(0)->sent, DrAlgorithm::Fpw, 11.0);
+  const Kinematics kr = extrapolate(rel.in_slot(0)->sent, DrAlgorithm::Fpw, 11.0);
+  EXPECT_NEAR(norm(k.location_m - kr.location_m), 6.25, 1e-3);
+
+  // Across the hour: stamped 3599.9 s past the last hour, received 0.1 s past the next.
+  const double hour = std::floor(kUtc / 3600.0) * 3600.0 + 3600.0;
+  a.receive(stamped(hour - 0.1, 25), "10.0.0.2:3000", Receipt{11.1, hour + 0.1}, ev);
+  EXPECT_NEAR(a.in_slot(0)->sent.time_s, 10.9, 1e-5);
+  // An older state than the one held (a reordered datagram) changes nothing.
+  ev.clear();
+  a.receive(stamped(hour - 0.5, 15), "10.0.0.2:3000", Receipt{11.2, hour + 0.2}, ev);
+  EXPECT_TRUE(ev.empty());
+  EXPECT_EQ(a.counters().out_of_order, 1U);
+  EXPECT_NEAR(a.in_slot(0)->sent.time_s, 10.9, 1e-5);
+  // A relative timestamp, or one an hour's quarter off (clocks not synchronised after all):
+  // taken at its receipt, and counted.
+  a.receive(bytes_of(north_of_origin(44, 30)), "10.0.0.2:3000", Receipt{12.0, hour + 1.0}, ev);
+  EXPECT_DOUBLE_EQ(a.in_slot(0)->sent.time_s, 12.0);
+  a.receive(stamped(hour + 900.0, 40), "10.0.0.2:3000", Receipt{13.0, hour + 2.0}, ev);
+  EXPECT_DOUBLE_EQ(a.in_slot(0)->sent.time_s, 13.0);
+  EXPECT_EQ(a.counters().receipt_fallbacks, 2U);
+  EXPECT_EQ(rel.counters().receipt_fallbacks, 0U);
 }
 
 TEST(RemoteEntities, OwnPdusOtherExercisesAndOtherTypesAreCountedAndIgnored) {

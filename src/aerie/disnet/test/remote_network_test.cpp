@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <thread>
@@ -25,6 +27,7 @@
 #include "aerie/disnet/dis_net_io.hpp"
 #include "aerie/disnet/remote_player.hpp"
 #include "aerie/flight/tags.hpp"
+#include "nlohmann/json.hpp"
 
 namespace aerie::disnet {
 namespace {
@@ -89,20 +92,27 @@ dis::EntityStatePdu bandit(double north_m) {
 }
 
 struct Node {
-  explicit Node(std::uint16_t port, const std::string& extra = "") {
+  // `handlers`: the Station's ioHandlers list (e.g. a SummaryWriter).
+  explicit Node(std::uint16_t port, const std::string& extra = "",
+                const std::string& handlers = "") {
     const std::string group = std::string("udp://") + kGroup + ":" + std::to_string(port);
     loaded = core::load_scenario_text(
         "( Station simulation: ( Simulation latitude: 39 longitude: -105 players: {\n"
         "  a: ( Player id: 1 initVelocity: 20 initAlt: 3000 )\n"
         "  remotes: ( RemotePlayers id: 101 count: 2 ) } )\n"
-        "  networks: { ( DisNetIO output: \"" +
+        "  ioHandlers: { " +
+            handlers +
+            " }\n"
+            "  networks: { ( DisNetIO output: \"" +
             group + "\" input: \"" + group + "\" multicastInterface: \"127.0.0.1\" " + extra +
             " ) } )\n",
         "node.edl");
-    EXPECT_TRUE(loaded->ok()) << loaded->messages();
+    if (!loaded->ok()) throw std::runtime_error(loaded->messages());
     loaded->sim().initialize(1);
+    dis_io().enroll_summary(loaded->sim());
     loaded->station->start_io({});
   }
+  DisNetIO& dis_io() { return *dynamic_cast<DisNetIO*>(loaded->station->networks().at(0)); }
   // Steps frames until `done` holds for the last snapshot; false after 5 s of wall time.
   bool step_until(const std::function<bool(const core::Snapshot&)>& done) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
@@ -191,6 +201,103 @@ TEST(RemoteNetwork, ASilentEntityTimesOutAndGarbageIsCountedWhileTheFramesGoOn) 
   std::uint64_t dropped = 0;
   for (const auto& [from, st] : r.senders()) dropped += st.dropped;
   EXPECT_EQ(dropped, r.counters().bad);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+const RemotePlayer& slot(const Node& node, std::size_t index) {
+  return *dynamic_cast<const RemotePlayer*>(node.loaded->sim().players().at(index));
+}
+
+TEST(RemoteNetwork, TheReceiptTimeIsTakenWhenTheDatagramArrivesNotWhenItIsProcessed) {
+  const std::uint16_t port = free_port();
+  Node node(port);
+  const Peer peer(port);
+  // Ten frames at once, then 0.3 s of wall time without a frame; the PDU arrives 0.1 s into
+  // the pause. Simulation time stands still meanwhile, so the frame after the pause is only
+  // 0.02 s on: the datagram's own arrival time says 0.1 s.
+  for (int i = 0; i < 10; ++i) node.loaded->sim().step(node.clock);
+  const double before = node.loaded->sim().time_s();
+  const auto paused = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  peer.send(bandit(0));
+  const double sent_after = seconds_since(paused);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_TRUE(node.step_until([](const core::Snapshot& s) { return present(s, 101); }));
+  ASSERT_TRUE(slot(node, 1).remote());
+  const double receipt = slot(node, 1).remote()->sent.time_s;
+  EXPECT_NEAR(receipt - before, sent_after, 0.03)
+      << "state taken at " << receipt << " s; the frames stood at " << before
+      << " s, and the PDU was sent " << sent_after << " s into the pause";
+  EXPECT_TRUE(node.loaded->station->finish_io({}).empty());
+}
+
+TEST(RemoteNetwork, AbsoluteTimestampsDateAStateByItsTimestamp) {
+  const std::uint16_t port = free_port();
+  Node node(port, "timestamps: absolute");
+  const Peer peer(port);
+  for (int i = 0; i < 5; ++i) node.loaded->sim().step(node.clock);
+  const double before = node.loaded->sim().time_s();
+  const auto paused = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  // Stamped half a second before it is sent (a state half a second old, clocks in step).
+  dis::EntityStatePdu p = bandit(0);
+  const double utc =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  p.header.timestamp = dis_absolute_timestamp(utc - 0.5);
+  peer.send(p);
+  const double sent_after = seconds_since(paused);
+  ASSERT_TRUE(node.step_until([](const core::Snapshot& s) { return present(s, 101); }));
+  const double valid = slot(node, 1).remote()->sent.time_s;
+  EXPECT_NEAR(valid - before, sent_after - 0.5, 0.03);
+  EXPECT_TRUE(node.loaded->station->finish_io({}).empty());
+  const StalenessFigures f = node.dis().remote_entities()->staleness();
+  EXPECT_EQ(f.aged, 1U);
+  EXPECT_NEAR(f.mean_age_at_receipt_s, 0.5, 0.04);
+  // The report says what the absolute timestamps showed.
+  EXPECT_NE(node.dis().console_report().find("absolute timestamps: age at receipt"),
+            std::string::npos)
+      << node.dis().console_report();
+}
+
+TEST(RemoteNetwork, TheSummarySaysWhichPlayersWereRemoteAndHowStale) {
+  const std::uint16_t port = free_port();
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("aerie-dis-summary-" + std::to_string(port));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "summary.json";
+  Node node(port, "", "( SummaryWriter file: \"" + file.string() + "\" print: false )");
+  const Peer peer(port);
+  peer.send(bandit(0));
+  ASSERT_TRUE(node.step_until([](const core::Snapshot& s) { return present(s, 101); }));
+  peer.send(bandit(10));  // 10 m off its static estimate
+  ASSERT_TRUE(node.step_until([&](const core::Snapshot& /*s*/) {
+    return node.dis().remote_entities()->counters().entity_states >= 2;
+  }));
+  EXPECT_TRUE(node.loaded->station->finish_io({}).empty());
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(j.contains("dis")) << j.dump();
+  ASSERT_EQ(j["dis"].size(), 1U);
+  const nlohmann::json& d = j["dis"][0];
+  EXPECT_EQ(d["timestamps"], "relative");
+  EXPECT_EQ(d["received"]["arrivals"], 1);
+  EXPECT_EQ(d["received"]["entity_states"], 2);
+  EXPECT_EQ(d["dead_reckoning_error_m"]["samples"], 1);
+  EXPECT_NEAR(d["dead_reckoning_error_m"]["max"].get<double>(), 10.0, 0.1);
+  ASSERT_EQ(d["remote_players"].size(), 1U);
+  const nlohmann::json& p = d["remote_players"][0];
+  EXPECT_EQ(p["id"], 101);
+  EXPECT_EQ(p["entity"], "7:7:5");
+  EXPECT_EQ(p["marking"], "bandit");
+  EXPECT_EQ(p["present_at_end"], true);
+  EXPECT_EQ(p["arrivals"], 1);
+  EXPECT_NEAR(p["dead_reckoning_error_m"]["mean"].get<double>(), 10.0, 0.1);
+  EXPECT_GE(p["last_pdu_age_s"].get<double>(), 0.0);
+  EXPECT_EQ(d["last_pdu_age_at_end_s"]["players"], 1);
 }
 
 }  // namespace
