@@ -54,17 +54,18 @@ aerie_expect(disnet.cli.dis_refuses_a_port_out_of_range 2
   $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
   --dis 127.0.0.1:0)
 
-# A federation of two aerie processes on loopback multicast (real time: 60 s and 30 s).
+# A federation of two aerie processes on loopback multicast (real time: 60 s and 36 s).
 if(AERIE_BUILD_TESTS)
   add_test(NAME disnet.federation.two_nodes_hold_one_swarm
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/two_nodes.sh $<TARGET_FILE:aerie>
                    ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp 239.255.42.11:3011 60 hold)
-  add_test(NAME disnet.federation.a_killed_node_times_out
+  # Node 1 killed at 6 s, restarted at 20 s; node 2 runs 36 s.
+  add_test(NAME disnet.federation.a_killed_node_times_out_and_comes_back_when_restarted
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/two_nodes.sh $<TARGET_FILE:aerie>
-                   ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp 239.255.42.12:3012 30 kill)
+                   ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp 239.255.42.12:3012 36 restart)
   set_tests_properties(disnet.federation.two_nodes_hold_one_swarm
-                       disnet.federation.a_killed_node_times_out PROPERTIES TIMEOUT 150
-                       LABELS realtime)
+                       disnet.federation.a_killed_node_times_out_and_comes_back_when_restarted
+                       PROPERTIES TIMEOUT 150 LABELS realtime)
 endif()
 
 # --node: refused with the reason before anything runs.

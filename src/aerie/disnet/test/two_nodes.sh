@@ -3,49 +3,68 @@
 # and the 3 navigators, split round-robin (node 1: 10 players, node 2: 9).
 #   two_nodes.sh AERIE SCENARIO GROUP:PORT DURATION hold   both run to the end; both see one
 #       swarm of 16 UAVs in one group, no pair closer than 10 m, every remote player arrived
-#   two_nodes.sh AERIE SCENARIO GROUP:PORT DURATION kill   node 1 is killed at a third of the
-#       run: its players time out at node 2, which flies on to the end
+#   two_nodes.sh AERIE SCENARIO GROUP:PORT DURATION restart   node 1 is killed (kill -9) at
+#       6 s: its players time out at node 2 (12 s of silence), which flies on; node 1 is
+#       started again at 20 s and runs to the end of node 2's run: its players come back at
+#       node 2 as new arrivals (DURATION must be more than 25 s)
+# The checks read each node's --summary JSON ("dis" section: docs/federation.md).
 set -eu
 aerie=$1 scenario=$2 group=$3 duration=$4 mode=$5
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-run() {
-  exec "$aerie" run "$scenario" -D SWARM_SIZE=16 -D TC_THREADS=1 --duration "$duration" \
-    --node "$1"/2 --dis "udp://$group" --summary "$out/n$1.json" >"$out/n$1.log" 2>&1
+run() {  # node, duration, log suffix
+  exec "$aerie" run "$scenario" -D SWARM_SIZE=16 -D TC_THREADS=1 --duration "$2" \
+    --node "$1"/2 --dis "udp://$group" --summary "$out/n$1$3.json" >"$out/n$1$3.log" 2>&1
 }
-run 1 & p1=$!
-run 2 & p2=$!
-if [ "$mode" = kill ]; then
-  sleep $((duration / 3))
+run 1 "$duration" "" & p1=$!
+run 2 "$duration" "" & p2=$!
+if [ "$mode" = restart ]; then
+  sleep 6
   kill -9 $p1
   wait $p1 || true
+  sleep 14
+  run 1 $((duration - 22)) "-again" & p1=$!
 fi
 wait $p2 || { echo "node 2 failed:"; cat "$out/n2.log"; exit 1; }
-[ "$mode" = kill ] || wait $p1 || { echo "node 1 failed:"; cat "$out/n1.log"; exit 1; }
+wait $p1 || { echo "node 1 failed:"; cat "$out"/n1*.log; exit 1; }
 cat "$out"/n*.log
 python3 - "$out" "$mode" <<'PY'
-import json, re, sys
+import json, sys
 out, mode = sys.argv[1], sys.argv[2]
-nodes = [2] if mode == "kill" else [1, 2]
 remote = {1: 9, 2: 10}  # players the other node owns
-for n in nodes:
-    log = open(f"{out}/n{n}.log").read()
-    s = json.load(open(f"{out}/n{n}.json"))
-    m = re.search(r"DIS input \S+: (\d+) datagrams, (\d+) entity states, (\d+) arrivals, "
-                  r"(\d+) removed, (\d+) timed out.*; (\d+) bad", log)
-    assert m, f"node {n}: no DIS input line"
-    datagrams, states, arrivals, removed, timeouts, bad = map(int, m.groups())
-    assert arrivals == remote[n], f"node {n}: {arrivals} arrivals, want {remote[n]}"
-    assert bad == 0, f"node {n}: {bad} bad PDUs"
-    assert s["swarm_size"] == 16, f"node {n}: swarm of {s['swarm_size']}"
-    if mode == "kill":
-        assert timeouts == remote[n], f"node {n}: {timeouts} timed out, want {remote[n]}"
-        print(f"node {n}: the {timeouts} players of the killed node timed out; flew on to frame {s['frames']}")
+def dis_of(name):
+    s = json.load(open(f"{out}/{name}.json"))
+    assert "dis" in s and len(s["dis"]) == 1, f"{name}: no dis section in the summary"
+    return s, s["dis"][0]
+runs = ["n2", "n1-again"] if mode == "restart" else ["n1", "n2"]
+for name in runs:
+    n = int(name[1])
+    s, d = dis_of(name)
+    r = d["received"]
+    players = {p["id"]: p for p in d["remote_players"]}
+    assert r["bad"] == 0, f"{name}: {r['bad']} bad PDUs"
+    assert s["swarm_size"] == 16, f"{name}: swarm of {s['swarm_size']}"
+    assert len(players) == remote[n], f"{name}: {len(players)} remote players, want {remote[n]}"
+    e = d["dead_reckoning_error_m"]
+    assert e["samples"] > 0 and 0 < e["mean"] <= e["p99"] <= e["max"], f"{name}: DR error {e}"
+    print(f"{name}: DR error at the next PDU mean {e['mean']:.2f} m, p99 {e['p99']:.2f} m, "
+          f"max {e['max']:.2f} m ({e['samples']} PDUs)")
+    if name == "n2" and mode == "restart":
+        # Node 1's players: gone after the kill, back after the restart, each arrived twice.
+        assert r["timed_out"] == remote[n], f"{name}: {r['timed_out']} timed out, want {remote[n]}"
+        assert r["arrivals"] == 2 * remote[n], f"{name}: {r['arrivals']} arrivals"
+        twice = [i for i, p in players.items() if p["arrivals"] == 2]
+        assert len(twice) == remote[n], f"{name}: arrived twice: {twice}"
+        print(f"{name}: the {r['timed_out']} players of the killed node timed out and came back "
+              f"when it restarted ({r['arrivals']} arrivals); flew on to frame {s['frames']}")
     else:
-        assert s["groups_end"] == 1, f"node {n}: {s['groups_end']} groups at the end"
-        d = s["min_separation"]["distance_m"]
-        assert d >= 10.0, f"node {n}: min separation {d} m"
+        assert r["arrivals"] == remote[n], f"{name}: {r['arrivals']} arrivals, want {remote[n]}"
+        assert all(p["arrivals"] == 1 for p in players.values())
+    if mode == "hold":
+        assert s["groups_end"] == 1, f"{name}: {s['groups_end']} groups at the end"
+        dmin = s["min_separation"]["distance_m"]
+        assert dmin >= 10.0, f"{name}: min separation {dmin} m"
         assert s["near_misses"]["count"] == 0
-        print(f"node {n}: one group, min separation {d:.1f} m, {arrivals} remote players")
+        print(f"{name}: one group, min separation {dmin:.1f} m, {r['arrivals']} remote players")
 print("ok")
 PY
