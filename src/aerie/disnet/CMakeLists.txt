@@ -68,6 +68,20 @@ if(AERIE_BUILD_TESTS)
                        PROPERTIES TIMEOUT 150 LABELS realtime)
 endif()
 
+# The same across two network namespaces joined by a veth pair, through a relay that delays
+# every datagram 20 ms and loses 2 % (real time, 60 s, 32 + 32 UAVs; skipped with the reason
+# where namespaces cannot be made). The relay is test-only.
+if(AERIE_BUILD_TESTS)
+  add_executable(disnet_delay_relay test/delay_relay.cpp)
+  target_link_libraries(disnet_delay_relay PRIVATE aerie_options)
+  add_test(NAME disnet.federation.across_network_namespaces_with_delay_and_loss
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/netns.sh $<TARGET_FILE:aerie>
+                   $<TARGET_FILE:disnet_delay_relay> ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp
+                   64 60 20 2)
+  set_tests_properties(disnet.federation.across_network_namespaces_with_delay_and_loss
+                       PROPERTIES TIMEOUT 150 LABELS realtime SKIP_RETURN_CODE 77)
+endif()
+
 # --node: refused with the reason before anything runs.
 aerie_expect(disnet.cli.node_must_be_within_the_federation 2
   "aerie: --node '3/2': K must be 1 to N"
