@@ -99,3 +99,11 @@ aerie_expect(disnet.cli.node_takes_k_slash_n 2
   "aerie: --node 'two': give K/N, e.g. 1/2 \\(node 1 of 2\\)"
   $<TARGET_FILE:aerie> run --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
   --node two --dis udp://239.255.42.30:3030)
+aerie_expect(disnet.cli.dis_input_refuses_a_stream_address 2
+  "aerie: --dis-input: DIS input 'tcp://0.0.0.0:3000': DIS comes in as UDP datagrams"
+  $<TARGET_FILE:aerie> run --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --dis 127.0.0.1:3999 --dis-input tcp://0.0.0.0:3000)
+aerie_expect(disnet.cli.dis_timestamps_are_relative_or_absolute 2
+  "--dis-timestamps: abs not in \\{relative,absolute\\}"
+  $<TARGET_FILE:aerie> run --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
+  --dis 127.0.0.1:3999 --dis-timestamps abs)
