@@ -1,7 +1,8 @@
 #!/bin/sh
 # Two aerie nodes in separate network namespaces joined by a veth pair, every datagram between
 # them through a relay that delays it and loses some (this kernel has no netem):
-#   netns.sh AERIE RELAY SCENARIO SWARM_SIZE DURATION DELAY_MS LOSS_PERCENT
+#   netns.sh AERIE RELAY SCENARIO SWARM_SIZE DURATION DELAY_MS LOSS_PERCENT [TIMESTAMPS]
+# (TIMESTAMPS: relative, the default, or absolute: both nodes share this machine's clock)
 #
 #   namespace A (10.231.0.1)                              namespace B (10.231.0.2)
 #   node 1 --> 127.0.0.1:4001 relay ---- veth ----------> 10.231.0.2:4000 node 2
@@ -12,7 +13,7 @@
 # of both summaries are printed. Exits 77 (ctest: skipped) with the reason when namespaces
 # cannot be made here (not root, no ip, a kernel without them).
 set -eu
-aerie=$1 relay=$2 scenario=$3 size=$4 duration=$5 delay=$6 loss=$7
+aerie=$1 relay=$2 scenario=$3 size=$4 duration=$5 delay=$6 loss=$7 stamps=${8:-relative}
 tag=$$
 a=aerie-fa-$tag b=aerie-fb-$tag
 out=$(mktemp -d)
@@ -42,7 +43,7 @@ sleep 0.3
 node() {  # name, namespace, node, output
   ip netns exec "$2" "$aerie" run "$scenario" -D SWARM_SIZE="$size" -D TC_THREADS=1 \
     --duration "$duration" --node "$3"/2 --dis "udp://$4" --dis-input udp://0.0.0.0:4000 \
-    --summary "$out/$1.json" >"$out/$1.log" 2>&1
+    --dis-timestamps "$stamps" --summary "$out/$1.json" >"$out/$1.log" 2>&1
 }
 node n1 "$a" 1 127.0.0.1:4001 & p1=$!
 node n2 "$b" 2 10.231.0.1:4002 & p2=$!
@@ -80,4 +81,8 @@ for n in (1, 2):
           f" PDU gap mean {g['mean']:.2f} s, max {g['max']:.2f} s; min separation "
           f"{s['min_separation']['distance_m']:.1f} m; radius {radius['start']:.0f} -> "
           f"{radius['end']:.0f} m")
+    if "age_at_receipt_s" in d:
+        a = d["age_at_receipt_s"]
+        print(f"node {n}: absolute timestamps: age at receipt mean {1000 * a['mean']:.1f} ms, "
+              f"max {1000 * a['max']:.1f} ms ({a['samples']} PDUs)")
 PY

@@ -12,6 +12,7 @@
 #include "aerie/dis/orientation.hpp"
 #include "aerie/disnet/entity_state.hpp"
 #include "aerie/disnet/remote_player.hpp"
+#include "aerie/disnet/wall_clock_map.hpp"
 
 namespace aerie::disnet {
 namespace {
@@ -174,6 +175,24 @@ TEST(RemoteEntities, AbsoluteTimestampsPlaceAStateAtItsTimestampRelativeOnesAtIt
   EXPECT_DOUBLE_EQ(a.in_slot(0)->sent.time_s, 13.0);
   EXPECT_EQ(a.counters().receipt_fallbacks, 2U);
   EXPECT_EQ(rel.counters().receipt_fallbacks, 0U);
+}
+
+TEST(WallClockMap, TakesTheSmallestOffsetOfRecentSnapshotsAndFollowsALastingShift) {
+  WallClockMap m;
+  // Snapshots every 20 ms, seen 1 to 3 ms after the steady clock's 100 s + their time, one
+  // seen 40 ms late (a slow handler): the estimate is 100.001 s.
+  for (int k = 0; k < 50; ++k) {
+    const double t = 0.02 * k;
+    m.observe(t, 100.0 + t + (k == 20 ? 0.040 : 0.001 + 0.001 * (k % 3)));
+  }
+  EXPECT_NEAR(m.sim_time(100.5), 0.499, 1e-9);
+  EXPECT_NEAR(m.steady_time(0.499), 100.5, 1e-9);
+  // The frames fall 0.2 s behind for good: after a window of snapshots the map follows.
+  for (int k = 50; k < 50 + static_cast<int>(WallClockMap::kWindow); ++k) {
+    const double t = 0.02 * k;
+    m.observe(t, 100.2 + t + 0.001);
+  }
+  EXPECT_NEAR(m.sim_time(102.0), 102.0 - 100.201, 1e-9);
 }
 
 TEST(RemoteEntities, OwnPdusOtherExercisesAndOtherTypesAreCountedAndIgnored) {
