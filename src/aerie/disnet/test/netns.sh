@@ -9,8 +9,8 @@
 #   node 1 <-- 127.0.0.1:4000 relay <--- 10.231.0.1:4002 <---------------- node 2
 #
 # Both nodes must see the whole swarm in one group at the end, every remote player arrived
-# once and never timed out; the relay's loss near LOSS_PERCENT; the dead-reckoning figures
-# of both summaries are printed. Exits 77 (ctest: skipped) with the reason when namespaces
+# (and came back if it timed out: at most 2); the relay's loss near LOSS_PERCENT; the
+# dead-reckoning figures of both summaries are printed. Exits 77 (ctest: skipped) with the reason when namespaces
 # cannot be made here (not root, no ip, a kernel without them).
 set -eu
 aerie=$1 relay=$2 scenario=$3 size=$4 duration=$5 delay=$6 loss=$7 stamps=${8:-relative}
@@ -71,8 +71,12 @@ for n in (1, 2):
     remote = len(d["remote_players"])
     assert s["swarm_size"] == size, f"node {n}: swarm of {s['swarm_size']}"
     assert r["bad"] == 0, f"node {n}: {r['bad']} bad PDUs"
-    assert r["timed_out"] == 0, f"node {n}: {r['timed_out']} remote players timed out"
-    assert r["arrivals"] == remote and remote > 0, f"node {n}: {r['arrivals']} arrivals"
+    # With loss, two heartbeats lost in a row are 10 to 15 s of silence, past the 12 s
+    # timeout: such a player leaves and comes back (seen once in 5 minutes of 2 % loss).
+    # Every one that timed out must have come back.
+    assert r["timed_out"] <= 2, f"node {n}: {r['timed_out']} remote players timed out"
+    assert remote > 0 and r["arrivals"] == remote + r["timed_out"], \
+        f"node {n}: {r['arrivals']} arrivals of {remote} players, {r['timed_out']} timed out"
     assert s["groups_end"] == 1, f"node {n}: {s['groups_end']} groups at the end"
     e, g = d["dead_reckoning_error_m"], d["pdu_gap_s"]
     radius = s["swarm_radius_m"]
@@ -80,7 +84,7 @@ for n in (1, 2):
           f"{e['mean']:.2f} m, p99 {e['p99']:.2f} m, max {e['max']:.2f} m ({e['samples']} PDUs);"
           f" PDU gap mean {g['mean']:.2f} s, max {g['max']:.2f} s; min separation "
           f"{s['min_separation']['distance_m']:.1f} m; radius {radius['start']:.0f} -> "
-          f"{radius['end']:.0f} m")
+          f"{radius['end']:.0f} m; {r['timed_out']} timed out and came back")
     if "age_at_receipt_s" in d:
         a = d["age_at_receipt_s"]
         print(f"node {n}: absolute timestamps: age at receipt mean {1000 * a['mean']:.1f} ms, "
