@@ -202,7 +202,8 @@ class RemoteEntities {
     double held_s = 0.0;
     double left_age_s = 0.0;  // the state's age when the slot was last emptied
   };
-  static constexpr std::size_t kMaxSlotErrorSamples = 4096;
+  // p99 per slot from its first 512 errors: 4 KB a slot, 40 MB for 10,000 remote entities.
+  static constexpr std::size_t kMaxSlotErrorSamples = 512;
   // The state's time for a PDU stamped `timestamp` received at `at`.
   double valid_time(std::uint32_t timestamp, Receipt at);
   // False when the PDU itself was unreadable (not just refused for its content).
