@@ -118,21 +118,43 @@ void FlightModel::command(const ActuatorCommands& c) {
 }
 
 void FlightModel::update_tc(const core::FrameContext& ctx) {
+  step_held_ = false;
   if (!model_ || state_.failed) return;
-  const double dt = 1.0 / rate_hz_;
   // Frame k ends at t_k = k / frameRate; step until the engine's time reaches it.
-  bool fresh = true;  // vehicle_ holds the state the first step starts from
-  while (static_cast<double>(steps_) * dt < ctx.time_s - 1e-9) {
+  frame_end_s_ = ctx.time_s;
+  fresh_ = true;  // vehicle_ holds the state the first step starts from
+  (void)run_steps();
+}
+
+bool FlightModel::continue_steps() {
+  if (!step_held_) return true;
+  step_held_ = false;
+  model_->step(state_, 1.0 / rate_hz_);  // the held step
+  ++steps_;
+  if (state_.failed) {
+    publish();
+    return true;
+  }
+  return run_steps();
+}
+
+bool FlightModel::run_steps() {
+  const double dt = 1.0 / rate_hz_;
+  while (static_cast<double>(steps_) * dt < frame_end_s_ - 1e-9) {
     if (step_observer_ != nullptr) {
-      if (!fresh) publish();
-      fresh = false;
-      step_observer_->before_step(*this, vehicle_);
+      if (!fresh_) publish();
+      fresh_ = false;
+      if (!step_observer_->before_step(*this, vehicle_)) {
+        step_held_ = true;
+        return false;
+      }
     }
     model_->step(state_, dt);
     ++steps_;
     if (state_.failed) break;
   }
   publish();
+  return true;
 }
 
 void FlightModel::publish() {

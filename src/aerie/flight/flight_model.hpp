@@ -32,6 +32,7 @@ class FlightModel final : public VehicleDynamics {
 
   void reset(core::Simulation& sim) override;
   void update_tc(const core::FrameContext& ctx) override;
+  bool continue_steps() override;
 
   // The vehicle interface.
   const VehicleState& vehicle_state() const override { return vehicle_; }
@@ -55,6 +56,8 @@ class FlightModel final : public VehicleDynamics {
 
  private:
   void publish();
+  // Steps until frame_end_s_ or until the observer holds a step; true when done.
+  bool run_steps();
 
   std::string aircraft_ = "aircraft/rascal110";
   double rate_hz_ = 120.0;
@@ -68,6 +71,8 @@ class FlightModel final : public VehicleDynamics {
   ActuatorCommands trim_commands_;
   double trim_pitch_rad_ = 0.0;
   std::uint64_t steps_ = 0;
+  double frame_end_s_ = 0.0;  // the frame being stepped ends here
+  bool fresh_ = true;         // vehicle_ holds the state the next step starts from
 };
 
 }  // namespace aerie::flight

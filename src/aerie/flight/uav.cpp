@@ -79,7 +79,7 @@ void UAV::reset(core::Simulation& sim, std::size_t index, std::uint16_t type_ind
   }
 }
 
-void UAV::update_tc(const core::FrameContext& ctx) {
+bool UAV::begin_tc(const core::FrameContext& ctx) {
   if (nav_ != nullptr && pilot_ != nullptr && (oca_ == nullptr || !oca_->has_waypoint())) {
     nav_->steer(state(), *pilot_);
   }
@@ -88,10 +88,19 @@ void UAV::update_tc(const core::FrameContext& ctx) {
   if (oca_ != nullptr) oca_->update_tc(ctx);
   if (dynamics_ != nullptr) {
     dynamics_->update_tc(ctx);
+    if (dynamics_->step_held()) return false;
   } else {
     integrate_constant_velocity(ctx.dt_s);
   }
   for (core::System* s : after_dynamics_) s->update_tc(ctx);
+  return true;
+}
+
+bool UAV::continue_tc(const core::FrameContext& ctx) {
+  if (dynamics_ == nullptr || !dynamics_->step_held()) return true;  // the frame is done
+  if (!dynamics_->continue_steps()) return false;
+  for (core::System* s : after_dynamics_) s->update_tc(ctx);
+  return true;
 }
 
 }  // namespace aerie::flight

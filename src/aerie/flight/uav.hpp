@@ -42,8 +42,16 @@ class UAV final : public core::Player {
   OnboardControlAgent* agent() const { return oca_; }
   Navigation* navigation() const { return nav_; }
 
+  // One frame, for a stage that runs several UAVs' frames together (lockstep hardware in the
+  // loop, from their players' StateSource): as update_tc, but false when the dynamics held a
+  // step (StepObserver); then continue_tc() until it returns true ends the frame (the held
+  // steps, then the systems after the dynamics), on the same thread and before the scheduler
+  // copies this UAV's state.
+  bool begin_tc(const core::FrameContext& ctx);
+  bool continue_tc(const core::FrameContext& ctx);
+
  protected:
-  void update_tc(const core::FrameContext& ctx) override;
+  void update_tc(const core::FrameContext& ctx) override { (void)begin_tc(ctx); }
 
  private:
   VehicleDynamics* dynamics_ = nullptr;

@@ -51,7 +51,12 @@ class StepObserver {
  public:
   virtual ~StepObserver() = default;
   // Before each step, with the state that step starts from; may call vehicle.command().
-  virtual void before_step(VehicleDynamics& vehicle, const VehicleState& state) = 0;
+  // Returns true to take the step now. False holds it: the dynamics' update_tc returns with
+  // the step not taken (step_held()), and whoever drives the observer finishes the frame later
+  // in the same frame, on the same thread, with continue_steps(). Hardware in the loop holds
+  // a step while its autopilot answers, so that several UAVs' round trips overlap; an observer
+  // that nobody drives so must return true.
+  virtual bool before_step(VehicleDynamics& vehicle, const VehicleState& state) = 0;
 };
 
 // A vehicle's dynamics system (the UAV's `dynamicsModel`). FlightModel is one.
@@ -74,8 +79,15 @@ class VehicleDynamics : public core::System {
   // One observer (or none) called before each step; set during set-up (engage).
   void set_step_observer(StepObserver* observer) { step_observer_ = observer; }
 
+  // After the observer held a step (before_step returned false): takes that step and the
+  // frame's remaining ones, asking the observer before each. False when it held one again;
+  // true when the frame's steps are done and the state is published.
+  virtual bool continue_steps() { return true; }
+  bool step_held() const { return step_held_; }
+
  protected:
   StepObserver* step_observer_ = nullptr;
+  bool step_held_ = false;
 };
 
 }  // namespace aerie::flight

@@ -11,7 +11,7 @@ add_custom_command(OUTPUT ${wmm_cpp}
 # OBJECT library does not carry the objects of the OBJECT libraries it links (flight): a
 # target using hil links aerie_flight too.
 add_library(aerie_hil OBJECT magnetic_model.cpp sensors.cpp mavlink_link.cpp hil_service.cpp
-  pixhawk_ap.cpp ${wmm_cpp})
+  lockstep_stage.cpp pixhawk_ap.cpp ${wmm_cpp})
 add_library(aerie::hil ALIAS aerie_hil)
 aerie_module_includes(aerie_hil hil)
 target_link_libraries(aerie_hil PUBLIC aerie_base aerie_fdm aerie_io aerie_mavlink aerie_core aerie_flight
@@ -53,7 +53,8 @@ endblock()
 # alone (the pty serial link is tested against test_peer.hpp: the stand-in would need a pty
 # pair bridged by another program); in lockstep
 # over one link the same run twice gives the same trajectory; the autopilot killed mid-flight
-# and restarted: failsafe, the run goes on, the autopilot takes over again.
+# and restarted: failsafe, the run goes on, the autopilot takes over again. Ports 35582-35589:
+# demo 4's lockstep test.
 if(AERIE_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/apps/autopilot/CMakeLists.txt)
   set(e2e sh ${CMAKE_CURRENT_SOURCE_DIR}/test/e2e_standin.sh $<TARGET_FILE:aerie>
       $<TARGET_FILE:aerie-autopilot>)
@@ -86,6 +87,12 @@ if(AERIE_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/apps/autopilot/CMakeLists.tx
   aerie_expect(hil.e2e_standin_lockstep_repeats 0 "flying.*flying.*same trajectory"
     sh ${CMAKE_CURRENT_SOURCE_DIR}/test/e2e_lockstep_twice.sh $<TARGET_FILE:aerie>
     $<TARGET_FILE:aerie-autopilot> ${out}_lockstep 35580 ${demo3})
+  # Demo 4's eight HIL UAVs, stepped together by the LockstepStage: the same run twice.
+  aerie_expect(hil.e2e_standin_lockstep_repeats_8_uavs 0
+    "uav207: PixhawkAP.*flying.*same trajectory"
+    env INSTANCES=8 DURATION=30 sh ${CMAKE_CURRENT_SOURCE_DIR}/test/e2e_lockstep_twice.sh
+    $<TARGET_FILE:aerie> $<TARGET_FILE:aerie-autopilot> ${out}_lockstep8 35582
+    ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo4.epp -D HIL_COUNT=8)
   aerie_expect(hil.e2e_standin_killed_and_restarted 0
     "link lost.*failsafe loiter.*link back.*flying, link connected.*1 link losses, 1 recoveries.*UAVs lost: 0"
     env KILL_AFTER=5 RESTART_AFTER=1 ${e2e} ${out}_killed

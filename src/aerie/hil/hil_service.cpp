@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -89,6 +90,17 @@ std::string HilService::summary_json() const {
 std::string HilService::report() const {
   std::string out;
   for (const PixhawkAP* ap : enrolled_) out += ap->name() + ": " + ap->report_line() + "\n";
+  const LockstepStage::Stats s = lockstep_stage_.stats();
+  if (s.rounds > 0) {
+    // How much the lockstep waits overlapped: answers awaited together per round.
+    std::ostringstream line;
+    line.precision(3);
+    line << "lockstep: " << lockstep_stage_.size() << " UAVs stepped together, " << s.held_steps
+         << " steps waited for their autopilot in " << s.rounds << " rounds ("
+         << static_cast<double>(s.held_steps) / static_cast<double>(s.rounds)
+         << " answers awaited together)\n";
+    out += line.str();
+  }
   return out;
 }
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "aerie/core/service.hpp"
+#include "aerie/hil/lockstep_stage.hpp"
 #include "aerie/hil/mavlink_link.hpp"
 #include "aerie/io/io_service.hpp"
 
@@ -56,6 +57,9 @@ class HilService final : public core::Service {
   // Any thread: wakes the pump now (a lockstep UAV that is about to wait).
   void kick();
 
+  // Steps the lockstep UAVs of each time-critical worker together (lockstep_stage.hpp).
+  LockstepStage& lockstep_stage() { return lockstep_stage_; }
+
  private:
   void pump();
   void print_logs();
@@ -72,6 +76,7 @@ class HilService final : public core::Service {
   std::mutex log_mutex_;
   std::vector<std::string> log_lines_;
   std::thread pump_;
+  LockstepStage lockstep_stage_;
 };
 
 }  // namespace aerie::hil

@@ -99,8 +99,13 @@ void MavlinkLink::flush() {
   sending_.clear();
 }
 
-bool MavlinkLink::latest_controls(ReceivedControls& out) const {
-  const std::unique_lock lock(in_mutex_, std::try_to_lock);
+bool MavlinkLink::latest_controls(ReceivedControls& out, bool wait) const {
+  std::unique_lock lock(in_mutex_, std::defer_lock);
+  if (wait) {
+    lock.lock();
+  } else {
+    (void)lock.try_lock();
+  }
   if (!lock.owns_lock() || !have_controls_) return false;
   out = controls_;
   return true;

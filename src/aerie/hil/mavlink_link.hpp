@@ -84,8 +84,9 @@ class MavlinkLink final {
   // Pump thread: hands what was queued to the transport.
   void flush();
 
-  // Any thread, never waits: false when no answer came yet or the I/O thread holds it.
-  bool latest_controls(ReceivedControls& out) const;
+  // Any thread: false when no answer came yet. Without `wait`, never waits: false also when
+  // the I/O thread holds it at this instant; lockstep waits for it.
+  bool latest_controls(ReceivedControls& out, bool wait = false) const;
   std::uint64_t answers() const { return answers_.load(std::memory_order_acquire); }
   // steady_ns() when the last answer arrived (0: none yet).
   std::int64_t last_answer_wall_ns() const {

@@ -12,6 +12,7 @@
 #include "aerie/core/player.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/edl/source.hpp"
+#include "aerie/flight/uav.hpp"
 #include "aerie/hil/hil_service.hpp"
 #include "aerie/io/url.hpp"
 
@@ -206,6 +207,10 @@ void PixhawkAP::reset(core::Simulation& sim) {
   in_flight_ = false;
   upload_ = Upload::Idle;
   mission_mode_sent_ = false;
+  // Lockstep UAVs step together, their autopilots' round trips overlapping (lockstep_stage.hpp).
+  auto* uav = dynamic_cast<flight::UAV*>(owner());
+  if (lockstep_ && uav != nullptr && uav->pilot() == this)
+    service_->lockstep_stage().enroll(*uav, *this, sim.tc_threads());
 }
 
 void PixhawkAP::engage(flight::VehicleDynamics& vehicle) {
@@ -293,7 +298,7 @@ flight::ActuatorCommands PixhawkAP::map_controls(const ReceivedControls& c) cons
   return out;
 }
 
-void PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) {
+bool PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) {
   const auto time_us = static_cast<std::uint64_t>(std::llround(state.time_s * 1e6));
   std::int64_t deadline = 0;
   const bool first = lockstep_ && !synced_ && !connect_tried_ && connect_timeout_s_ > 0.0;
@@ -343,24 +348,41 @@ void PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::Vehi
     if (link_->answers() > 0) synced_ = true;
     if (synced_ && waiting_ && !link_->answered(time_us)) {
       ++counters_.lockstep_waits;
-      service_->kick();
-      if (!link_->wait_for_answer(time_us, lockstep_timeout_s_)) {
-        ++counters_.lockstep_timeouts;
-        // Late, not gone, until linkTimeout of wall time has passed without an answer: then
-        // the link is lost and steps stop waiting until it answers again (update_tc).
-        const double silent_s =
-            static_cast<double>(steady_ns() - link_->last_answer_wall_ns()) * 1e-9;
-        if (silent_s > link_timeout_s_) {
-          waiting_ = false;
-          silent_ = true;
-        }
-      }
+      held_time_us_ = time_us;
+      if (driven_) return false;  // the LockstepStage waits, with the other UAVs' answers
+      wait_for_answer_to(time_us);
     }
   }
-  if (phase_ == Phase::Flying) {
-    ReceivedControls c;
-    if (link_->latest_controls(c)) vehicle.command(map_controls(c));
+  apply_answer(vehicle);
+  return true;
+}
+
+void PixhawkAP::finish_held_step() {
+  wait_for_answer_to(held_time_us_);
+  apply_answer(*vehicle());
+}
+
+void PixhawkAP::wait_for_answer_to(std::uint64_t time_us) {
+  if (link_->answered(time_us)) return;  // it came meanwhile (a held step): no system call
+  service_->kick();
+  if (!link_->wait_for_answer(time_us, lockstep_timeout_s_)) {
+    ++counters_.lockstep_timeouts;
+    // Late, not gone, until linkTimeout of wall time has passed without an answer: then
+    // the link is lost and steps stop waiting until it answers again (update_tc).
+    const double silent_s = static_cast<double>(steady_ns() - link_->last_answer_wall_ns()) * 1e-9;
+    if (silent_s > link_timeout_s_) {
+      waiting_ = false;
+      silent_ = true;
+    }
   }
+}
+
+void PixhawkAP::apply_answer(flight::VehicleDynamics& vehicle) {
+  if (phase_ != Phase::Flying) return;
+  // In lockstep wait for the I/O thread if it holds the answer at this instant (it is busy
+  // for microseconds): a step that skipped the answer would not repeat.
+  ReceivedControls c;
+  if (link_->latest_controls(c, lockstep_)) vehicle.command(map_controls(c));
 }
 
 void PixhawkAP::command(std::uint16_t cmd, std::array<float, 7> p) {
@@ -618,7 +640,8 @@ void PixhawkAP::update_tc(const core::FrameContext& ctx) {
   // (no such bit in lockstep) the heartbeat decides. In its mode: the heartbeat, or a
   // DO_SET_MODE accepted since.
   ReceivedControls answer;
-  const bool have_answer = alive && link_->latest_controls(answer) && !answer.from_hil_controls;
+  const bool have_answer =
+      alive && link_->latest_controls(answer, lockstep_) && !answer.from_hil_controls;
   const bool armed_now = have_answer ? (answer.mode & mavlink::mav_mode_flag::kSafetyArmed) != 0
                                      : use_heartbeat && hb.armed();
   switch (phase_) {

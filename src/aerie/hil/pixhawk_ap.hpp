@@ -96,8 +96,17 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   // The same as JSON, for the run summary.
   nlohmann::json summary() const;
 
+  // Lockstep, for the HilService's LockstepStage (lockstep_stage.hpp): from now on a step
+  // whose answer has not come is held (StepObserver) instead of waited for here, and
+  // finish_held_step() waits for that answer and applies it; the stage then continues the
+  // vehicle's steps. Set-up / the UAV's time-critical thread.
+  void drive_steps() { driven_ = true; }
+  void finish_held_step();
+
  private:
-  void before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) override;
+  bool before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) override;
+  void wait_for_answer_to(std::uint64_t time_us);
+  void apply_answer(flight::VehicleDynamics& vehicle);
   void handle_events(double now_s);
   void count_acknowledged(std::int64_t ack_wall_ns);
   void send_heartbeat();
@@ -161,6 +170,8 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   bool mode_accepted_ = false;  // DO_SET_MODE accepted while holding  // lockstep: no answer for
                                 // linkTimeout of wall time
   bool mission_mode_sent_ = false;
+  bool driven_ = false;             // lockstep: steps held for the LockstepStage
+  std::uint64_t held_time_us_ = 0;  // the sensor time whose answer a held step waits for
   flight::ActuatorCommands held_commands_;
   // Waypoint on the wire.
   flight::DynamicWaypoint sent_;

@@ -1,14 +1,24 @@
 #!/bin/sh
-# The same lockstep run twice against a fresh aerie-autopilot on one TCP link; prints "same
-# trajectory" when the two --trajectories files are identical byte for byte. The lockstep
-# timeout is long: a step that stops waiting (counted in the report) breaks the lockstep, and
-# a loaded CI machine can be slower than the default 0.1 s.
-#   e2e_lockstep_twice.sh AERIE AUTOPILOT OUT PORT SCENARIO
+# The same lockstep run twice against fresh aerie-autopilot instances, each UAV on one TCP link;
+# prints "same trajectory" when the two --trajectories files are identical byte for byte. The
+# lockstep timeout is long: a step that stops waiting (counted in the report) breaks the
+# lockstep, and a loaded CI machine can be slower than the default 0.1 s.
+#   e2e_lockstep_twice.sh AERIE AUTOPILOT OUT PORT SCENARIO [AERIE ARGS...]
+# The stand-ins send everything on that link (--command-link link), heartbeats too: the first
+# step waits for one. INSTANCES=N runs N stand-ins (aerie-autopilot --instances N, on PORT + i)
+# for demo 4's N HIL UAVs (give -D HIL_COUNT=N); each must report no lockstep timeout.
+# DURATION: simulated seconds (60).
 aerie=$1 autopilot=$2 out=$3 port=$4 scenario=$5
+shift 5
+n=${INSTANCES:-1}
 here=$(dirname "$0")
 for run in a b; do
-  sh "$here/e2e_standin.sh" "$aerie" "$autopilot" "${out}_$run" "--link tcpout://127.0.0.1:$port" \
-    --fast --duration 60 --quiet -D LOCKSTEP_TIMEOUT=5 -D "HIL_LINK=\"tcpin://127.0.0.1:$port\"" -D 'HIL_COMMAND_LINK=""' \
-    --trajectories "${out}_$run.csv" "$scenario" | grep "PixhawkAP.*(0 timed out)" || exit 1
+  sh "$here/e2e_standin.sh" "$aerie" "$autopilot" "${out}_$run" \
+    "--link tcpout://127.0.0.1:$port --command-link link --instances $n" \
+    --fast --duration "${DURATION:-60}" --quiet -D LOCKSTEP_TIMEOUT=5 \
+    -D "HIL_LINK=\"tcpin://127.0.0.1:$port\"" -D 'HIL_COMMAND_LINK=""' \
+    --trajectories "${out}_$run.csv" "$@" "$scenario" > "${out}_$run.log" || { cat "${out}_$run.log"; exit 1; }
+  grep "PixhawkAP.*(0 timed out)" "${out}_$run.log"
+  [ "$(grep -c "PixhawkAP.*(0 timed out)" "${out}_$run.log")" -eq "$n" ] || exit 1
 done
 cmp "${out}_a.csv" "${out}_b.csv" && echo "same trajectory"

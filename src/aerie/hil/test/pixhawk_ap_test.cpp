@@ -23,6 +23,7 @@
 #include "aerie/core/scenario.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/flight/uav.hpp"
+#include "aerie/hil/hil_service.hpp"
 #include "aerie/hil/magnetic_model.hpp"
 #include "aerie/hil/test/test_peer.hpp"
 
@@ -215,6 +216,71 @@ TEST(PixhawkAP, LockstepRunsRepeatExactly) {
   const auto b = lockstep_trajectory({34566, 0});
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(a, b);
+}
+
+// Several lockstep UAVs, each on its own link and peer, at `tc_threads`: with one thread the
+// LockstepStage steps the three together (their waits overlap); with three each worker has
+// one UAV, stepped alone as before. Returns the UAVs' tracks and the stage's figures.
+struct GroupRun {
+  std::vector<double> track;
+  LockstepStage::Stats stats;
+};
+GroupRun lockstep_group_trajectory(int first_port, int tc_threads) {
+  constexpr int kUavs = 3;
+  std::vector<std::unique_ptr<test::TestPeer>> peers;
+  std::string players;
+  for (int i = 0; i < kUavs; ++i) {
+    const std::string port = std::to_string(first_port + i);
+    peers.push_back(std::make_unique<test::TestPeer>("tcpout://127.0.0.1:" + port, "",
+                                                     static_cast<std::uint8_t>(i + 1)));
+    players += "  p" + std::to_string(i + 1) + ": ( UAV id: " + std::to_string(i + 1) +
+               " initAlt: ( Feet 14000 ) initHeading: ( Degrees " + std::to_string(40 * i) +
+               " ) initXPos: ( Meters " + std::to_string(300 * i) +
+               " ) initVelocity: ( Knots 45 )\n"
+               "    dynamicsModel: ( FlightModel aircraft: \"aircraft/rascal110\" rate: ( Hertz "
+               "250 ) )\n"
+               "    pilot: ( PixhawkAP link: \"tcpin://127.0.0.1:" +
+               port + "\" systemId: " + std::to_string(i + 1) +
+               " lockstep: true lockstepTimeout: ( Seconds 5 ) connectTimeout: ( Seconds 5 ) "
+               ") )\n";
+  }
+  const std::string text =
+      "( Station simulation: ( Simulation latitude: ( Degrees 39.0 ) longitude: ( Degrees "
+      "-104.9 ) frameRate: ( Hertz 50 ) numTcThreads: " +
+      std::to_string(tc_threads) + " numBgThreads: 0 players: {\n" + players + "} ) )\n";
+  auto run = start_text(text, "lockstep: true");
+  GroupRun out;
+  for (int k = 0; k < 300; ++k) {
+    run->frames(1);
+    for (core::Player* p : run->sim().players()) {
+      out.track.push_back(p->state().pos_ned_m.x);
+      out.track.push_back(p->state().pos_ned_m.y);
+      out.track.push_back(p->state().alt_m);
+      out.track.push_back(p->state().phi_rad);
+    }
+  }
+  for (core::Player* p : run->sim().players()) {
+    const auto& ap = *dynamic_cast<PixhawkAP*>(dynamic_cast<flight::UAV*>(p)->pilot());
+    EXPECT_EQ(ap.phase(), PixhawkAP::Phase::Flying) << ap.report_line();
+    EXPECT_EQ(ap.counters().lockstep_timeouts, 0U) << ap.report_line();
+  }
+  out.stats = run->sim().service<HilService>().lockstep_stage().stats();
+  return out;
+}
+
+// Stepped together or one by one, each UAV flies the same trajectory; together twice, too.
+TEST(PixhawkAP, LockstepUavsSteppedTogetherRepeatExactly) {
+  const GroupRun together = lockstep_group_trajectory(34570, 1);
+  const GroupRun again = lockstep_group_trajectory(34573, 1);
+  const GroupRun alone = lockstep_group_trajectory(34576, 3);
+  ASSERT_EQ(together.track.size(), 300U * 3U * 4U);
+  EXPECT_EQ(together.track, again.track);
+  EXPECT_EQ(together.track, alone.track);
+  // Together, each round awaited the three UAVs' answers: 5 rounds a frame, not 15.
+  EXPECT_GT(together.stats.rounds, 0U);
+  EXPECT_GE(together.stats.held_steps, 3 * together.stats.rounds - together.stats.group_frames);
+  // One UAV a worker: every round awaited one answer.
+  EXPECT_EQ(alone.stats.held_steps, alone.stats.rounds);
 }
 
 TEST(PixhawkAP, LostPeerFailsOverAndRecovers) {

@@ -132,6 +132,7 @@ class TestPeer {
         ask.param1 = static_cast<float>(mavlink::HilStateQuaternion::kId);
         ask.param2 = 5000.0F;
         send_command(ask);
+        heartbeat();  // the simulator waits for one after the first answer
       }
       mavlink::HilActuatorControls c;
       c.time_usec = s.time_usec;
