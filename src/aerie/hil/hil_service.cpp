@@ -60,6 +60,7 @@ MavlinkLink& HilService::link(const std::string& url, std::uint8_t own_system,
   if (started_) link->open(io_);
   MavlinkLink& ref = *link;
   links_.emplace(url, std::make_pair(user, std::move(link)));
+  pumped_.push_back(&ref);
   return ref;
 }
 
@@ -134,8 +135,11 @@ void HilService::pump() {
   while (!stop_) {
     wake_.wait_for(lock, std::chrono::microseconds(200), [this] { return kicked_ || stop_; });
     kicked_ = false;
-    for (auto& [url, entry] : links_) entry.second->flush();
+    for (MavlinkLink* link : pumped_) link->flush();  // nothing to do costs an atomic a link
+    // Printing may block on the console: not while a time-critical thread may want to kick.
+    lock.unlock();
     print_logs();
+    lock.lock();
   }
 }
 

@@ -72,6 +72,7 @@ class HilService final : public core::Service {
   bool started_ = false;
   bool handler_added_ = false;
   std::map<std::string, std::pair<std::string, std::unique_ptr<MavlinkLink>>> links_;
+  std::vector<MavlinkLink*> pumped_;  // every link of links_, in a vector the pump runs through
   std::vector<const PixhawkAP*> enrolled_;
   std::mutex log_mutex_;
   std::vector<std::string> log_lines_;

@@ -48,6 +48,7 @@ void LockstepStage::run(const core::FrameContext& ctx, Member& m) {
     m.done_frame = ctx.frame;
     if (!m.uav->begin_tc(ctx)) {
       do {
+        if (!m.pilot->held_step_answered()) m.pilot->flush_links();
         m.pilot->finish_held_step();
       } while (!m.uav->continue_tc(ctx));
     }
@@ -72,6 +73,12 @@ void LockstepStage::run(const core::FrameContext& ctx, Member& m) {
     stats.held_steps += held.size();
     std::size_t kept = 0;
     for (Member* x : held) {
+      if (!x->pilot->held_step_answered()) {
+        // About to wait: send what every UAV of the group queued since (their next sensors),
+        // so their answers come while this one's does. The transports' first send wakes the
+        // I/O thread: the one system call of the wait besides the wait itself.
+        for (Member* y : groups_[w]) y->pilot->flush_links();
+      }
       x->pilot->finish_held_step();
       if (!x->uav->continue_tc(ctx)) held[kept++] = x;
     }

@@ -90,13 +90,13 @@ MavlinkLink::~MavlinkLink() {
 
 void MavlinkLink::flush() {
   if (!opened_.load(std::memory_order_acquire)) return;
-  {
-    const std::lock_guard lock(out_mutex_);
-    if (outbox_.empty()) return;
-    sending_.swap(outbox_);
-  }
-  transport_->send(sending_);
-  sending_.clear();
+  if (!pending_.exchange(false, std::memory_order_acq_rel)) return;
+  // The transport copies the bytes into its queue: hand them over under the lock, so that
+  // the pump and a lockstep UAV may both flush.
+  const std::lock_guard lock(out_mutex_);
+  if (outbox_.empty()) return;
+  transport_->send(outbox_);
+  outbox_.clear();
 }
 
 bool MavlinkLink::latest_controls(ReceivedControls& out, bool wait) const {

@@ -80,8 +80,10 @@ class MavlinkLink final {
     const std::span<const std::uint8_t> frame = encoder_.encode(message);
     outbox_.insert(outbox_.end(), frame.begin(), frame.end());
     ++frames_queued_;
+    pending_.store(true, std::memory_order_release);
   }
-  // Pump thread: hands what was queued to the transport.
+  // The pump thread, or a lockstep UAV about to wait: hands what was queued to the transport
+  // (whose I/O thread writes it); returns at once, without a lock, when nothing was.
   void flush();
 
   // Any thread: false when no answer came yet. Without `wait`, never waits: false also when
@@ -127,7 +129,7 @@ class MavlinkLink final {
   std::mutex out_mutex_;
   mavlink::Encoder encoder_;
   std::vector<std::uint8_t> outbox_;
-  std::vector<std::uint8_t> sending_;  // pump thread only
+  std::atomic<bool> pending_{false};  // outbox_ has bytes
   std::uint64_t frames_queued_ = 0;
 
   mavlink::Parser parser_;           // I/O thread only

@@ -350,21 +350,26 @@ bool PixhawkAP::before_step(flight::VehicleDynamics& vehicle, const flight::Vehi
       ++counters_.lockstep_waits;
       held_time_us_ = time_us;
       if (driven_) return false;  // the LockstepStage waits, with the other UAVs' answers
-      wait_for_answer_to(time_us);
+      wait_for_answer_to(time_us, true);
     }
   }
   apply_answer(vehicle);
   return true;
 }
 
+void PixhawkAP::flush_links() {
+  link_->flush();
+  if (command_link_ != link_) command_link_->flush();
+}
+
 void PixhawkAP::finish_held_step() {
-  wait_for_answer_to(held_time_us_);
+  wait_for_answer_to(held_time_us_, false);
   apply_answer(*vehicle());
 }
 
-void PixhawkAP::wait_for_answer_to(std::uint64_t time_us) {
+void PixhawkAP::wait_for_answer_to(std::uint64_t time_us, bool kick) {
   if (link_->answered(time_us)) return;  // it came meanwhile (a held step): no system call
-  service_->kick();
+  if (kick) service_->kick();
   if (!link_->wait_for_answer(time_us, lockstep_timeout_s_)) {
     ++counters_.lockstep_timeouts;
     // Late, not gone, until linkTimeout of wall time has passed without an answer: then

@@ -101,11 +101,18 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   // finish_held_step() waits for that answer and applies it; the stage then continues the
   // vehicle's steps. Set-up / the UAV's time-critical thread.
   void drive_steps() { driven_ = true; }
+  // The answer a held step waits for has come.
+  bool held_step_answered() const { return link_->answered(held_time_us_); }
+  // Hands the messages queued on this UAV's links to their transports now (the stage does it
+  // before it waits, instead of kicking the pump).
+  void flush_links();
   void finish_held_step();
 
  private:
   bool before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) override;
-  void wait_for_answer_to(std::uint64_t time_us);
+  // Waits for the answer to the sensor message of time_us; `kick`: wake the pump first (else
+  // the caller has flushed the links).
+  void wait_for_answer_to(std::uint64_t time_us, bool kick);
   void apply_answer(flight::VehicleDynamics& vehicle);
   void handle_events(double now_s);
   void count_acknowledged(std::int64_t ack_wall_ns);
