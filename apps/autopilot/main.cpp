@@ -7,7 +7,8 @@
 // Instance i adds i to both ports and to the system id, as PX4 SITL instances do; the defaults
 // are PX4 SITL instance 0's (what scenarios/thesis/demo3.epp listens for). With
 // --command-link link, commands share the sensor link (as on a USB Pixhawk). Every link is an io
-// transport, so serial:///dev/pts/N:57600 works too (one instance). Prints one line per link
+// transport, so serial:///dev/ttyACM0:921600 works too: instance i opens the device whose name
+// ends in the number plus i (ttyACM1, ...), e.g. one of a socat pty pair each. Prints one line per link
 // state change; SIGINT/SIGTERM stop it cleanly with a summary per instance.
 #include <CLI/CLI.hpp>
 
@@ -18,6 +19,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -63,9 +65,15 @@ std::string shifted(const std::string& url, int i, const char* option) {
   if (!parsed) throw std::invalid_argument(std::string(option) + ": " + parsed.error);
   aerie::io::Endpoint e = *parsed.endpoint;
   if (e.is_serial()) {
-    if (i > 0)
-      throw std::invalid_argument(std::string(option) + ": a serial link takes one instance");
-    return url;
+    if (i == 0) return url;
+    // One device an instance: the number its name ends in, plus i (ttyACM0, ttyACM1, ...).
+    const std::size_t digits = e.device.find_last_not_of("0123456789") + 1;
+    if (digits == e.device.size())
+      throw std::invalid_argument(std::string(option) + ": " + e.device +
+                                  " does not end in a number that instances could count up");
+    e.device = e.device.substr(0, digits) + std::to_string(std::stoul(e.device.substr(digits)) +
+                                                           static_cast<unsigned long>(i));
+    return aerie::io::to_url(e);
   }
   if (e.port + i > 65535) throw std::invalid_argument(std::string(option) + ": port past 65535");
   e.port = static_cast<std::uint16_t>(e.port + i);
@@ -123,7 +131,7 @@ int main(int argc, char** argv) {
       if (!command_url.empty()) inst->command_url = shifted(command_url, i, "--command-link");
       all.push_back(std::move(inst));
     }
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::logic_error& e) {
     std::cerr << "aerie-autopilot: " << e.what() << '\n';
     return 2;
   }

@@ -50,9 +50,8 @@ endblock()
 # End to end with the stand-in autopilot (apps/autopilot), as separate processes on real
 # sockets: demo 3's swarming UAV flown by aerie-autopilot to the dynamic waypoints of its
 # Reynolds agent with each waypoint method (TCP sensor link, UDP command link), and over UDP
-# alone (the pty serial link is tested against test_peer.hpp: the stand-in would need a pty
-# pair bridged by another program); in lockstep
-# over one link the same run twice gives the same trajectory; the autopilot killed mid-flight
+# alone, and over a socat pair of pseudo-terminals (a serial cable, test/e2e_pty.sh); in
+# lockstep over one link the same run twice gives the same trajectory; the autopilot killed mid-flight
 # and restarted: failsafe, the run goes on, the autopilot takes over again. Ports 35582-35589:
 # demo 4's lockstep test.
 if(AERIE_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/apps/autopilot/CMakeLists.txt)
@@ -87,6 +86,32 @@ if(AERIE_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/apps/autopilot/CMakeLists.tx
   aerie_expect(hil.e2e_standin_lockstep_repeats 0 "flying.*flying.*same trajectory"
     sh ${CMAKE_CURRENT_SOURCE_DIR}/test/e2e_lockstep_twice.sh $<TARGET_FILE:aerie>
     $<TARGET_FILE:aerie-autopilot> ${out}_lockstep 35580 ${demo3})
+  # Over a serial cable: a socat pair of pseudo-terminals (test/e2e_pty.sh), everything on the
+  # one link as over USB; each waypoint method, and lockstep twice, alone and with 4 UAVs.
+  set(pty bash ${CMAKE_CURRENT_SOURCE_DIR}/test/e2e_pty.sh)
+  foreach(method reposition mission offboard)
+    set(acked "\"waypointsAcknowledged\": [1-9]")
+    if(method STREQUAL offboard)
+      set(acked "\"waypointsSent\": [1-9]")
+    endif()
+    aerie_expect(hil.e2e_standin_serial_${method} 0
+      "flying, link connected.*\"handovers\": 1,.*\"link\": \"serial://[^\"]*/sim0:921600\",.*\"meanBearingErrorDeg\": ([0-9]|[1-3][0-9]|4[0-4])[.,].*${acked}"
+      ${pty} 1 ${e2e} ${out}_serial_${method}
+      "--link serial://@PTY@/ap0:921600 --command-link link"
+      --fast --duration 60 -D WAYPOINT_METHOD=${method}
+      -D HIL_LINK="serial://@PTY@/sim0:921600" -D HIL_COMMAND_LINK="" ${demo3})
+  endforeach()
+  aerie_expect(hil.e2e_standin_serial_lockstep_repeats 0 "flying.*flying.*same trajectory"
+    env PTY_PAIRS=1 AP_LINK=serial://@PTY@/ap0:921600 SIM_LINK=serial://@PTY@/sim0:921600
+    sh ${CMAKE_CURRENT_SOURCE_DIR}/test/e2e_lockstep_twice.sh $<TARGET_FILE:aerie>
+    $<TARGET_FILE:aerie-autopilot> ${out}_serial_lockstep 0 ${demo3})
+  aerie_expect(hil.e2e_standin_serial_lockstep_repeats_4_uavs 0
+    "uav203: PixhawkAP serial.*flying.*same trajectory"
+    env PTY_PAIRS=4 INSTANCES=4 DURATION=30 AP_LINK=serial://@PTY@/ap0:921600
+    SIM_LINK=serial://@PTY@/sim0:921600
+    sh ${CMAKE_CURRENT_SOURCE_DIR}/test/e2e_lockstep_twice.sh $<TARGET_FILE:aerie>
+    $<TARGET_FILE:aerie-autopilot> ${out}_serial_lockstep4 0
+    ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo4.epp -D HIL_COUNT=4)
   # Demo 4's eight HIL UAVs, stepped together by the LockstepStage: the same run twice.
   aerie_expect(hil.e2e_standin_lockstep_repeats_8_uavs 0
     "uav207: PixhawkAP.*flying.*same trajectory"

@@ -32,12 +32,19 @@ std::int32_t deg_e7(double rad) {
   return static_cast<std::int32_t>(std::lround(units::rad_to_deg(rad) * 1e7));
 }
 
-// The URL of PX4 instance `instance`: the port moved up by it.
+// The URL of PX4 instance `instance`: the port moved up by it; a serial device's name ends in
+// a number, moved up by it (ttyACM0, ttyACM1, ...: as aerie-autopilot --instances counts).
 std::string shifted_url(const std::string& url, long instance) {
   io::ParsedUrl parsed = io::parse_url(url);
   if (!parsed) throw std::invalid_argument(url + ": " + parsed.error);
   io::Endpoint e = *parsed.endpoint;
-  if (e.is_serial()) throw std::invalid_argument(url + ": firstId numbers network links only");
+  if (e.is_serial()) {
+    const std::size_t stem = e.device.find_last_not_of("0123456789") + 1;
+    if (stem == e.device.size())
+      throw std::invalid_argument(url + ": with firstId the device name ends in a number");
+    e.device = e.device.substr(0, stem) + std::to_string(std::stol(e.device.substr(stem)) + instance);
+    return io::to_url(e);
+  }
   if (e.port + instance > 65535) throw std::invalid_argument(url + ": port out of range");
   e.port = static_cast<std::uint16_t>(e.port + instance);
   return io::to_url(e);

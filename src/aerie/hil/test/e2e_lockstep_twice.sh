@@ -11,12 +11,18 @@
 aerie=$1 autopilot=$2 out=$3 port=$4 scenario=$5
 shift 5
 n=${INSTANCES:-1}
+# AP_LINK / SIM_LINK: other links than TCP on PORT (serial ones over pty pairs, e2e_pty.sh).
+ap_link=${AP_LINK:-tcpout://127.0.0.1:$port}
+sim_link=${SIM_LINK:-tcpin://127.0.0.1:$port}
 here=$(dirname "$0")
+# PTY_PAIRS=N: each run beside N fresh socat pty pairs (e2e_pty.sh; @PTY@ in the links).
+wrap=""
+[ -n "$PTY_PAIRS" ] && wrap="bash $here/e2e_pty.sh $PTY_PAIRS"
 for run in a b; do
-  sh "$here/e2e_standin.sh" "$aerie" "$autopilot" "${out}_$run" \
-    "--link tcpout://127.0.0.1:$port --command-link link --instances $n" \
+  $wrap sh "$here/e2e_standin.sh" "$aerie" "$autopilot" "${out}_$run" \
+    "--link $ap_link --command-link link --instances $n" \
     --fast --duration "${DURATION:-60}" --quiet -D LOCKSTEP_TIMEOUT=5 \
-    -D "HIL_LINK=\"tcpin://127.0.0.1:$port\"" -D 'HIL_COMMAND_LINK=""' \
+    -D "HIL_LINK=\"$sim_link\"" -D 'HIL_COMMAND_LINK=""' \
     --trajectories "${out}_$run.csv" "$@" "$scenario" > "${out}_$run.log" || { cat "${out}_$run.log"; exit 1; }
   grep "PixhawkAP.*(0 timed out)" "${out}_$run.log"
   [ "$(grep -c "PixhawkAP.*(0 timed out)" "${out}_$run.log")" -eq "$n" ] || exit 1
