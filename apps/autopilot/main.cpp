@@ -8,8 +8,8 @@
 // are PX4 SITL instance 0's (what scenarios/thesis/demo3.epp listens for). With
 // --command-link link, commands share the sensor link (as on a USB Pixhawk). Every link is an io
 // transport, so serial:///dev/ttyACM0:921600 works too: instance i opens the device whose name
-// ends in the number plus i (ttyACM1, ...), e.g. one of a socat pty pair each. Prints one line per link
-// state change; SIGINT/SIGTERM stop it cleanly with a summary per instance.
+// ends in the number plus i (ttyACM1, ...), e.g. one of a socat pty pair each. Prints one line per
+// link state change; SIGINT/SIGTERM stop it cleanly with a summary per instance.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -71,8 +71,8 @@ std::string shifted(const std::string& url, int i, const char* option) {
     if (digits == e.device.size())
       throw std::invalid_argument(std::string(option) + ": " + e.device +
                                   " does not end in a number that instances could count up");
-    e.device = e.device.substr(0, digits) + std::to_string(std::stoul(e.device.substr(digits)) +
-                                                           static_cast<unsigned long>(i));
+    e.device = e.device.substr(0, digits) +
+               std::to_string(std::stoul(e.device.substr(digits)) + static_cast<unsigned long>(i));
     return aerie::io::to_url(e);
   }
   if (e.port + i > 65535) throw std::invalid_argument(std::string(option) + ": port past 65535");

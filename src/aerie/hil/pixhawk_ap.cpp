@@ -42,7 +42,8 @@ std::string shifted_url(const std::string& url, long instance) {
     const std::size_t stem = e.device.find_last_not_of("0123456789") + 1;
     if (stem == e.device.size())
       throw std::invalid_argument(url + ": with firstId the device name ends in a number");
-    e.device = e.device.substr(0, stem) + std::to_string(std::stol(e.device.substr(stem)) + instance);
+    e.device =
+        e.device.substr(0, stem) + std::to_string(std::stol(e.device.substr(stem)) + instance);
     return io::to_url(e);
   }
   if (e.port + instance > 65535) throw std::invalid_argument(url + ": port out of range");
