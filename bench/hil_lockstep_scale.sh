@@ -83,7 +83,7 @@ for k in "${ks[@]}"; do
     flying=$(grep -c ': PixhawkAP .*: flying,' "$out.log")
     timeouts=$(sed -n 's/.* lockstep waits (\([0-9]*\) timed out).*/\1/p' "$out.log" |
       awk '{ s += $1 } END { print s + 0 }')
-    aerie_cpu=$(awk '{ printf "%.2f", $1 + $2 }' "$out.time" 2> /dev/null)
+    aerie_cpu=$(awk 'END { printf "%.2f", $1 + $2 }' "$out.time" 2> /dev/null)
     echo "| $k | $lockstep | ${p_rt:-failed} | ${update:--} | $flying / $k | $timeouts | ${aerie_cpu:--} | ${ap_cpu:--} |"
     if [ -z "$p_rt" ]; then tail -5 "$out.log" >&2; fi
   done
