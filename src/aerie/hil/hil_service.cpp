@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -59,6 +60,7 @@ MavlinkLink& HilService::link(const std::string& url, std::uint8_t own_system,
   if (started_) link->open(io_);
   MavlinkLink& ref = *link;
   links_.emplace(url, std::make_pair(user, std::move(link)));
+  pumped_.push_back(&ref);
   return ref;
 }
 
@@ -89,6 +91,17 @@ std::string HilService::summary_json() const {
 std::string HilService::report() const {
   std::string out;
   for (const PixhawkAP* ap : enrolled_) out += ap->name() + ": " + ap->report_line() + "\n";
+  const LockstepStage::Stats s = lockstep_stage_.stats();
+  if (s.rounds > 0) {
+    // How much the lockstep waits overlapped: answers awaited together per round.
+    std::ostringstream line;
+    line.precision(3);
+    line << "lockstep: " << lockstep_stage_.size() << " UAVs stepped together, " << s.held_steps
+         << " steps waited for their autopilot in " << s.rounds << " rounds ("
+         << static_cast<double>(s.held_steps) / static_cast<double>(s.rounds)
+         << " answers awaited together)\n";
+    out += line.str();
+  }
   return out;
 }
 
@@ -122,8 +135,11 @@ void HilService::pump() {
   while (!stop_) {
     wake_.wait_for(lock, std::chrono::microseconds(200), [this] { return kicked_ || stop_; });
     kicked_ = false;
-    for (auto& [url, entry] : links_) entry.second->flush();
+    for (MavlinkLink* link : pumped_) link->flush();  // nothing to do costs an atomic a link
+    // Printing may block on the console: not while a time-critical thread may want to kick.
+    lock.unlock();
     print_logs();
+    lock.lock();
   }
 }
 

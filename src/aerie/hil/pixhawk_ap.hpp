@@ -96,8 +96,24 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   // The same as JSON, for the run summary.
   nlohmann::json summary() const;
 
+  // Lockstep, for the HilService's LockstepStage (lockstep_stage.hpp): from now on a step
+  // whose answer has not come is held (StepObserver) instead of waited for here, and
+  // finish_held_step() waits for that answer and applies it; the stage then continues the
+  // vehicle's steps. Set-up / the UAV's time-critical thread.
+  void drive_steps() { driven_ = true; }
+  // The answer a held step waits for has come.
+  bool held_step_answered() const { return link_->answered(held_time_us_); }
+  // Hands the messages queued on this UAV's links to their transports now (the stage does it
+  // before it waits, instead of kicking the pump).
+  void flush_links();
+  void finish_held_step();
+
  private:
-  void before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) override;
+  bool before_step(flight::VehicleDynamics& vehicle, const flight::VehicleState& state) override;
+  // Waits for the answer to the sensor message of time_us; `kick`: wake the pump first (else
+  // the caller has flushed the links).
+  void wait_for_answer_to(std::uint64_t time_us, bool kick);
+  void apply_answer(flight::VehicleDynamics& vehicle);
   void handle_events(double now_s);
   void count_acknowledged(std::int64_t ack_wall_ns);
   void send_heartbeat();
@@ -161,6 +177,8 @@ class PixhawkAP final : public flight::SwarmAutopilot, private flight::StepObser
   bool mode_accepted_ = false;  // DO_SET_MODE accepted while holding  // lockstep: no answer for
                                 // linkTimeout of wall time
   bool mission_mode_sent_ = false;
+  bool driven_ = false;             // lockstep: steps held for the LockstepStage
+  std::uint64_t held_time_us_ = 0;  // the sensor time whose answer a held step waits for
   flight::ActuatorCommands held_commands_;
   // Waypoint on the wire.
   flight::DynamicWaypoint sent_;
