@@ -182,22 +182,46 @@ bool Lexer::skip_space(bool stop_at_newline) {
 }
 
 bool Lexer::skip_rest_of_line() {
+  return scan_rest_of_line(nullptr);
+}
+
+std::string Lexer::read_rest_of_line() {
+  std::string text;
+  scan_rest_of_line(&text);
+  return text;
+}
+
+bool Lexer::scan_rest_of_line(std::string* text) {
+  const std::size_t n = text_.size();
+  auto take = [&](std::size_t count) {
+    if (text != nullptr) text->append(text_.substr(pos_, count));
+    pos_ += count;
+  };
   bool junk = false;
   for (;;) {
+    const std::size_t before = pos_;
     skip_space(true);
-    if (pos_ >= text_.size() || text_[pos_] == '\n') return junk;
+    if (pos_ >= n || text_[pos_] == '\n') return junk;
+    if (text != nullptr && junk && pos_ != before) *text += ' ';
     junk = true;
-    if (text_[pos_] == '"') {
-      // Skip a string as a unit so a "//" inside it is not taken for a comment.
-      ++pos_;
-      while (pos_ < text_.size() && text_[pos_] != '"' && text_[pos_] != '\n') {
-        if (text_[pos_] == '\\' && pos_ + 1 < text_.size() && text_[pos_ + 1] != '\n') ++pos_;
-        ++pos_;
-      }
-      if (pos_ < text_.size() && text_[pos_] == '"') ++pos_;
-    } else {
-      ++pos_;
+    if (text_[pos_] != '"') {
+      take(1);
+      continue;
     }
+    // A string is one unit, so a "//" inside it is not taken for a comment; a backslash-newline
+    // inside it continues it on the next line.
+    take(1);
+    while (pos_ < n && text_[pos_] != '"' && text_[pos_] != '\n') {
+      if (text_[pos_] == '\\' && pos_ + 1 < n && text_[pos_ + 1] == '\n') {
+        ++pos_;
+        advance_newline();
+      } else if (text_[pos_] == '\\' && pos_ + 1 < n) {
+        take(2);
+      } else {
+        take(1);
+      }
+    }
+    if (pos_ < n && text_[pos_] == '"') take(1);
   }
 }
 

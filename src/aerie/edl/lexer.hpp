@@ -73,6 +73,10 @@ class Lexer final {
   // Skips to the end of the current logical line (used after a directive's last operand).
   // Returns true when something other than blanks and comments was skipped.
   bool skip_rest_of_line();
+  // The rest of the current logical line as written, for `#error` / `#warning`: comments and
+  // runs of blanks become one space (as a C preprocessor's translation phase 3), a
+  // backslash-newline joins the lines, strings stay as written; trimmed. Moves to the newline.
+  std::string read_rest_of_line();
 
   // Quiet mode (inside #if 0): malformed strings and stray characters are not reported.
   void set_quiet(bool quiet) { quiet_ = quiet; }
@@ -100,6 +104,8 @@ class Lexer final {
  private:
   // Skips blanks, newlines and comments; returns true if a newline was crossed.
   bool skip_space(bool stop_at_newline);
+  // skip_rest_of_line and read_rest_of_line: `text`, when given, receives the line.
+  bool scan_rest_of_line(std::string* text);
   void advance_newline();
   Token lex_string(Token tok);
   Token lex_edl_word(Token tok);

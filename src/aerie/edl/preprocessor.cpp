@@ -84,15 +84,6 @@ bool same_body(const std::vector<Token>& a, const std::vector<Token>& b) {
   return true;
 }
 
-std::string join_texts(const std::vector<Token>& tokens) {
-  std::string s;
-  for (const Token& t : tokens) {
-    if (!s.empty()) s += ' ';
-    s += t.kind == TokenKind::String ? '"' + t.text + '"' : t.text;
-  }
-  return s;
-}
-
 // Integer expressions of #if / #elif, over C-mode tokens after macro expansion.
 class ExpressionEvaluator final {
  public:
@@ -548,7 +539,8 @@ void Preprocessor::directive(FileContext& ctx, const Token& hash) {
       extra("undef");
     }
   } else if (d == "error" || d == "warning") {
-    const std::string text = join_texts(line_tokens(lx, LexMode::Edl));
+    // The message as written (not macro-expanded, as in C): `#error 0, 1` says "0, 1".
+    const std::string text = lx.read_rest_of_line();
     if (d == "error") {
       diags_.error(hash.location, "#error " + clip(text));
     } else {

@@ -328,5 +328,27 @@ TEST(Preprocessor, ErrorDirective) {
             "test.edl:2:1: error: #error NEEDED must be set");
 }
 
+TEST(Preprocessor, ErrorTextIsTheLineAsWritten) {
+  // Commas and punctuation stay, macros are not expanded (as in C), a string keeps its quotes
+  // and escapes and may hold "//"; comments and runs of blanks become one space.
+  const auto r = read_text(
+      "#define N 5\n"
+      "#error 0, 1\n"
+      "#error N must be in [1, 9]; got \"a, \\\"b\\\" // c\" // why\n"
+      "#warning  tabs\tand   /* a\n comment */ spaces, \\\n  continued\n"
+      "#error don't use 1e999 or ;\n"
+      "( R )");
+  EXPECT_FALSE(r.doc);
+  EXPECT_EQ(test::line_with(r.messages, "test.edl:2:"), "test.edl:2:1: error: #error 0, 1");
+  EXPECT_EQ(test::line_with(r.messages, "test.edl:3:"),
+            "test.edl:3:1: error: #error N must be in [1, 9]; got \"a, \\\"b\\\" // c\"");
+  EXPECT_EQ(test::line_with(r.messages, "test.edl:4:"),
+            "test.edl:4:1: warning: #warning tabs and spaces, continued");
+  // Not lexed as EDL: no "number out of range" nor "unexpected character" on that line.
+  EXPECT_EQ(test::line_with(r.messages, "test.edl:7:"),
+            "test.edl:7:1: error: #error don't use 1e999 or ;");
+  EXPECT_EQ(r.diags.error_count(), 3U) << r.messages;
+}
+
 }  // namespace
 }  // namespace aerie::edl
