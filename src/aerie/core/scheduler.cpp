@@ -35,6 +35,7 @@ FrameScheduler::FrameScheduler(Simulation& sim, std::vector<Player*> players, un
   for (auto& b : buffers_) b.reset(players_.size(), &id_index_, sim.player_detail_size());
 
   const double rate = sim.frame_rate_hz();
+  BgGroup first_runs{0, {}};
   for (std::size_t i = 0; i < players_.size(); ++i) {
     for (System* s : players_[i]->systems()) {
       const double r = s->background_rate_hz();
@@ -49,8 +50,17 @@ FrameScheduler::FrameScheduler(Simulation& sim, std::vector<Player*> players, un
       }
       g->by_phase[i % period].push_back({s});
       ++bg_count_;
+      const double first_s = s->background_first_run_within_s();
+      if (!(first_s > 0.0)) continue;
+      const auto window = static_cast<std::uint64_t>(
+          std::clamp(std::floor(first_s * rate), 1.0, static_cast<double>(period)));
+      const std::uint64_t regular_first = i % period == 0 ? period : i % period;
+      if (regular_first <= window) continue;
+      first_runs.by_phase.resize(std::max<std::size_t>(first_runs.by_phase.size(), window + 1));
+      first_runs.by_phase[1 + (i % window)].push_back({s});
     }
   }
+  if (!first_runs.by_phase.empty()) bg_groups_.push_back(std::move(first_runs));
   std::sort(bg_groups_.begin(), bg_groups_.end(),
             [](const BgGroup& a, const BgGroup& b) { return a.period < b.period; });
 
@@ -72,9 +82,15 @@ void FrameScheduler::publish_initial() {
   s.stamp(0, 0.0);
 }
 
+const std::vector<FrameScheduler::BgItem>& FrameScheduler::BgGroup::due(std::uint64_t k) const {
+  static const std::vector<BgItem> kNone;
+  if (period == 0) return k < by_phase.size() ? by_phase[k] : kNone;
+  return by_phase[k % period];
+}
+
 bool FrameScheduler::any_background_due(std::uint64_t k) const {
   for (const auto& g : bg_groups_) {
-    if (!g.by_phase[k % g.period].empty()) return true;
+    if (!g.due(k).empty()) return true;
   }
   return false;
 }
@@ -97,7 +113,7 @@ FrameScheduler::Timing FrameScheduler::run_frame(Clock& clock) {
   if (bg_pending_) {
     const FrameContext ctx{frame_, time_s_, dt_s_, previous, sim_, 0};
     for (const auto& g : bg_groups_) {
-      for (const BgItem& item : g.by_phase[bg_frame_ % g.period]) item.system->apply_staged(ctx);
+      for (const BgItem& item : g.due(bg_frame_)) item.system->apply_staged(ctx);
     }
     bg_pending_ = false;
   }
@@ -168,7 +184,7 @@ void FrameScheduler::run_bg(unsigned worker, unsigned workers) {
   const FrameContext ctx{
       bg_frame_, static_cast<double>(bg_frame_) * dt_s_, dt_s_, *bg_previous_, sim_, worker};
   for (const auto& g : bg_groups_) {
-    const auto& due = g.by_phase[bg_frame_ % g.period];
+    const auto& due = g.due(bg_frame_);
     const std::size_t end = chunk_begin(due.size(), worker + 1, workers);
     for (std::size_t i = chunk_begin(due.size(), worker, workers); i < end; ++i) {
       due[i].system->update_data(ctx);

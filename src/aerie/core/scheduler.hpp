@@ -17,7 +17,9 @@
 // the snapshots are bit-identical for any N and any number of background threads.
 //
 // Background systems of rate R run every P = max(1, round(frameRate / R)) frames at phase
-// (player index mod P): due at frame k when k mod P == phase.
+// (player index mod P): due at frame k when k mod P == phase. One that asks for an early first
+// run within W = min(P, floor(seconds x frameRate)) frames (System::background_first_run_within_s)
+// also runs at frame 1 + (index mod W) when its phase would first come after frame W.
 //
 // The per-frame path allocates nothing, looks nothing up by name, holds no lock while players
 // run, and does no I/O.
@@ -70,8 +72,9 @@ class FrameScheduler final {
     System* system;
   };
   struct BgGroup {
-    std::uint64_t period = 1;
+    std::uint64_t period = 1;  // 0: the early first runs, by_phase[k] due at frame k only
     std::vector<std::vector<BgItem>> by_phase;  // size == period
+    const std::vector<BgItem>& due(std::uint64_t k) const;
   };
 
   static void tc_job(void* self, unsigned worker);

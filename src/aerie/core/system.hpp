@@ -16,6 +16,9 @@
 //     start of frame k+1, before any time-critical work, and is where outputs take effect
 //     (e.g. the agent's new waypoint is handed to the autopilot).
 //   * update_data of frame k finishes before frame k+1 starts.
+// A system may also ask for its first run to come early (background_first_run_within_s):
+// with a window of W frames it runs once at frame 1 + (owner's index mod W), unless its
+// regular phase comes within W frames anyway; then it keeps its regular phase.
 
 #include <cstdint>
 
@@ -46,6 +49,10 @@ class System : public Component {
 
   // Rate of the background work in Hz; 0 (the default) means none.
   virtual double background_rate_hz() const { return 0.0; }
+  // The first background run comes within this many seconds of the start (at most a period;
+  // 0, the default: at the regular phase, up to a period in). An agent that decides every 5 s
+  // must not wait 5 s for its first decision.
+  virtual double background_first_run_within_s() const { return 0.0; }
 
   // Called once when the simulation is initialised, after the owner's reset.
   virtual void reset(Simulation& /*sim*/) {}

@@ -25,6 +25,10 @@ const core::PlayerState& AgentView::player(std::uint32_t slot) const {
 void OnboardControlAgent::declare_slots(core::SlotTable<OnboardControlAgent>& t) {
   t.frequency("rate", &OnboardControlAgent::rate_hz_, "How often the agent decides")
       .range(0.2, 50.0);
+  t.time("firstDecisionWithin", &OnboardControlAgent::first_decision_within_s_,
+         "The first decision comes within this time of the start, spread over its frames by "
+         "player index (at most one period; 0: at the regular phase, up to a period in)")
+      .range(0.0, 3600.0);
 }
 
 void OnboardControlAgent::reset(core::Simulation& sim) {

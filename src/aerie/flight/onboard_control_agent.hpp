@@ -8,7 +8,10 @@
 // and everybody else's as published at the end of frame k-1); the waypoint it returns
 // takes effect at the start of frame k+1. Agents of one rate are spread evenly over the
 // frames of their period by their player's index (the core's rule), so 5,000 agents at
-// 0.2 Hz run 20 a frame rather than 5,000 every 250th frame.
+// 0.2 Hz run 20 a frame rather than 5,000 every 250th frame. The first decision does not wait
+// for that phase (up to 5 s at 0.2 Hz, long enough for UAVs started 100 m apart head-on to
+// meet): it comes within `firstDecisionWithin` (1 s) of the start, spread over its frames by
+// player index, and the regular phase follows.
 //
 // What decide() sees (AgentView): its own published state, the time, and neighbour queries
 // (players within a range, optionally only UAVs or one side) answered from an index built
@@ -55,6 +58,7 @@ class OnboardControlAgent : public core::System {
   static void declare_slots(core::SlotTable<OnboardControlAgent>& t);
 
   double background_rate_hz() const override { return rate_hz_; }
+  double background_first_run_within_s() const override { return first_decision_within_s_; }
   void reset(core::Simulation& sim) override;
   void update_data(const core::FrameContext& ctx) final;
   void apply_staged(const core::FrameContext& ctx) final;
@@ -83,6 +87,7 @@ class OnboardControlAgent : public core::System {
 
  private:
   double rate_hz_ = 0.2;
+  double first_decision_within_s_ = 1.0;
   UAV* uav_ = nullptr;
   SwarmWorld* world_ = nullptr;
   Vec3 staged_;

@@ -58,8 +58,10 @@ class Nudger final : public System {
  public:
   static void declare_slots(SlotTable<Nudger>& t) {
     t.frequency("rate", &Nudger::rate_hz, "background rate");
+    t.time("firstRunWithin", &Nudger::first_run_s, "early first run");
   }
   double background_rate_hz() const override { return rate_hz; }
+  double background_first_run_within_s() const override { return first_run_s; }
   void update_data(const FrameContext& ctx) override {
     ran_frames.push_back(ctx.frame);
     seen_frames.push_back(ctx.previous.frame());
@@ -82,6 +84,7 @@ class Nudger final : public System {
     static_cast<Flocker*>(owner())->nudge_mps = staged_;
   }
   double rate_hz = 0.0;
+  double first_run_s = 0.0;
   std::vector<std::uint64_t> ran_frames;
   std::vector<std::uint64_t> seen_frames;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> applied;  // (ran at, applied at)
@@ -92,14 +95,17 @@ class Nudger final : public System {
 };
 const Registration<Nudger, System> kNudgerType{"TestNudger", "test system"};
 
-std::string flock_scenario(int players, double bg_rate_hz) {
+std::string flock_scenario(int players, double bg_rate_hz, double first_run_s = 0.0) {
   std::ostringstream s;
   s << "( Simulation latitude: 39 longitude: -105 players: {\n";
   for (int i = 1; i <= players; ++i) {
     s << "  p" << i << ": ( TestFlocker id: " << i * 3 << " initXPos: " << (i * 37) % 1000
       << " initYPos: " << (i * 53) % 800 << " initAlt: " << 1000 + i
       << " initHeading: " << (i * 11) % 360 << " initVelocity: 20";
-    if (bg_rate_hz > 0) s << " systems: { n: ( TestNudger rate: " << bg_rate_hz << " ) }";
+    if (bg_rate_hz > 0) {
+      s << " systems: { n: ( TestNudger rate: " << bg_rate_hz << " firstRunWithin: " << first_run_s
+        << " ) }";
+    }
     s << " )\n";
   }
   s << "} )\n";
@@ -189,6 +195,44 @@ TEST(Scheduler, BackgroundPeriodPhaseAndOneFrameDelay) {
       for (const auto& [ran, applied] : n->applied) EXPECT_EQ(applied, ran + 1);
     }
     for (std::size_t k = 1; k <= 21; ++k) EXPECT_EQ(per_frame[k], 2U) << "frame " << k;
+  }
+}
+
+TEST(Scheduler, EarlyFirstRunWithinItsWindowThenTheRegularPhase) {
+  for (unsigned bg : {0U, 2U}) {
+    // 1 Hz at 50 Hz: period 50; a first run within 0.2 s: the first 10 frames.
+    auto l = testing::load_text(flock_scenario(64, 1.0, 0.2));
+    Simulation& sim = l->sim();
+    sim.set_threads(2, bg);
+    sim.initialize(1);
+    ManualClock clock;
+    for (int k = 0; k < 120; ++k) sim.step(clock);
+    sim.finish_background();
+    std::vector<std::size_t> first_per_frame(11, 0);
+    for (std::size_t i = 0; i < sim.players().size(); ++i) {
+      auto* n = static_cast<Nudger*>(sim.players()[i]->systems().at(0));
+      ASSERT_GE(n->ran_frames.size(), 3U) << "player " << i;
+      const std::uint64_t first = n->ran_frames[0];
+      ASSERT_LE(first, 10U) << "player " << i;
+      ++first_per_frame[first];
+      const std::uint64_t phase_first = i % 50 == 0 ? 50 : i % 50;
+      // Early at 1 + (index mod 10) when the phase comes later, else at the phase; then the
+      // phase, every 50 frames, never twice in a frame.
+      EXPECT_EQ(first, phase_first <= 10 ? phase_first : 1 + i % 10) << "player " << i;
+      for (std::size_t j = 1; j < n->ran_frames.size(); ++j) {
+        EXPECT_EQ(n->ran_frames[j] % 50, i % 50) << "player " << i;
+        EXPECT_GT(n->ran_frames[j], n->ran_frames[j - 1]);
+      }
+      for (std::size_t j = 0; j < n->ran_frames.size(); ++j) {
+        EXPECT_EQ(n->seen_frames[j], n->ran_frames[j] - 1) << "reads snapshot k-1";
+      }
+      for (const auto& [ran, applied] : n->applied) EXPECT_EQ(applied, ran + 1);
+    }
+    // Staggered: 64 over 10 frames, at most ceil(64 / 10) + 2 (the phases) in any of them.
+    for (std::size_t k = 1; k <= 10; ++k) {
+      EXPECT_GE(first_per_frame[k], 1U) << "frame " << k;
+      EXPECT_LE(first_per_frame[k], 9U) << "frame " << k;
+    }
   }
 }
 
