@@ -19,7 +19,7 @@ target_compile_definitions(aerie_flight PRIVATE AERIE_FLIGHT_SOURCE_DATA_DIR="${
 
 set(AERIE_FLIGHT_TESTS test/neighbour_index_test.cpp test/reynolds_test.cpp
   test/swarm_summary_test.cpp test/simap_flight_test.cpp test/swarm_scenario_test.cpp
-  test/swarm_io_test.cpp)
+  test/swarm_io_test.cpp test/large_start_test.cpp)
 aerie_add_test(aerie_flight_tests SOURCES ${AERIE_FLIGHT_TESTS} DEPS aerie_flight)
 
 # The plugin example, as a user builds it: install into a fresh prefix, build
@@ -53,6 +53,9 @@ block()
   aerie_expect(flight.check_refuses_overlapping_swarm_ids 2
     "overlapping_ids.edl:6:24: error: duplicate player id 102.*overlapping_ids.edl:4:9: note: first used by 'n1'"
     $<TARGET_FILE:aerie> check ${bad}/overlapping_ids.edl)
+  aerie_expect(flight.check_refuses_bad_large_start_slots 2
+    "bad_large_start.edl:5:78: error: value out of range for slot 'headingSpread'.*bad_large_start.edl:7:68: error: value out of range for slot 'firstDecisionWithin': -1 s.*bad_large_start.edl:8:78: error: wrong value type for slot 'headingSpread'.*3 error"
+    $<TARGET_FILE:aerie> check ${bad}/bad_large_start.edl)
   aerie_expect(flight.check_counts_players_after_expansion 0
     "demo2.epp: OK \\(67 players\\)"
     $<TARGET_FILE:aerie> check ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp)

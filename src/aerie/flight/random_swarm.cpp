@@ -18,7 +18,8 @@ namespace {
 const core::Registration<RandomSwarm, core::Player> kRandomSwarmType{
     "RandomSwarm",
     "Stands for `count` copies of a UAV template, placed at random (seeded) within `radius` of a "
-    "point, between two altitudes, no two closer than minSeparation; ids from `id` up."};
+    "point, between two altitudes, no two closer than minSeparation, headings over "
+    "headingSpread around heading; ids from `id` up."};
 
 constexpr std::uint64_t kStreamSalt = 0x5357'41524dULL;  // "SWARM"
 constexpr int kMaxTriesPerUav = 10000;
@@ -76,6 +77,15 @@ void RandomSwarm::declare_slots(core::SlotTable<RandomSwarm>& t) {
   t.distance("minSeparation", &RandomSwarm::min_separation_m_,
              "No two UAVs start closer than this (3-D)")
       .range(0, 1e5);
+  t.angle("heading", &RandomSwarm::heading_rad_,
+          "Centre of the initial headings, clockwise from north; bare: degrees")
+      .range(-2 * units::kPi, 2 * units::kPi)
+      .bare("Degrees", units::kDegToRad);
+  t.angle("headingSpread", &RandomSwarm::heading_spread_rad_,
+          "Initial headings are uniform over this angle centred on `heading` (360 degrees: "
+          "any heading; 0: all on `heading`, aligned); bare: degrees")
+      .range(0, 2 * units::kPi)
+      .bare("Degrees", units::kDegToRad);
   t.integer("stream", &RandomSwarm::stream_, "Random stream of the placement (with --seed)")
       .range(0, 1000000);
   t.component("template", &RandomSwarm::template_,
@@ -131,6 +141,14 @@ void RandomSwarm::validate(edl::Diagnostics& diags) const {
   }
 }
 
+double RandomSwarm::initial_heading(double u) const {
+  constexpr double kTurn = 2.0 * units::kPi;
+  // A full circle has no centre; 2 pi u is also the heading the thesis's placement drew.
+  if (heading_spread_rad_ >= kTurn) return kTurn * u;
+  const double h = std::fmod(heading_rad_ + heading_spread_rad_ * (u - 0.5), kTurn);
+  return h < 0.0 ? h + kTurn : h;
+}
+
 std::vector<core::Player*> RandomSwarm::expand(core::Simulation& /*sim*/, std::uint64_t seed) {
   Random rng(seed, kStreamSalt + static_cast<std::uint64_t>(stream_));
   // Rejection sampling on a grid of cells of minSeparation: each candidate checks only the
@@ -178,7 +196,7 @@ std::vector<core::Player*> RandomSwarm::expand(core::Simulation& /*sim*/, std::u
     set_slot(*m, "initXPos", p.x);
     set_slot(*m, "initYPos", p.y);
     set_slot(*m, "initAlt", p.z);
-    set_slot(*m, "initHeading", rng.uniform(0.0, 2.0 * units::kPi));
+    set_slot(*m, "initHeading", initial_heading(rng.uniform()));
   }
   return members_;
 }

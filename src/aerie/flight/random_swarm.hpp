@@ -14,13 +14,17 @@
 // from the run's seed (stream `stream` of aerie::Random), so --seed changes the placement and
 // the thread count never does. Positions are uniform over the disc of `radius` around
 // (centerNorth, centerEast) from the reference point, altitudes uniform in [minAltitude,
-// maxAltitude], headings uniform; no two closer than minSeparation (3-D). The UAVs fly at
-// the template's initVelocity (0: the flight model's cruise speed), trimmed.
+// maxAltitude], no two closer than minSeparation (3-D). Headings are uniform over
+// `headingSpread` centred on `heading` (the default spread, 360 degrees, is every heading, as
+// the thesis's demo 2; 0 starts them all on `heading`, so thousands of UAVs 100 m apart do not
+// start in head-on encounters); the spread never moves the positions. The UAVs fly at the
+// template's initVelocity (0: the flight model's cruise speed), trimmed.
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "aerie/base/units.hpp"
 #include "aerie/core/player.hpp"
 
 namespace aerie::flight {
@@ -36,6 +40,9 @@ class RandomSwarm final : public core::Player {
   const std::vector<core::Player*>& members() const { return members_; }
 
  private:
+  // The heading of a member drawn u (uniform in [0, 1)), in [0, 2 pi).
+  double initial_heading(double u) const;
+
   std::int64_t count_ = 0;
   double radius_m_ = 3704.0;
   double center_north_m_ = 0.0;
@@ -43,6 +50,8 @@ class RandomSwarm final : public core::Player {
   double min_alt_m_ = 4175.76;  // 13,700 ft
   double max_alt_m_ = 4358.64;  // 14,300 ft
   double min_separation_m_ = 100.0;
+  double heading_rad_ = 0.0;
+  double heading_spread_rad_ = 2 * units::kPi;  // any heading
   std::int64_t stream_ = 0;
   core::Player* template_ = nullptr;  // the slot's declared binding (documentation only)
   std::vector<core::Player*> members_;

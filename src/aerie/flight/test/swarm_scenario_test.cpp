@@ -22,32 +22,16 @@
 #include "aerie/flight/swarm_autopilot.hpp"
 #include "aerie/flight/swarm_outputs.hpp"
 #include "aerie/flight/tags.hpp"
+#include "aerie/flight/test/swarm_test_util.hpp"
 #include "aerie/flight/uav.hpp"
 
 namespace aerie::flight {
 namespace {
 
-const std::string kDemo2 = AERIE_SOURCE_DIR "/scenarios/thesis/demo2.epp";
+using swarm_test::kDemo2;
+using swarm_test::load;
+using swarm_test::run_frames;
 const std::string kDemo1 = AERIE_SOURCE_DIR "/scenarios/thesis/demo1.epp";
-
-using Loaded = core::LoadedScenario;
-
-std::unique_ptr<Loaded> load(const std::string& file,
-                             std::vector<std::pair<std::string, std::string>> defines = {}) {
-  edl::ReadOptions opt;
-  opt.defines = std::move(defines);
-  auto l = core::load_scenario(file, opt);
-  EXPECT_TRUE(l->station) << l->diags.format(l->sources);
-  EXPECT_FALSE(l->diags.has_errors()) << l->diags.format(l->sources);
-  return l;
-}
-
-std::vector<core::PlayerState> run_frames(core::Simulation& sim, int frames) {
-  core::ManualClock clock;
-  for (int k = 0; k < frames; ++k) sim.step(clock);
-  const auto p = sim.snapshot().players();
-  return {p.begin(), p.end()};
-}
 
 TEST(SwarmScenario, RandomSwarmPlacesAsAskedAndFollowsTheSeed) {
   auto a = load(kDemo2, {{"SWARM_SIZE", "300"}});
@@ -160,15 +144,18 @@ TEST(SwarmScenario, NavigatorsFlyTheirRoutes) {
   }
 }
 
-TEST(SwarmScenario, IdenticalAcrossThreadCounts) {
+// The last snapshot of demo2 after `frames` frames is the same for 1 to 3 TC threads and 0 to 2
+// background threads.
+void expect_identical_across_thread_counts(const swarm_test::Defines& defines, int frames,
+                                           std::size_t players) {
   std::vector<core::PlayerState> reference;
   for (const auto& [tc, bg] :
        std::vector<std::pair<unsigned, unsigned>>{{1, 0}, {2, 0}, {2, 1}, {3, 2}}) {
-    auto l = load(kDemo2, {{"SWARM_SIZE", "40"}, {"AGENT_RATE", "5"}});
+    auto l = load(kDemo2, defines);
     l->sim().set_threads(tc, bg);
     l->sim().initialize(3);
-    const auto out = run_frames(l->sim(), 20 * 50);
-    ASSERT_EQ(out.size(), 43U);
+    const auto out = run_frames(l->sim(), frames);
+    ASSERT_EQ(out.size(), players);
     if (reference.empty()) {
       reference = out;
       continue;
@@ -178,23 +165,21 @@ TEST(SwarmScenario, IdenticalAcrossThreadCounts) {
   }
 }
 
+TEST(SwarmScenario, IdenticalAcrossThreadCounts) {
+  expect_identical_across_thread_counts({{"SWARM_SIZE", "40"}, {"AGENT_RATE", "5"}}, 20 * 50, 43);
+}
+
+// At the thesis's 0.2 Hz, players 51 to 152 (of 153) decide first at frame 1 + (index mod 50)
+// (firstDecisionWithin 1 s) rather than at their phase, frames 51 to 152.
+TEST(SwarmScenario, EarlyFirstDecisionsAreIdenticalAcrossThreadCounts) {
+  expect_identical_across_thread_counts({{"SWARM_SIZE", "150"}}, 100, 153);
+}
+
 TEST(SwarmScenario, Demo2FlocksForTenMinutesWithoutLossOrCollision) {
   auto l = load(kDemo2);
   l->sim().set_threads(2, 0);
   l->sim().initialize(1);
-  auto& writer =
-      static_cast<SummaryWriter&>(l->station->add_io_handler(std::make_unique<SummaryWriter>()));
-  writer.set_file(testing::TempDir() + "/demo2_summary.json");
-  writer.set_print(false);
-  l->station->start_io({});
-  core::ManualClock clock;
-  core::RunOptions run;
-  run.duration_s = 600.0;
-  run.realtime = false;
-  core::FrameStats stats(l->sim().frame_period_s());
-  l->sim().run(run, clock, stats);
-  EXPECT_TRUE(l->station->finish_io({}).empty());
-  const SwarmSummary& s = writer.summary();
+  const SwarmSummary& s = swarm_test::run_with_summary(*l, 600.0, "demo2_summary.json");
   EXPECT_EQ(s.frames(), 30001U);
   EXPECT_EQ(s.lost(), 0U);
   EXPECT_GT(s.min_separation_m(), 10.0);
