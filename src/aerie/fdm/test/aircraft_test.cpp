@@ -21,6 +21,7 @@
 #include "aerie/fdm/flight.hpp"
 #include "aerie/fdm/jsbsim_units.hpp"
 #include "aerie/fdm/trim.hpp"
+#include "rascal_model.hpp"
 #include "reference_flight.hpp"
 
 namespace aerie::fdm {
@@ -30,33 +31,9 @@ constexpr double kD2R = units::kDegToRad;
 constexpr double kDt = 1.0 / 120.0;
 using jsbsim::kKtsToFps;
 
-std::string rascal_xml() {
-  std::ifstream in(testing::rascal_dir() + "/rascal110.xml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::shared_ptr<const AircraftModel> rascal() {
-  static std::shared_ptr<const AircraftModel> m = [] {
-    LoadReport report;
-    auto model = AircraftModel::load(testing::rascal_dir(), report);
-    EXPECT_FALSE(report.has_errors()) << report.format();
-    return model;
-  }();
-  return m;
-}
-
-TrimRequest request(double kts, double alt_ft, double turn = 0.0) {
-  TrimRequest r;
-  r.vtrue_kts = kts;
-  r.alt_msl_ft = alt_ft;
-  r.lat_deg = 39.0084648;
-  r.lon_deg = -104.8887177;
-  r.psi_deg = 30.0;
-  r.turn_rate_deg_s = turn;
-  return r;
-}
+using testing::rascal;
+using testing::rascal_xml;
+using testing::request;
 
 TEST(Aircraft, LoadsFromFolderOrFile) {
   LoadReport a, b;
