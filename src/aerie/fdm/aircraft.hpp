@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -196,6 +197,9 @@ class AircraftModel final {
   Function aero_pre_list_;
   Function aero_list_[6];
   Function aero_at_cg_list_[3];
+  // The nine lists above (forces, forces at the CG, moments) in one pass, when they are all
+  // coefficient products (CoefficientSums::build); otherwise a step runs the lists.
+  std::optional<CoefficientSums> aero_sums_;
   // propulsion
   std::vector<Engine> engines_;
   // ground reactions

@@ -696,6 +696,12 @@ void AircraftLoader::aerodynamics(pugi::xml_node el) {
   for (std::size_t i = 0; i < 3; ++i) {
     m_.aero_at_cg_list_[i] = Function::concatenate(m_.aero_at_cg_[i]);
   }
+  // In the order a step evaluates them (AircraftModel::run_forces).
+  const Function* const lists[9] = {
+      &m_.aero_list_[0],       &m_.aero_list_[1],       &m_.aero_list_[2],
+      &m_.aero_at_cg_list_[0], &m_.aero_at_cg_list_[1], &m_.aero_at_cg_list_[2],
+      &m_.aero_list_[3],       &m_.aero_list_[4],       &m_.aero_list_[5]};
+  m_.aero_sums_ = CoefficientSums::build(lists);
 }
 
 void AircraftLoader::load() {

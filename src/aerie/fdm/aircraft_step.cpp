@@ -214,10 +214,20 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
   }
   p[sl.alpha_wing] = alpha + wing_incidence_;
   p[sl.qbar_area] = wing_area_ * qbar;
-  Vec3 native{sum_functions(aero_list_[0], p), sum_functions(aero_list_[1], p),
-              sum_functions(aero_list_[2], p)};
-  Vec3 native_cg{sum_functions(aero_at_cg_list_[0], p), sum_functions(aero_at_cg_list_[1], p),
-                 sum_functions(aero_at_cg_list_[2], p)};
+  // The nine sums in run order: forces, forces at the CG, moments (nothing else touches the
+  // property array in between, so the moments may be summed here already).
+  double sums[9];
+  if (aero_sums_) {
+    aero_sums_->eval(p, sums);
+  } else {
+    sums[0] = sum_functions(aero_list_[0], p);
+    sums[1] = sum_functions(aero_list_[1], p);
+    sums[2] = sum_functions(aero_list_[2], p);
+    for (std::size_t i = 0; i < 3; ++i) sums[3 + i] = sum_functions(aero_at_cg_list_[i], p);
+    for (std::size_t i = 0; i < 3; ++i) sums[6 + i] = sum_functions(aero_list_[3 + i], p);
+  }
+  Vec3 native{sums[0], sums[1], sums[2]};
+  Vec3 native_cg{sums[3], sums[4], sums[5]};
   Mat3 ts2b;
   ts2b.m[0][0] = ca;
   ts2b.m[0][2] = -sa;
@@ -243,15 +253,14 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
       aero_force_cg = ts2b * Vec3{-native_cg.x, native_cg.y, -native_cg.z};
       break;
   }
-  const Vec3 m_mrc{sum_functions(aero_list_[3], p), sum_functions(aero_list_[4], p),
-                   sum_functions(aero_list_[5], p)};
+  const Vec3 m_mrc{sums[6], sums[7], sums[8]};
   Vec3 m_body = m_mrc;
   if (moment_axes_ == MomentAxes::kStability) m_body = ts2b * m_mrc;
   if (moment_axes_ == MomentAxes::kWind) m_body = tw2b * m_mrc;
   const Vec3 rp = structural_to_body(aero_rp_in_, cg_in_);
   const Vec3 aero_moment = m_body + cross(rp, aero_force);
   aero_force += aero_force_cg;
-  const Vec3 fw = tw2b.transposed() * aero_force;
+  const Vec3 fw = transposed_times(tw2b, aero_force);
   s.lift_lbf = -fw.z;
   p[sl.lift] = -fw.z;
   p[sl.drag] = -fw.x;
@@ -275,7 +284,7 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
       gi.uvw_fps = k.uvw_fps;
       gi.pqr_rad_s = k.pqr_rad_s;
       gi.tl2b = k.tl2b;
-      gi.tb2l = k.tb2l;
+      gi.tb2l = k.tl2b.transposed();
       gi.alt_geod_ft = check.cg_agl_ft;
       gi.dt = dt;
       gi.mass_slug = mass_slug_;

@@ -96,22 +96,19 @@ Kinematics compute_kinematics(const EomState& s) {
   k.ti2ec.m[1][0] = -sn;
   k.ti2ec.m[1][1] = c;
   k.ti2ec.m[2][2] = 1.0;
-  k.tec2i = k.ti2ec.transposed();
   k.ecef_ft = {c * s.pos_eci_ft.x + sn * s.pos_eci_ft.y, -sn * s.pos_eci_ft.x + c * s.pos_eci_ft.y,
                s.pos_eci_ft.z};
   k.gravity_ecef = earth::gravity_j2(k.ecef_ft);
   k.tl2ec = earth::local_to_ecef(k.ecef_ft, k.gravity_ecef);
   k.ti2b = s.q_eci_to_body.to_matrix();
-  k.tb2i = k.ti2b.transposed();
   // Tec2b = Ti2b * Tec2i; Tl2b = Tec2b * Tl2ec (= Ti2b * Tl2i).
   k.tec2b = times_z_rotation(k.ti2b, c, sn);
   k.tl2b = k.tec2b * k.tl2ec;
-  k.tb2l = k.tl2b.transposed();
   const double w = kEarthOmega.z;
   k.omega_body = {w * k.ti2b.m[0][2], w * k.ti2b.m[1][2], w * k.ti2b.m[2][2]};
   k.uvw_fps = k.ti2b * (s.vel_eci_fps - cross(kEarthOmega, s.pos_eci_ft));
   k.pqr_rad_s = s.pqr_eci_rad_s - k.omega_body;
-  k.vned_fps = k.tb2l * k.uvw_fps;
+  k.vned_fps = transposed_times(k.tl2b, k.uvw_fps);
   return k;
 }
 
@@ -161,7 +158,7 @@ void accelerations(EomState& s, const Kinematics& k, const Vec3& force_lbf,
   uvw_dot -= k.ti2b * cross(kEarthOmega, cross(kEarthOmega, s.pos_eci_ft));
   uvw_dot += k.tec2b * gravity_ecef;
   s.uvw_dot = uvw_dot;
-  s.uvwi_dot = k.tb2i * body_accel + k.tec2i * gravity_ecef;
+  s.uvwi_dot = transposed_times(k.ti2b, body_accel) + transposed_times(k.ti2ec, gravity_ecef);
 }
 
 void initialize_history(EomState& s) {

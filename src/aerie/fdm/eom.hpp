@@ -36,10 +36,12 @@ struct EomState {
 // Transformation matrices and Earth-relative quantities derived from an EomState.
 struct Kinematics {
   Vec3 ecef_ft;
-  Mat3 ti2ec, tec2i;  // ECI <-> ECEF
-  Mat3 tl2ec;         // local NED -> ECEF
-  Mat3 ti2b, tb2i;
-  Mat3 tl2b, tb2l;
+  // The inverse rotations (ECEF -> ECI, body -> ECI, body -> local) are the transposes: a step
+  // applies them with transposed_times() rather than building them.
+  Mat3 ti2ec;  // ECI -> ECEF
+  Mat3 tl2ec;  // local NED -> ECEF
+  Mat3 ti2b;
+  Mat3 tl2b;
   Mat3 tec2b;         // (ECEF->local and body->ECEF are not needed by a step: not computed)
   Vec3 uvw_fps;       // velocity relative to ECEF, body axes
   Vec3 pqr_rad_s;     // body rates relative to ECEF
@@ -49,6 +51,14 @@ struct Kinematics {
 };
 
 inline constexpr Vec3 kEarthOmega{0.0, 0.0, earth::kRotationRate_rad_s};
+
+// a.transposed() * v with the same products and sums in the same order (the same bits), without
+// building the transpose.
+inline Vec3 transposed_times(const Mat3& a, const Vec3& v) {
+  return {a.m[0][0] * v.x + a.m[1][0] * v.y + a.m[2][0] * v.z,
+          a.m[0][1] * v.x + a.m[1][1] * v.y + a.m[2][1] * v.z,
+          a.m[0][2] * v.x + a.m[1][2] * v.y + a.m[2][2] * v.z};
+}
 
 Kinematics compute_kinematics(const EomState& s);
 

@@ -22,14 +22,14 @@ bool equal_to_roundoff(double a, double b) {
 
 }  // namespace
 
-void Summer::run(double* p, double /*dt*/, bool /*trimming*/) const {
+void Summer::pass(double* p, double /*dt*/, bool /*trimming*/) const {
   double out = 0.0;
   for (const Param& in : inputs) out += in.get(p);
   out += bias;
   finish(p, out);
 }
 
-void Gain::run(double* p, double /*dt*/, bool /*trimming*/) const {
+void Gain::pass(double* p, double /*dt*/, bool /*trimming*/) const {
   const double in = input(p);
   double out = 0.0;
   switch (kind) {
@@ -57,7 +57,7 @@ void Gain::run(double* p, double /*dt*/, bool /*trimming*/) const {
   finish(p, out);
 }
 
-void Filter::run(double* p, double dt, bool /*trimming*/) const {
+void Filter::pass(double* p, double dt, bool /*trimming*/) const {
   double out = 0.0;
   if (p[s_init] != 0.0) {
     // FGFilter's first pass outputs its remembered Input (0 after a reset), not the live input.
@@ -118,7 +118,7 @@ void Filter::reset(double* p) const {
   p[s_init] = 1.0;
 }
 
-void Pid::run(double* p, double dt, bool /*trimming*/) const {
+void Pid::pass(double* p, double dt, bool /*trimming*/) const {
   const double in = input(p);
   const double prev = p[s_prev];
   const double d = has_pvdot ? pvdot.get(p) : (in - prev) / dt;
@@ -152,7 +152,7 @@ void Pid::run(double* p, double dt, bool /*trimming*/) const {
   finish(p, out);
 }
 
-void DeadBand::run(double* p, double /*dt*/, bool /*trimming*/) const {
+void DeadBand::pass(double* p, double /*dt*/, bool /*trimming*/) const {
   const double in = input(p);
   const double w = width.get(p);
   double out = 0.0;
@@ -193,7 +193,7 @@ bool Condition::eval(const double* p) const {
   return false;
 }
 
-void Switch::run(double* p, double /*dt*/, bool /*trimming*/) const {
+void Switch::pass(double* p, double /*dt*/, bool /*trimming*/) const {
   double default_output = 0.0;
   for (const Test& t : tests) {
     if (t.is_default) {
@@ -206,7 +206,7 @@ void Switch::run(double* p, double /*dt*/, bool /*trimming*/) const {
   finish(p, default_output);
 }
 
-void Kinematic::run(double* p, double dt, bool trimming) const {
+void Kinematic::pass(double* p, double dt, bool trimming) const {
   double in = input(p);
   if (scale) in *= detents.back();
   double out = p[outputs.front().slot];
@@ -244,7 +244,7 @@ void Kinematic::run(double* p, double dt, bool trimming) const {
   finish(p, out);
 }
 
-void Actuator::run(double* p, double dt, bool trimming) const {
+void Actuator::pass(double* p, double dt, bool trimming) const {
   double in = input(p);
   if (trimming) p[s_initialized] = 0.0;
   const bool initialized = p[s_initialized] != 0.0;
@@ -322,13 +322,57 @@ void Actuator::reset(double* p) const {
   p[s_initialized] = 0.0;
 }
 
-void FcsFunction::run(double* p, double /*dt*/, bool /*trimming*/) const {
+void FcsFunction::pass(double* p, double /*dt*/, bool /*trimming*/) const {
   double out = function.eval_and_store(p);
   if (!inputs.empty()) out *= input(p);
   finish(p, out);
 }
 
 }  // namespace fcs
+
+namespace {
+
+// One component's pass, called directly for the known families: pass() is not virtual, so each
+// one (defined above in this file) is inlined here.
+[[gnu::always_inline]] inline void run_component(const FcsComponent& c, double* p, double dt,
+                                                 bool trimming) {
+  using Family = FcsComponent::Family;
+  switch (c.family) {
+    case Family::kSummer:
+      static_cast<const fcs::Summer&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kGain:
+      static_cast<const fcs::Gain&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kFilter:
+      static_cast<const fcs::Filter&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kPid:
+      static_cast<const fcs::Pid&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kDeadBand:
+      static_cast<const fcs::DeadBand&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kSwitch:
+      static_cast<const fcs::Switch&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kKinematic:
+      static_cast<const fcs::Kinematic&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kActuator:
+      static_cast<const fcs::Actuator&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kFunction:
+      static_cast<const fcs::FcsFunction&>(c).pass(p, dt, trimming);
+      return;
+  }
+}
+
+}  // namespace
+
+void FcsComponent::run(double* props, double dt, bool trimming) const {
+  run_component(*this, props, dt, trimming);
+}
 
 // ---- FlightControlSystem -----------------------------------------------------------------------
 
@@ -362,8 +406,9 @@ void FlightControlSystem::run(double* props, double dt, bool trimming) const {
     }
     if (trimming || count >= ch.exec_rate) {
       const double channel_dt = step * ch.exec_rate;
-      for (std::size_t i = ch.first; i < ch.first + ch.count; ++i) {
-        components_[i]->run(props, channel_dt, trimming);
+      const auto* const first = components_.data() + ch.first;
+      for (const auto* c = first; c != first + ch.count; ++c) {
+        run_component(**c, props, channel_dt, trimming);
       }
     }
   }

@@ -15,6 +15,7 @@
 // property array, so run() is const, does no allocation and no string work.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -32,8 +33,22 @@ namespace aerie::fdm {
 // the library); their passes are in fcs.cpp and their loading in fcs_load.cpp.
 class FcsComponent {
  public:
+  // The concrete family: run() calls its pass directly (one switch the branch predictor learns,
+  // with the pass inlined into FlightControlSystem::run) rather than through a vtable.
+  enum class Family : std::uint8_t {
+    kSummer,
+    kGain,
+    kFilter,
+    kPid,
+    kDeadBand,
+    kSwitch,
+    kKinematic,
+    kActuator,
+    kFunction,
+  };
+
   virtual ~FcsComponent() = default;
-  FcsComponent() = default;
+  explicit FcsComponent(Family f) : family(f) {}
   FcsComponent(const FcsComponent&) = delete;
   FcsComponent& operator=(const FcsComponent&) = delete;
   FcsComponent(FcsComponent&&) = delete;
@@ -42,10 +57,11 @@ class FcsComponent {
   // One pass with time step dt (s) as JSBSim's FGFCSComponent::Run. `trimming` is JSBSim's
   // FGFCS::GetTrimStatus(): actuators then pass their input through and kinematics reach their
   // target at once.
-  virtual void run(double* props, double dt, bool trimming) const = 0;
+  void run(double* props, double dt, bool trimming) const;
   // Forget the history (JSBSim's ResetPastStates): filters then start from their input again.
   virtual void reset(double* props) const = 0;
 
+  Family family;
   std::string type;       // XML element name, e.g. "lag_filter"
   std::string name;       // name= attribute
   PropertyId output = 0;  // the automatic output property fcs/<name> (or the given one)

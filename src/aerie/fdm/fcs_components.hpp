@@ -52,6 +52,7 @@ struct OutputSlot {
 // The parts every JSBSim component has (FGFCSComponent): inputs, outputs, clipping.
 class BasicComponent : public FcsComponent {
  public:
+  explicit BasicComponent(Family f) : FcsComponent(f) {}
   std::vector<Param> inputs;
   std::vector<OutputSlot> outputs;
   bool clip = false;
@@ -61,7 +62,7 @@ class BasicComponent : public FcsComponent {
   [[nodiscard]] double input(const double* p, std::size_t i = 0) const { return inputs[i].get(p); }
 
   // FGFCSComponent::Clip then SetOutput.
-  void finish(double* p, double out) const {
+  [[gnu::always_inline]] void finish(double* p, double out) const {
     if (clip) {
       const double vmin = clip_min.get(p);
       const double vmax = clip_max.get(p);
@@ -77,7 +78,7 @@ class BasicComponent : public FcsComponent {
     write(p, out);
   }
 
-  void write(double* p, double out) const {
+  [[gnu::always_inline]] void write(double* p, double out) const {
     for (const OutputSlot& o : outputs) {
       p[o.slot] = out;
       if (o.link == OutputSlot::Link::kRad) {
@@ -96,33 +97,39 @@ class BasicComponent : public FcsComponent {
 // <summer>: the sum of its <input>s plus <bias> (FGSummer).
 class Summer final : public BasicComponent {
  public:
+  Summer() : BasicComponent(Family::kSummer) {}
   double bias = 0.0;
-  void run(double* p, double dt, bool trimming) const override;
+  // FcsComponent::run of this family (defined in fcs.cpp and only used there, inlined).
+  [[gnu::always_inline]] inline void pass(double* p, double dt, bool trimming) const;
 };
 
 // <pure_gain>, <scheduled_gain> (gain x <table> x input) and <aerosurface_scale> (<domain> to
 // <range>, zero centred unless <zero_centered> is 0) (FGGain).
 class Gain final : public BasicComponent {
  public:
+  Gain() : BasicComponent(Family::kGain) {}
   enum class Kind : std::uint8_t { kPure, kScheduled, kAeroScale } kind = Kind::kPure;
   Param gain{false, 0, 1.0};
   std::optional<Table> table;
   double in_min = -1.0, in_max = 1.0, out_min = 0.0, out_max = 0.0;
   bool zero_centered = true;
 
-  void run(double* p, double dt, bool trimming) const override;
+  // FcsComponent::run of this family (defined in fcs.cpp and only used there, inlined).
+  [[gnu::always_inline]] inline void pass(double* p, double dt, bool trimming) const;
 };
 
 // <lag_filter>, <lead_lag_filter>, <washout_filter>, <second_order_filter> with <c1>..<c6>
 // (FGFilter): Tustin (bilinear) discretisations of lag, lead-lag, washout and second order.
 class Filter final : public BasicComponent {
  public:
+  Filter() : BasicComponent(Family::kFilter) {}
   enum class Kind : std::uint8_t { kLag, kLeadLag, kWashout, kOrder2 } kind = Kind::kLag;
   Param c[7];  // c[1]..c[6]
   // Hidden state: the remembered input, the first-pass flag and the history.
   PropertyId s_input = 0, s_init = 0, s_in1 = 0, s_in2 = 0, s_out1 = 0, s_out2 = 0;
 
-  void run(double* p, double dt, bool trimming) const override;
+  // FcsComponent::run of this family (defined in fcs.cpp and only used there, inlined).
+  [[gnu::always_inline]] inline void pass(double* p, double dt, bool trimming) const;
 
   void reset(double* p) const override;
 };
@@ -131,6 +138,7 @@ class Filter final : public BasicComponent {
 // turns into a trapezoidal PID with ki = c1).
 class Pid final : public BasicComponent {
  public:
+  Pid() : BasicComponent(Family::kPid) {}
   enum class Integration : std::uint8_t {
     kNone,
     kRect,
@@ -144,7 +152,8 @@ class Pid final : public BasicComponent {
   Param pvdot, trigger;
   PropertyId s_total = 0, s_prev = 0, s_prev2 = 0;
 
-  void run(double* p, double dt, bool trimming) const override;
+  // FcsComponent::run of this family (defined in fcs.cpp and only used there, inlined).
+  [[gnu::always_inline]] inline void pass(double* p, double dt, bool trimming) const;
 
   void reset(double* p) const override { p[s_total] = p[s_prev] = p[s_prev2] = 0.0; }
 };
@@ -152,9 +161,11 @@ class Pid final : public BasicComponent {
 // <deadband> with <width> and <gain> (FGDeadBand).
 class DeadBand final : public BasicComponent {
  public:
+  DeadBand() : BasicComponent(Family::kDeadBand) {}
   Param width;
   double gain = 1.0;
-  void run(double* p, double dt, bool trimming) const override;
+  // FcsComponent::run of this family (defined in fcs.cpp and only used there, inlined).
+  [[gnu::always_inline]] inline void pass(double* p, double dt, bool trimming) const;
 };
 
 // FGCondition: a comparison "property op value", or a group of conditions under AND / OR.
@@ -174,6 +185,7 @@ struct Condition {
 // the first test that passes, else the default.
 class Switch final : public BasicComponent {
  public:
+  Switch() : BasicComponent(Family::kSwitch) {}
   struct Test {
     bool is_default = false;
     Condition condition;
@@ -181,7 +193,8 @@ class Switch final : public BasicComponent {
   };
   std::vector<Test> tests;
 
-  void run(double* p, double dt, bool trimming) const override;
+  // FcsComponent::run of this family (defined in fcs.cpp and only used there, inlined).
+  [[gnu::always_inline]] inline void pass(double* p, double dt, bool trimming) const;
 };
 
 // <kinematic> with <traverse> of <setting><position><time> and <noscale/> (FGKinemat): moves its
@@ -189,10 +202,12 @@ class Switch final : public BasicComponent {
 // is the first output property itself.
 class Kinematic final : public BasicComponent {
  public:
+  Kinematic() : BasicComponent(Family::kKinematic) {}
   std::vector<double> detents, times;
   bool scale = true;
 
-  void run(double* p, double dt, bool trimming) const override;
+  // FcsComponent::run of this family (defined in fcs.cpp and only used there, inlined).
+  [[gnu::always_inline]] inline void pass(double* p, double dt, bool trimming) const;
 };
 
 // <actuator> with <lag>, <rate_limit>, <deadband_width>, <hysteresis_width>, <bias> and the
@@ -200,6 +215,7 @@ class Kinematic final : public BasicComponent {
 // then clip.
 class Actuator final : public BasicComponent {
  public:
+  Actuator() : BasicComponent(Family::kActuator) {}
   bool has_lag = false;
   Param lag;
   bool has_incr = false, has_decr = false;
@@ -209,7 +225,8 @@ class Actuator final : public BasicComponent {
   PropertyId s_prev_out = 0, s_prev_hyst = 0, s_prev_rate = 0, s_lag_in = 0, s_lag_out = 0;
   PropertyId s_initialized = 0;
 
-  void run(double* p, double dt, bool trimming) const override;
+  // FcsComponent::run of this family (defined in fcs.cpp and only used there, inlined).
+  [[gnu::always_inline]] inline void pass(double* p, double dt, bool trimming) const;
 
   void reset(double* p) const override;
 };
@@ -217,8 +234,10 @@ class Actuator final : public BasicComponent {
 // <fcs_function>: a <function>, times the optional <input> (FGFCSFunction).
 class FcsFunction final : public BasicComponent {
  public:
+  FcsFunction() : BasicComponent(Family::kFunction) {}
   Function function;
-  void run(double* p, double dt, bool trimming) const override;
+  // FcsComponent::run of this family (defined in fcs.cpp and only used there, inlined).
+  [[gnu::always_inline]] inline void pass(double* p, double dt, bool trimming) const;
 };
 
 }  // namespace aerie::fdm::fcs

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <string>
 #include <unordered_map>
@@ -80,6 +81,10 @@ enum class Function::Op : std::uint8_t {
   // v = run * value, props[output] = v, top += v. arg indexes runs_ as for kPushProduct; the
   // output slot is kept just before the run (runs_[arg - 1]).
   kAddStoredProductConst,
+  // concatenate(): a function that is kPushProduct then kMulTable (a coefficient looked up in a
+  // table): v = run * table, props[output] = v, top += v. The output slot is runs_[arg - 1] and
+  // the table index runs_[arg - 2].
+  kAddStoredProductTable,
 };
 
 namespace {
@@ -183,7 +188,8 @@ const std::unordered_map<std::string_view, OpInfo>& fixed_ops() {
 
 bool is_product(Op op) {
   return op == Op::kPushProduct || op == Op::kMulProduct || op == Op::kPushProductConst ||
-         op == Op::kMulProductConst || op == Op::kAddStoredProductConst;
+         op == Op::kMulProductConst || op == Op::kAddStoredProductConst ||
+         op == Op::kAddStoredProductTable;
 }
 
 bool reads_state(Op op) {
@@ -316,6 +322,13 @@ bool is_jump(Op op) {
         break;
       case Op::kAddStoredProductConst: {
         const double v = run_product(runs + in.arg, props) * in.value;
+        if (store != nullptr) store[runs[in.arg - 1]] = v;
+        top = top + v;
+        break;
+      }
+      case Op::kAddStoredProductTable: {
+        const double run = run_product(runs + in.arg, props);
+        const double v = run * tables[runs[in.arg - 2]].eval(props);
         if (store != nullptr) store[runs[in.arg - 1]] = v;
         top = top + v;
         break;
@@ -818,6 +831,7 @@ std::vector<PropertyId> Function::inputs() const {
     if (i.op == Op::kTable || i.op == Op::kAddTable || i.op == Op::kMulTable) {
       tables_[i.arg].append_inputs(out);
     }
+    if (i.op == Op::kAddStoredProductTable) tables_[runs_[i.arg - 2]].append_inputs(out);
     if (is_product(i.op)) {
       const auto first = runs_.begin() + i.arg + 1;
       out.insert(out.end(), first, first + runs_[i.arg]);
@@ -847,18 +861,31 @@ Function Function::concatenate(std::span<const Function> functions) {
       list.max_depth_ = std::max(list.max_depth_, 2);
       continue;
     }
+    if (f.output_ && f.code_.size() == 2 && f.code_[0].op == Op::kPushProduct &&
+        f.code_[1].op == Op::kMulTable) {
+      const std::uint32_t* run = f.runs_.data() + f.code_[0].arg;
+      list.runs_.push_back(static_cast<std::uint32_t>(list.tables_.size()));
+      list.tables_.push_back(f.tables_[f.code_[1].arg]);
+      list.runs_.push_back(*f.output_);
+      const auto at = static_cast<std::uint32_t>(list.runs_.size());
+      list.runs_.insert(list.runs_.end(), run, run + 1 + *run);
+      list.code_.push_back({Op::kAddStoredProductTable, at, 0.0});
+      list.max_depth_ = std::max(list.max_depth_, 2);
+      continue;
+    }
     // Relocate the function's jumps, tables and product runs into the list's arrays.
     const auto code_base = static_cast<std::uint32_t>(list.code_.size());
     const auto table_base = static_cast<std::uint32_t>(list.tables_.size());
     const auto run_base = static_cast<std::uint32_t>(list.runs_.size());
+    list.runs_.insert(list.runs_.end(), f.runs_.begin(), f.runs_.end());
     for (Instr in : f.code_) {
       if (is_jump(in.op)) in.arg += code_base;
       if (is_table(in.op)) in.arg += table_base;
       if (is_product(in.op)) in.arg += run_base;
+      if (in.op == Op::kAddStoredProductTable) list.runs_[in.arg - 2] += table_base;
       list.code_.push_back(in);
     }
     list.tables_.insert(list.tables_.end(), f.tables_.begin(), f.tables_.end());
-    list.runs_.insert(list.runs_.end(), f.runs_.begin(), f.runs_.end());
     if (f.output_) {
       list.code_.push_back({Op::kStoreAdd, *f.output_, 0.0});
     } else {
@@ -912,6 +939,96 @@ void Function::fuse_products() {
     if (is_jump(in.op)) in.arg = new_index[in.arg];
   }
   code_ = std::move(out);
+}
+
+std::optional<CoefficientSums> CoefficientSums::build(std::span<const Function* const> lists) {
+  CoefficientSums sums;
+  sums.lists_ = lists.size();
+  std::map<std::pair<std::uint32_t, PropertyId>, std::uint32_t> children;
+  std::vector<PropertyId> outputs;
+  for (std::size_t l = 0; l < lists.size(); ++l) {
+    const Function& f = *lists[l];
+    if (f.code_.empty()) {  // no functions: the sum is 0
+      sums.list_end_.push_back(sums.terms_.size());
+      continue;
+    }
+    // concatenate() begins with the sum's 0, then one instruction per function.
+    if (f.code_[0].op != Op::kConst || f.code_[0].value != 0.0) return std::nullopt;
+    for (std::size_t i = 1; i < f.code_.size(); ++i) {
+      const Function::Instr& in = f.code_[i];
+      Term t;
+      if (in.op == Op::kAddStoredProductConst) {
+        t.value = in.value;
+      } else if (in.op == Op::kAddStoredProductTable) {
+        t.table = static_cast<std::int32_t>(sums.tables_.size());
+        sums.tables_.push_back(f.tables_[f.runs_[in.arg - 2]]);
+      } else {
+        return std::nullopt;
+      }
+      t.output = f.runs_[in.arg - 1];
+      outputs.push_back(t.output);
+      const std::uint32_t* run = f.runs_.data() + in.arg;
+      std::uint32_t node = kRoot;
+      for (std::uint32_t k = 1; k <= run[0]; ++k) {
+        const auto [it, added] =
+            children.try_emplace({node, run[k]}, static_cast<std::uint32_t>(sums.nodes_.size()));
+        if (added) sums.nodes_.push_back({node, run[k]});
+        node = it->second;
+      }
+      t.node = node;
+      sums.terms_.push_back(t);
+    }
+    sums.list_end_.push_back(sums.terms_.size());
+  }
+  if (sums.nodes_.size() > kMaxProducts) return std::nullopt;
+  // Roots first (they need no parent), the others after them in the order they were made (a
+  // parent is always made before its children): eval() then needs no test per product.
+  std::vector<std::uint32_t> order;
+  for (std::uint32_t i = 0; i < sums.nodes_.size(); ++i) {
+    if (sums.nodes_[i].parent == kRoot) order.push_back(i);
+  }
+  sums.roots_ = order.size();
+  for (std::uint32_t i = 0; i < sums.nodes_.size(); ++i) {
+    if (sums.nodes_[i].parent != kRoot) order.push_back(i);
+  }
+  std::vector<std::uint32_t> position(order.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) position[order[i]] = i;
+  std::vector<Node> sorted;
+  for (const std::uint32_t i : order) {
+    Node n = sums.nodes_[i];
+    if (n.parent != kRoot) n.parent = position[n.parent];
+    sorted.push_back(n);
+  }
+  sums.nodes_ = std::move(sorted);
+  for (Term& t : sums.terms_) t.node = position[t.node];
+  // The products are computed before any term is stored: none may read a term's output.
+  std::sort(outputs.begin(), outputs.end());
+  for (const Node& n : sums.nodes_) {
+    if (std::binary_search(outputs.begin(), outputs.end(), n.slot)) return std::nullopt;
+  }
+  return sums;
+}
+
+void CoefficientSums::eval(double* props, double* sums) const {
+  double product[kMaxProducts];
+  const Node* const nodes = nodes_.data();
+  const std::size_t n = nodes_.size();
+  for (std::size_t i = 0; i < roots_; ++i) product[i] = props[nodes[i].slot];
+  for (std::size_t i = roots_; i < n; ++i) {
+    product[i] = product[nodes[i].parent] * props[nodes[i].slot];
+  }
+  const Table* const tables = tables_.data();
+  const Term* t = terms_.data();
+  for (std::size_t l = 0; l < lists_; ++l) {
+    double sum = 0.0;  // concatenate()'s running sum: 0, plus each value in order
+    for (const Term* const end = terms_.data() + list_end_[l]; t != end; ++t) {
+      const double run = product[t->node];
+      const double v = t->table < 0 ? run * t->value : run * tables[t->table].eval(props);
+      props[t->output] = v;
+      sum = sum + v;
+    }
+    sums[l] = sum;
+  }
 }
 
 double Function::eval(const double* props) const {

@@ -13,6 +13,7 @@
 // replaced by their mean with a warning (docs/fdm-format.md). Anything else is a LoadReport
 // error naming file:line and the element. Sub-trees of constants are folded at load time.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -93,6 +94,7 @@ class Function final {
 
  private:
   friend class FunctionCompiler;
+  friend class CoefficientSums;
   // Runs the tape from instruction `pc`; named tables inside store to `store` when not null.
   double run_range(std::size_t pc, const double* props, double* store) const;
   // Load-time peephole: runs of unsigned property factors become one instruction.
@@ -103,6 +105,47 @@ class Function final {
   std::vector<std::uint32_t> runs_;  // product runs: count, then that many property slots
   std::optional<PropertyId> output_;
   int max_depth_ = 0;
+};
+
+// Several lists made by Function::concatenate, evaluated together in one pass that gives the
+// same bits as eval_and_store() of each in turn: a step's aerodynamic axes, when every function
+// is a product of properties times a constant or a table (an aerodynamic coefficient). Those
+// products mostly begin alike (qbar * S, qbar * S * b, ...); the pass computes each distinct
+// leading product once, with the same multiplications in the same order, and the terms and sums
+// in their original order, so nothing but repeated work changes.
+class CoefficientSums final {
+ public:
+  // The most distinct leading products a pass keeps (on its stack).
+  static constexpr std::size_t kMaxProducts = 256;
+
+  // nullopt when a list holds anything else, or a product reads a property that one of the
+  // functions writes (then its value would depend on the order): evaluate the lists one by one.
+  static std::optional<CoefficientSums> build(std::span<const Function* const> lists);
+
+  // sums[i] = lists[i].eval_and_store(props), for every list in order (the outputs stored).
+  void eval(double* props, double* sums) const;
+  [[nodiscard]] std::size_t lists() const { return lists_; }
+  [[nodiscard]] std::size_t products() const { return nodes_.size(); }
+  [[nodiscard]] std::size_t terms() const { return terms_.size(); }
+
+ private:
+  static constexpr std::uint32_t kRoot = 0xffffffffU;
+  struct Node {
+    std::uint32_t parent = kRoot;  // the leading product this one extends, or none
+    PropertyId slot = 0;           // value = parent's value * props[slot] (props[slot] at the root)
+  };
+  struct Term {
+    std::uint32_t node = 0;  // the product of the term's properties
+    PropertyId output = 0;
+    std::int32_t table = -1;  // times tables_[table], or (when -1) times value
+    double value = 0.0;
+  };
+  std::vector<Node> nodes_;  // the leading products at the root first, then the rest in order
+  std::size_t roots_ = 0;
+  std::vector<Term> terms_;
+  std::vector<std::size_t> list_end_;  // terms_ of list i: [list_end_[i - 1], list_end_[i])
+  std::vector<Table> tables_;
+  std::size_t lists_ = 0;
 };
 
 }  // namespace aerie::fdm

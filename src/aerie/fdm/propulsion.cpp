@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "aerie/fdm/eom.hpp"
 #include "aerie/fdm/jsbsim_units.hpp"
 
 namespace aerie::fdm {
@@ -114,7 +115,7 @@ void run_engine(const Engine& e, const PropulsionInputs& in, double* props, Vec3
     const Propeller& p = e.prop;
     // Local air velocity at the propeller (Stevens & Lewis eqn 8.2-1).
     const Vec3 local_aero =
-        mt.transposed() * (in.aero_uvw_fps + cross(in.aero_pqr_rad_s, loc_body));
+        transposed_times(mt, in.aero_uvw_fps + cross(in.aero_pqr_rad_s, loc_body));
     const double vel = local_aero.x;
     const double rho = in.density;
     double rpm = props[e.rpm];

@@ -308,19 +308,6 @@ double Table::lookup(double key) const {
   return lookup_rows(key);
 }
 
-double Table::lookup_rows(double key) const {
-  // FGTable::GetValue(key): clamp at the ends, else the first breakpoint at or above the key.
-  const std::size_t n = row_bp_.size();
-  if (n == 1 || key <= row_bp_[0]) return values_[0];
-  if (key >= row_bp_[n - 1]) return values_[n - 1];
-  std::size_t r = 1;
-  while (r < n - 1 && row_bp_[r] < key) ++r;
-  const double x0 = row_bp_[r - 1];
-  const double factor = (key - x0) / (row_bp_[r] - x0);
-  const double y0 = values_[r - 1];
-  return factor * (values_[r] - y0) + y0;
-}
-
 double Table::lookup(double row, double column) const {
   if (dims_ == 1) return lookup(row);
   if (dims_ == 3) return lookup(row, column, 0.0);
@@ -364,7 +351,7 @@ double Table::lookup(double row, double column, double table) const {
   return factor * (slices_[r].lookup2(row, column) - y0) + y0;
 }
 
-double Table::eval(const double* props) const {
+double Table::eval_keys(const double* props) const {
   double k[3] = {0.0, 0.0, 0.0};
   for (std::size_t a = 0; a < 3; ++a) {
     if (has_var_[a]) k[a] = signs_[a] * props[vars_[a]];

@@ -6,6 +6,7 @@
 // C_THRUST(J), for instance). Lookups never allocate and never throw.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -41,7 +42,11 @@ class Table final {
   [[nodiscard]] double lookup(double row, double column) const;
   [[nodiscard]] double lookup(double row, double column, double table) const;
   // Lookup with keys read from the lookup properties (0 for an internal table's missing keys).
-  [[nodiscard]] double eval(const double* props) const;
+  // Inline for the common 1-D case (most aerodynamic tables), the rest out of line.
+  [[nodiscard]] double eval(const double* props) const {
+    if (dims_ == 1 && has_var_[0]) return lookup_rows(signs_[0] * props[vars_[0]]);
+    return eval_keys(props);
+  }
 
   // Breakpoints and values, for tests and for owners that scan a table (e.g. its maximum).
   [[nodiscard]] std::size_t rows() const { return row_bp_.size(); }
@@ -60,7 +65,22 @@ class Table final {
 
  private:
   friend class TableParser;
-  double lookup_rows(double key) const;  // 1-D over the rows (one value per row)
+  // 1-D over the rows (one value per row). FGTable::GetValue(key): clamp at the ends, else the
+  // first breakpoint at or above the key.
+  double lookup_rows(double key) const {
+    const std::size_t n = row_bp_.size();
+    const double* const bp = row_bp_.data();
+    const double* const v = values_.data();
+    if (n == 1 || key <= bp[0]) return v[0];
+    if (key >= bp[n - 1]) return v[n - 1];
+    std::size_t r = 1;
+    while (r < n - 1 && bp[r] < key) ++r;
+    const double x0 = bp[r - 1];
+    const double factor = (key - x0) / (bp[r] - x0);
+    const double y0 = v[r - 1];
+    return factor * (v[r] - y0) + y0;
+  }
+  [[nodiscard]] double eval_keys(const double* props) const;
   double lookup2(double row, double column) const;
 
   int dims_ = 1;
