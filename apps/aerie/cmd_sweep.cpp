@@ -19,6 +19,8 @@
 #include <unistd.h>
 
 #include "aerie/core/frame_stats.hpp"
+#include "aerie/core/phase_timer.hpp"
+#include "aerie/core/scheduler.hpp"
 #include "aerie/core/simulation.hpp"
 #include "command.hpp"
 #include "number_options.hpp"
@@ -85,6 +87,7 @@ struct SizeResult {
   std::size_t players = 0;
   double wall_s = 0.0;
   fs::path json;
+  core::PhaseSummary phases;
 };
 
 CommandRun add_sweep(CLI::App& sub) {
@@ -188,10 +191,15 @@ CommandRun add_sweep(CLI::App& sub) {
       r.players = sim.players().size();
       r.wall_s = out.result.wall_s;
       r.json = flags.stats;
+      r.phases = sim.scheduler().phase_summary();
       char row[160];
       std::snprintf(row, sizeof row, "%lld %.2f%% %.3g %.3g %.3g\n", n, r.stats.p_rt_percent,
                     r.stats.p50_ms, r.stats.p99_ms, r.stats.max_ms);
-      std::cout << row << std::flush;
+      std::cout << row;
+      // Where the time went at this size (the mean of the timed frames' phases).
+      const std::string phases = core::phases_report(r.phases);
+      if (!phases.empty()) std::cout << "  " << phases;
+      std::cout << std::flush;
       csv << n << ',' << r.players << ',' << r.stats.frames << ',' << r.stats.p_rt_percent << ','
           << r.stats.p50_ms << ',' << r.stats.p99_ms << ',' << r.stats.max_ms << ','
           << r.stats.mean_ms << ',' << r.stats.late_frames << ',' << r.stats.max_lag_ms << ','

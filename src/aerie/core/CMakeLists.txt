@@ -1,7 +1,8 @@
 aerie_add_library(core SOURCES
   component.cpp factory.cpp slot.cpp player.cpp simulation.cpp station.cpp system.cpp io_handler.cpp
   output_file.cpp output_handlers.cpp
-  scheduler.cpp worker_pool.cpp clock.cpp frame_stats.cpp scenario.cpp describe.cpp plugin.cpp
+  scheduler.cpp worker_pool.cpp clock.cpp frame_stats.cpp phase_timer.cpp scenario.cpp describe.cpp
+  plugin.cpp
   DEPS aerie_edl aerie_base Threads::Threads nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 aerie_add_test(aerie_core_tests SOURCES

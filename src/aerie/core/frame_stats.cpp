@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aerie/base/json_text.hpp"
+#include "aerie/core/phase_timer.hpp"
 
 namespace aerie::core {
 
@@ -61,7 +62,8 @@ StatsSummary FrameStats::summarize() const {
   return s;
 }
 
-std::string stats_json(const StatsSummary& s, const RunInfo& info) {
+namespace {
+nlohmann::ordered_json stats_object(const StatsSummary& s, const RunInfo& info) {
   nlohmann::ordered_json j;
   j["frames"] = s.frames;
   j["frame_period_ms"] = s.frame_period_ms;
@@ -80,6 +82,26 @@ std::string stats_json(const StatsSummary& s, const RunInfo& info) {
   j["wall_s"] = info.wall_duration_s;
   j["interrupted"] = info.interrupted;
   j["scenario"] = info.scenario;  // a file name: any bytes
+  return j;
+}
+
+nlohmann::ordered_json phase_object(const PhaseStat& p) {
+  return {{"mean", p.mean_ms}, {"p50", p.p50_ms}, {"p99", p.p99_ms}};
+}
+}  // namespace
+
+std::string stats_json(const StatsSummary& s, const RunInfo& info) {
+  return json_text(stats_object(s, info)) + "\n";
+}
+
+std::string stats_json(const StatsSummary& s, const RunInfo& info, const PhaseSummary& phases) {
+  nlohmann::ordered_json j = stats_object(s, info);
+  nlohmann::ordered_json p;
+  p["sample_every"] = phases.sample_every;
+  p["frames"] = phases.frames;
+  p["update"] = phase_object(phases.update);
+  for (const PhaseStat& ph : phases.phases) p[ph.name] = phase_object(ph);
+  j["phases_ms"] = p;
   return json_text(j) + "\n";
 }
 
@@ -111,6 +133,62 @@ std::string stats_report(const StatsSummary& s) {
                 s.mean_ms, s.p50_ms, s.p99_ms, s.max_ms,
                 static_cast<unsigned long long>(s.late_frames), s.max_lag_ms);
   return buf.data();
+}
+
+}  // namespace aerie::core
+
+namespace aerie::core {
+
+PhaseSummary PhaseRecorder::summarize(std::uint64_t sample_every) const {
+  PhaseSummary out;
+  out.sample_every = sample_every;
+  out.frames = samples_.size();
+  if (samples_.empty()) return out;
+  const std::vector<std::string> names = phase_names();
+  std::vector<std::int64_t> values(samples_.size());
+  auto stat = [&](std::string name, bool in_update) {
+    PhaseStat p;
+    p.name = std::move(name);
+    p.in_update = in_update;
+    double sum = 0.0;
+    for (const std::int64_t v : values) sum += ms(v);
+    p.mean_ms = sum / static_cast<double>(values.size());
+    std::sort(values.begin(), values.end());
+    p.p50_ms = ms(percentile(values, 50.0));
+    p.p99_ms = ms(percentile(values, 99.0));
+    return p;
+  };
+  for (std::size_t k = 0; k < samples_.size(); ++k) {
+    std::int64_t update = 0;
+    for (std::size_t id = 0; id < kMaxPhases; ++id) {
+      if (!phase_after_update(static_cast<PhaseId>(id))) update += samples_[k][id];
+    }
+    values[k] = update;
+  }
+  out.update = stat("update", true);
+  for (std::size_t id = 0; id < kMaxPhases && id < names.size(); ++id) {
+    bool any = false;
+    for (std::size_t k = 0; k < samples_.size(); ++k) {
+      values[k] = samples_[k][id];
+      any = any || values[k] != 0;
+    }
+    // The core's phases always appear (a zero says it did not happen); others when used.
+    if (any || id <= phases::kHandoff) {
+      out.phases.push_back(stat(names[id], !phase_after_update(static_cast<PhaseId>(id))));
+    }
+  }
+  return out;
+}
+
+std::string phases_report(const PhaseSummary& phases) {
+  if (phases.frames == 0) return {};
+  std::string line = "phases ms (mean of " + std::to_string(phases.frames) + " timed frames):";
+  std::array<char, 64> item{};
+  for (const PhaseStat& p : phases.phases) {
+    std::snprintf(item.data(), item.size(), " %s %.3g", p.name.c_str(), p.mean_ms);
+    line += item.data();
+  }
+  return line + "\n";
 }
 
 }  // namespace aerie::core

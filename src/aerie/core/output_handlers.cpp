@@ -1,6 +1,9 @@
 #include "aerie/core/output_handlers.hpp"
 
 #include "aerie/core/factory.hpp"
+#include "aerie/core/phase_timer.hpp"
+#include "aerie/core/scheduler.hpp"
+#include "aerie/core/simulation.hpp"
 
 namespace aerie::core {
 
@@ -32,12 +35,16 @@ void FrameLogWriter::on_finish(const RunReport& /*report*/) {
 
 void StatsWriter::declare_slots(SlotTable<StatsWriter>& /*t*/) {}
 
-void StatsWriter::open(const Simulation& /*sim*/) {
+void StatsWriter::open(const Simulation& sim) {
+  scheduler_ = sim.initialized() ? &sim.scheduler() : nullptr;
   out_.open(file_);
 }
 
 void StatsWriter::on_finish(const RunReport& report) {
-  out_.write(stats_json(report.stats, report.info));
+  // The run has ended (on_finish follows the last frame), so the samples are complete.
+  out_.write(scheduler_ != nullptr
+                 ? stats_json(report.stats, report.info, scheduler_->phase_summary())
+                 : stats_json(report.stats, report.info));
   const std::string e = out_.close();
   if (!e.empty()) fail(e);
 }

@@ -6,13 +6,15 @@
 //
 //  - FrameLogWriter: one CSV row per frame (frame,sim_time_s,update_ms,lag_ms,late), written
 //    on its own thread as the run goes (an interrupted run keeps every frame so far).
-//  - StatsWriter: the frame statistics (thesis eq. 1) and the run's description as JSON,
-//    written when the run ends.
+//  - StatsWriter: the frame statistics (thesis eq. 1), the phases of the timed frames
+//    (phases_ms, phase_timer.hpp) and the run's description as JSON, written when the run ends.
 
 #include "aerie/core/io_handler.hpp"
 #include "aerie/core/output_file.hpp"
 
 namespace aerie::core {
+
+class FrameScheduler;
 
 class FrameLogWriter final : public FileHandler {
  public:
@@ -36,6 +38,7 @@ class StatsWriter final : public FileHandler {
 
  private:
   OutputFile out_;
+  const FrameScheduler* scheduler_ = nullptr;  // its phase samples, read after the run
 };
 
 }  // namespace aerie::core

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -55,6 +56,14 @@ FrameScheduler::FrameScheduler(Simulation& sim, std::vector<Player*> players, un
             [](const BgGroup& a, const BgGroup& b) { return a.period < b.period; });
 
   services_ = sim.services();
+  if (const char* every = std::getenv("AERIE_PHASE_SAMPLE_EVERY")) {
+    phase_every_ = std::strtoull(every, nullptr, 10);
+  }
+  laps_.resize(tc_threads_);
+  if (phase_every_ > 0) {
+    // Ten minutes of samples, so recording does not reallocate in an ordinary run.
+    phase_samples_.reserve(static_cast<std::size_t>(600.0 * rate) / phase_every_ + 1);
+  }
   tc_pool_ = std::make_unique<WorkerPool>(tc_threads_ - 1, 1);
   if (bg_threads_ > 0) bg_pool_ = std::make_unique<WorkerPool>(bg_threads_, 0);
 }
@@ -80,7 +89,16 @@ bool FrameScheduler::any_background_due(std::uint64_t k) const {
 }
 
 void FrameScheduler::finish_background() {
-  if (bg_pool_) bg_pool_->wait();
+  if (!bg_pool_) return;
+  bg_pool_->wait();
+  if (bg_timed_) {  // the background work of a timed frame ran on the bg threads
+    bg_timed_ = false;
+    add_to_last_sample(phases::kBackground, bg_ns_);
+  }
+}
+
+void FrameScheduler::add_to_last_sample(PhaseId phase, std::int64_t ns) {
+  phase_samples_.add_to_last(phase, ns);
 }
 
 FrameScheduler::Timing FrameScheduler::run_frame(Clock& clock) {
@@ -92,6 +110,14 @@ FrameScheduler::Timing FrameScheduler::run_frame(Clock& clock) {
   frame_ = previous.frame() + 1;
   dt_s_ = sim_.frame_period_s();
   time_s_ = static_cast<double>(frame_) * dt_s_;
+  timed_ = phase_every_ > 0 && frame_ % phase_every_ == 0;
+  PhaseLaps* laps = nullptr;
+  if (timed_) {
+    clock_ = &clock;
+    laps = &laps_[0].laps;
+    laps->start(clock, t.start, phases::kAgentsApplied);
+    t_phase_laps = laps;
+  }
 
   // 1. Outputs staged by the background work of frame k-1 take effect now.
   if (bg_pending_) {
@@ -101,27 +127,35 @@ FrameScheduler::Timing FrameScheduler::run_frame(Clock& clock) {
     }
     bg_pending_ = false;
   }
+  lap(phases::kOther);
   // 1b. Inputs from the I/O handlers due at this frame.
   if (IoHub* io = sim_.io()) io->apply_inputs(frame_, sim_);
   const bool bg_due = any_background_due(frame_);
   // 1c. Services prepare what the background work of frame k reads from snapshot k-1.
   if (bg_due) {
     for (Service* s : services_) s->before_background(previous);
+    lap(phases::kOther);  // a service names its own phase (SwarmWorld: the neighbour index)
   }
   // 2. Background work of frame k on its own threads, alongside the time-critical pass.
   if (bg_due && bg_pool_) {
     bg_frame_ = frame_;
     bg_previous_ = &previous;
     bg_pending_ = true;
+    bg_timed_ = timed_;
     bg_pool_->launch(&FrameScheduler::bg_job, this);
   }
   // 3. Time-critical pass and publication.
   buffers_[1 - published_].stamp(frame_, time_s_);
   tc_pool_->launch(&FrameScheduler::tc_job, this);
   run_tc(0);
+  lap(phases::kWait);
   tc_pool_->wait();
   published_ = 1 - published_;
   t.end = clock.now();
+  if (laps != nullptr) {
+    laps->stop(t.end);
+    t_phase_laps = nullptr;
+  }
 
   // 4. Without background threads, the background work runs on the TC workers now; it
   // still reads snapshot k-1, which stays intact until frame k+1 writes it.
@@ -132,7 +166,9 @@ FrameScheduler::Timing FrameScheduler::run_frame(Clock& clock) {
     tc_pool_->launch(&FrameScheduler::bg_job, this);
     run_bg(0, tc_threads_);
     tc_pool_->wait();
+    if (laps != nullptr) laps->add(phases::kBackground, (clock.now() - t.end).count());
   }
+  if (laps != nullptr) phase_samples_.record(laps->ns());
   return t;
 }
 
@@ -154,19 +190,30 @@ void FrameScheduler::run_tc(unsigned worker) {
   const std::size_t n = players_.size();
   const std::size_t end = chunk_begin(n, worker + 1, tc_threads_);
   const auto w16 = static_cast<std::uint16_t>(worker);
+  // A timed frame: worker 0's laps run since the frame began; the others' start here.
+  PhaseLaps* laps = timed_ ? &laps_[worker].laps : nullptr;
+  if (laps != nullptr && worker != 0) {
+    laps->start(*clock_, clock_->now(), phases::kOther);
+    t_phase_laps = laps;
+  }
   for (std::size_t i = chunk_begin(n, worker, tc_threads_); i < end; ++i) {
     Player* p = players_[i];
     p->step_tc(ctx);
+    if (laps != nullptr) laps->lap(phases::kPublish);
     out[i] = p->state();
     if (details) p->write_detail(write.detail_data(i));
     worker_of_player_[i] = w16;
+    if (laps != nullptr) laps->lap(phases::kOther);
   }
+  if (laps != nullptr && worker != 0) t_phase_laps = nullptr;
 }
 
 void FrameScheduler::run_bg(unsigned worker, unsigned workers) {
   // Snapshot k-1, fixed at launch: the TC pass may publish frame k meanwhile.
   const FrameContext ctx{
       bg_frame_, static_cast<double>(bg_frame_) * dt_s_, dt_s_, *bg_previous_, sim_, worker};
+  const bool timed = bg_pool_ && bg_timed_ && worker == 0;
+  const Clock::Time start = timed ? clock_->now() : Clock::Time{0};
   for (const auto& g : bg_groups_) {
     const auto& due = g.by_phase[bg_frame_ % g.period];
     const std::size_t end = chunk_begin(due.size(), worker + 1, workers);
@@ -174,6 +221,7 @@ void FrameScheduler::run_bg(unsigned worker, unsigned workers) {
       due[i].system->update_data(ctx);
     }
   }
+  if (timed) bg_ns_ = (clock_->now() - start).count();
 }
 
 }  // namespace aerie::core

@@ -19,6 +19,10 @@
 // Background systems of rate R run every P = max(1, round(frameRate / R)) frames at phase
 // (player index mod P): due at frame k when k mod P == phase.
 //
+// Every phase_sample_every()-th frame is timed phase by phase (phase_timer.hpp): the main
+// thread's laps from the start of the update to publication, the background pass, and (from
+// the Simulation) the handoff to the I/O handlers; phase_summary() has their statistics.
+//
 // The per-frame path allocates nothing, looks nothing up by name, holds no lock while players
 // run, and does no I/O.
 
@@ -27,6 +31,7 @@
 #include <vector>
 
 #include "aerie/core/clock.hpp"
+#include "aerie/core/phase_timer.hpp"
 #include "aerie/core/snapshot.hpp"
 #include "aerie/core/worker_pool.hpp"
 
@@ -65,6 +70,15 @@ class FrameScheduler final {
   // Number of systems with background work.
   std::size_t background_systems() const { return bg_count_; }
 
+  // Phase timing: one frame in phase_sample_every() (10; 0: never; the environment variable
+  // AERIE_PHASE_SAMPLE_EVERY overrides it, to measure what timing costs).
+  std::uint64_t phase_sample_every() const { return phase_every_; }
+  // Whether the frame run last was timed, and adding to its sample (the handoff, measured by
+  // the Simulation after run_frame). Main thread.
+  bool last_frame_timed() const { return timed_; }
+  void add_to_last_sample(PhaseId phase, std::int64_t ns);
+  PhaseSummary phase_summary() const { return phase_samples_.summarize(phase_every_); }
+
  private:
   struct BgItem {
     System* system;
@@ -99,6 +113,18 @@ class FrameScheduler final {
   std::uint64_t bg_frame_ = 0;             // frame whose background work is running or last ran
   bool bg_pending_ = false;                // background outputs of bg_frame_ wait to be applied
   const Snapshot* bg_previous_ = nullptr;  // the snapshot the background work reads
+
+  // Phase timing (phase_timer.hpp): a lap timer per TC worker, each on its own cache line.
+  struct alignas(64) WorkerLaps {
+    PhaseLaps laps;
+  };
+  std::uint64_t phase_every_ = 10;
+  bool timed_ = false;     // the frame being run (or run last) is timed
+  bool bg_timed_ = false;  // the background work running on bg threads belongs to a timed frame
+  const Clock* clock_ = nullptr;
+  std::vector<WorkerLaps> laps_;
+  std::int64_t bg_ns_ = 0;  // background worker 0's time in a timed frame (bg threads)
+  PhaseRecorder phase_samples_;
 
   std::unique_ptr<WorkerPool> tc_pool_;  // tc_threads - 1 threads (worker 0 is the caller)
   std::unique_ptr<WorkerPool> bg_pool_;  // bg_threads threads (or none)

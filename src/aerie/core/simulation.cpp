@@ -86,6 +86,20 @@ void report_duplicate_ids(const std::vector<Player*>& players, edl::Diagnostics&
   }
 }
 
+// Hands the snapshot just published to the I/O handlers; on a timed frame, the time it takes
+// is the frame's "handoff" phase.
+void publish_to_handlers(IoHub* io, FrameScheduler& scheduler, const Clock& clock,
+                         const FrameRecord& r) {
+  if (io == nullptr) return;
+  if (!scheduler.last_frame_timed()) {
+    io->publish(scheduler.published(), r);
+    return;
+  }
+  const Clock::Time start = clock.now();
+  io->publish(scheduler.published(), r);
+  scheduler.add_to_last_sample(phases::kHandoff, (clock.now() - start).count());
+}
+
 // Stop reporting after this many refusals (as the reader and the factory do).
 constexpr std::size_t kMaxInitErrors = 50;
 }  // namespace
@@ -169,7 +183,7 @@ FrameRecord Simulation::step(Clock& clock) {
   r.late = static_cast<double>(r.update_ns) > frame_period_s() * 1e9;
   if (static_cast<double>(r.update_ns) <= frame_period_s() * 1e9) ++frames_on_time_;
   r.frames_on_time = frames_on_time_;
-  if (io_ != nullptr) io_->publish(snapshot(), r);
+  publish_to_handlers(io_, *scheduler_, clock, r);
   return r;
 }
 
@@ -208,7 +222,7 @@ RunResult Simulation::run(const RunOptions& options, Clock& clock, FrameStats& s
     if (static_cast<double>(r.update_ns) <= frame_period_s() * 1e9) ++frames_on_time_;
     r.frames_on_time = frames_on_time_;
     stats.record(r);
-    if (io_ != nullptr) io_->publish(snapshot(), r);
+    publish_to_handlers(io_, *scheduler_, clock, r);
     ++result.frames;
   }
   scheduler_->finish_background();

@@ -1,5 +1,6 @@
 #include "aerie/flight/swarm_world.hpp"
 
+#include "aerie/core/phase_timer.hpp"
 #include "aerie/flight/tags.hpp"
 
 #include <array>
@@ -8,6 +9,11 @@
 #include <stdexcept>
 
 namespace aerie::flight {
+
+namespace {
+// Its build in the stats' phases_ms (core/phase_timer.hpp).
+const core::PhaseId kNeighbourIndexPhase = core::register_phase("neighbour_index");
+}  // namespace
 
 std::shared_ptr<const fdm::AircraftModel> SwarmWorld::model(const std::filesystem::path& path) {
   const std::string key = path.lexically_normal().string();
@@ -57,6 +63,7 @@ void SwarmWorld::use_neighbours(double cell_m) {
 
 void SwarmWorld::before_background(const core::Snapshot& snap) {
   if (!neighbours_used_ || built_frame_ == snap.frame()) return;
+  core::lap(kNeighbourIndexPhase);  // the scheduler's next lap ends it
   const std::size_t n = snap.size();
   pos_.clear();
   vel_.clear();

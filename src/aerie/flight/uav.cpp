@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "aerie/core/factory.hpp"
+#include "aerie/core/phase_timer.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/flight/navigation.hpp"
 #include "aerie/flight/onboard_control_agent.hpp"
@@ -22,6 +23,9 @@ static_assert(static_cast<int>(AutopilotMode::Waypoint) + 1 ==
                   static_cast<int>(PublishedMode::Waypoint) &&
               static_cast<int>(AutopilotMode::Loiter) + 1 ==
                   static_cast<int>(PublishedMode::Loiter));
+// The phases of a UAV's frame in the stats' phases_ms (core/phase_timer.hpp).
+const core::PhaseId kDynamicsPhase = core::register_phase("dynamics");
+const core::PhaseId kAutopilotPhase = core::register_phase("autopilot");
 }  // namespace
 
 void UAV::declare_slots(core::SlotTable<UAV>& t) {
@@ -84,10 +88,16 @@ void UAV::update_tc(const core::FrameContext& ctx) {
     nav_->steer(state(), *pilot_);
   }
   for (core::System* s : before_dynamics_) s->update_tc(ctx);
-  if (pilot_ != nullptr) pilot_->update_tc(ctx);
+  if (pilot_ != nullptr) {
+    core::lap(kAutopilotPhase);
+    pilot_->update_tc(ctx);
+    core::lap(core::phases::kOther);
+  }
   if (oca_ != nullptr) oca_->update_tc(ctx);
   if (dynamics_ != nullptr) {
+    core::lap(kDynamicsPhase);
     dynamics_->update_tc(ctx);
+    core::lap(core::phases::kOther);
   } else {
     integrate_constant_velocity(ctx.dt_s);
   }

@@ -9,6 +9,7 @@
 
 #include "aerie/core/factory.hpp"
 #include "aerie/core/io_handler.hpp"
+#include "aerie/core/output_handlers.hpp"
 #include "aerie/core/player.hpp"
 #include "aerie/core/scenario.hpp"
 #include "aerie/core/simulation.hpp"
@@ -16,6 +17,8 @@
 #include "aerie/flight/swarm_outputs.hpp"
 #include "aerie/flight/uav.hpp"
 #include "aerie/flight/vehicle.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace aerie::flight {
 namespace {
@@ -60,6 +63,68 @@ TEST(SwarmIo, ASlowHandlerLeavesARealTimeRunOnTime) {
   EXPECT_EQ(slow.last, 150U);  // the newest, once the run ended
   std::cout << "slow handler: " << slow.delivered() << " snapshots seen, " << slow.skipped()
             << " skipped; P_rt " << s.p_rt_percent << " %, max update " << s.max_ms << " ms\n";
+}
+
+// The stats JSON's phases_ms: every phase of the update of demo 2's UAVs (two workers, agents
+// and the neighbour index), timed on one frame in ten; the phases of a timed frame are laps
+// of one clock from the update's start to its end, so their means add up to the mean update
+// of the timed frames, which is the mean of FrameStats' records of those frames.
+TEST(SwarmIo, StatsJsonHasThePhasesOfTheUpdateAndTheyAddUp) {
+  auto l = core::load_scenario(kDemo2, {});
+  ASSERT_TRUE(l->ok()) << l->messages();
+  l->sim().set_threads(2, 0);
+  l->sim().initialize(1);
+  const std::string file = ::testing::TempDir() + "/phases_stats.json";
+  auto writer = std::make_unique<core::StatsWriter>();
+  writer->set_file(file);
+  l->station->add_io_handler(std::move(writer), "--stats");
+  l->station->start_io({});
+  core::SteadyClock clock;
+  core::FrameStats stats(l->sim().frame_period_s());
+  core::RunOptions opt;
+  opt.duration_s = 6.0;  // 300 frames: 30 timed, agents due on every frame
+  opt.realtime = false;
+  const core::RunResult res = l->sim().run(opt, clock, stats);
+  core::RunReport report;
+  report.stats = stats.summarize();
+  ASSERT_TRUE(l->station->finish_io(report).empty());
+  ASSERT_EQ(res.frames, 300U);
+
+  std::ifstream in(file);
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j.contains("phases_ms")) << j.dump();
+  const auto& p = j.at("phases_ms");
+  const std::uint64_t every = p.at("sample_every").get<std::uint64_t>();
+  ASSERT_GT(every, 0U);
+  EXPECT_EQ(p.at("frames").get<std::uint64_t>(), 300U / every);
+  const char* in_update[] = {"dynamics",         "autopilot", "agents_applied", "neighbour_index",
+                             "snapshot_publish", "wait",      "other"};
+  double sum = 0.0;
+  for (const char* name : in_update) {
+    ASSERT_TRUE(p.contains(name)) << name << " missing in " << p.dump();
+    for (const char* key : {"mean", "p50", "p99"}) EXPECT_TRUE(p.at(name).contains(key));
+    EXPECT_GE(p.at(name).at("mean").get<double>(), 0.0);
+    sum += p.at(name).at("mean").get<double>();
+  }
+  for (const char* name : {"background", "handoff"}) EXPECT_TRUE(p.contains(name)) << name;
+  // The flight model is most of a UAV's frame; the agents ran and so did their index.
+  EXPECT_GT(p.at("dynamics").at("mean").get<double>(), p.at("autopilot").at("mean").get<double>());
+  EXPECT_GT(p.at("neighbour_index").at("mean").get<double>(), 0.0);
+  EXPECT_GT(p.at("background").at("mean").get<double>(), 0.0);
+
+  double timed_update_ms = 0.0;
+  std::size_t timed = 0;
+  for (const core::FrameRecord& r : stats.records()) {
+    if (r.frame % every != 0) continue;
+    timed_update_ms += static_cast<double>(r.update_ns) / 1e6;
+    ++timed;
+  }
+  ASSERT_EQ(timed, 300U / every);
+  timed_update_ms /= static_cast<double>(timed);
+  const double update_mean = p.at("update").at("mean").get<double>();
+  EXPECT_NEAR(update_mean, timed_update_ms, 1e-6 * timed_update_ms);
+  EXPECT_NEAR(sum, update_mean, 1e-6 * update_mean);
+  std::cout << "phases_ms: " << p.dump() << "\n";
 }
 
 TEST(SwarmIo, AScenarioListsItsOwnOutputs) {
