@@ -91,8 +91,10 @@ CommandRun add_run(CLI::App& sub) {
                           "Pace frames to the wall clock with absolute deadlines (default)");
   auto* fast = sub.add_flag("--fast", a->fast, "Run as fast as possible, no waiting");
   rt->excludes(fast);
-  sub.add_option("--threads", a->threads,
-                 "Time-critical worker threads (overrides the scenario's numTcThreads)")
+  sub.add_option(
+         "--threads", a->threads,
+         "Time-critical worker threads (overrides the scenario's numTcThreads; without either, "
+         "one below 500 players, one more per 500, up to the cores)")
       ->check(CLI::Range(1U, 256U))
       ->type_name("N");
   sub.add_option("--bg-threads", a->bg_threads,
@@ -206,7 +208,8 @@ CommandRun add_run(CLI::App& sub) {
       std::cout << "running " << a->scenario.file << ": " << sim.players().size() << " players at "
                 << sim.frame_rate_hz() << " Hz, "
                 << (opt.realtime ? "real time" : "as fast as possible") << ", " << sim.tc_threads()
-                << " TC + " << sim.bg_threads() << " BG threads";
+                << " TC" << (sim.tc_threads_auto() ? " (chosen from the players)" : "") << " + "
+                << sim.bg_threads() << " BG threads";
       if (opt.duration_s > 0) {
         std::cout << ", " << opt.duration_s << " s\n";
       } else {

@@ -96,16 +96,16 @@ inline std::unique_ptr<core::LoadedScenario> load_scenario_or_report(const Scena
   return s;
 }
 
-// Applies the --threads / --bg-threads overrides (0 and -1 keep the scenario's numTcThreads
-// and numBgThreads) and initialises the simulation with `seed`: the build step that `check`
-// and `run` share (generators expanded, aircraft found, loaded and trimmed, owners checked).
-// Prints the refusals as file:line:col: error: ... and returns false (bad input) on any.
+// Applies the --threads / --bg-threads overrides (0 and -1 keep the scenario's numTcThreads,
+// or the automatic choice when it gives none, and numBgThreads) and initialises the simulation with
+// `seed`: the build step that `check` and `run` share (generators expanded, aircraft found, loaded
+// and trimmed, owners checked). Prints the refusals as file:line:col: error: ... and returns false
+// (bad input) on any.
 inline bool initialize_or_report(core::LoadedScenario& s, const std::string& file, unsigned threads,
                                  int bg_threads, std::uint64_t seed) {
   core::Simulation& sim = s.sim();
-  const unsigned tc = threads > 0 ? threads : sim.tc_threads();
   const unsigned bg = bg_threads >= 0 ? static_cast<unsigned>(bg_threads) : sim.bg_threads();
-  sim.set_threads(tc, bg);
+  sim.set_threads(threads, bg);
   edl::Diagnostics diags;
   const bool ok = sim.initialize(seed, diags);
   const std::string messages = diags.format(s.sources);

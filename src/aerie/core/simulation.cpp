@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <thread>
 
 #include "aerie/base/units.hpp"
 #include "aerie/core/errors.hpp"
@@ -46,7 +47,8 @@ void Simulation::declare_slots(SlotTable<Simulation>& t) {
               "Frames per second of the time-critical pass")
       .range(1, 10000);
   t.integer("numTcThreads", &Simulation::num_tc_threads_,
-            "Time-critical worker threads (the main thread is one of them)")
+            "Time-critical worker threads (the main thread is one of them); when not given, one "
+            "for fewer than 500 players, then one more per 500 players, up to the cores")
       .range(1, 256);
   t.integer("numBgThreads", &Simulation::num_bg_threads_,
             "Background worker threads; 0 runs background work on the time-critical workers")
@@ -66,8 +68,16 @@ Station* Simulation::station() const {
 
 void Simulation::set_threads(unsigned tc, unsigned bg) {
   if (initialized()) throw std::logic_error("Simulation::set_threads after initialize");
-  num_tc_threads_ = static_cast<int>(std::max(1U, tc));
+  if (tc > 0) {
+    num_tc_threads_ = static_cast<int>(tc);
+    tc_threads_set_ = true;
+  }
   num_bg_threads_ = static_cast<int>(bg);
+}
+
+unsigned Simulation::auto_tc_threads(std::size_t players) {
+  const std::size_t cores = std::max(1U, std::thread::hardware_concurrency());
+  return static_cast<unsigned>(std::min(cores, 1 + players / kPlayersPerWorker));
 }
 
 namespace {
@@ -142,6 +152,9 @@ bool Simulation::initialize(std::uint64_t seed, edl::Diagnostics& diags) {
   }
   players_ = std::move(expanded);
   report_duplicate_ids(players_, diags);
+  // The thread count from the players' number, now that generators have expanded.
+  tc_threads_auto_ = !tc_threads_set_ && !slot_given("numTcThreads");
+  if (tc_threads_auto_) num_tc_threads_ = static_cast<int>(auto_tc_threads(players_.size()));
   if (diags.error_count() > errors_before) return false;
 
   // Every player and system resets (aircraft found, loaded and trimmed, owners checked).

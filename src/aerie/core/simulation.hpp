@@ -3,8 +3,9 @@
 // loop that steps them (OpenEaagles's Simulation, with a deterministic scheduler).
 //
 // Slots: latitude, longitude (reference point; bare numbers in degrees, as in OpenEaagles),
-// players, frameRate (default 50 Hz), numTcThreads (default 1), numBgThreads (default 0:
-// background work runs on the time-critical workers after each frame's publication).
+// players, frameRate (default 50 Hz), numTcThreads (default: chosen from the number of
+// players, auto_tc_threads), numBgThreads (default 0: background work runs on the
+// time-critical workers after each frame's publication).
 //
 // Life cycle: build (Factory) -> initialize(seed) -> step() / run() -> destroy.
 
@@ -57,7 +58,15 @@ class Simulation final : public Component {
   unsigned tc_threads() const { return static_cast<unsigned>(num_tc_threads_); }
   unsigned bg_threads() const { return static_cast<unsigned>(num_bg_threads_); }
   // Overrides the thread slots (the command line's --threads / --bg-threads); before initialize.
+  // tc 0 keeps the scenario's numTcThreads, or the automatic choice when it has none.
   void set_threads(unsigned tc, unsigned bg);
+  // Time-critical workers when neither the scenario nor set_threads says: one for fewer than
+  // kPlayersPerWorker players (waking a second worker costs more than it saves, milliseconds
+  // on a busy machine), then one more per kPlayersPerWorker players, up to the cores.
+  static constexpr std::size_t kPlayersPerWorker = 500;
+  static unsigned auto_tc_threads(std::size_t players);
+  // Whether initialize chose tc_threads() with auto_tc_threads.
+  bool tc_threads_auto() const { return tc_threads_auto_; }
   void set_frame_rate_hz(double hz) { frame_rate_hz_ = hz; }
 
   const std::vector<Player*>& players() const { return players_; }
@@ -125,6 +134,8 @@ class Simulation final : public Component {
   double frame_rate_hz_ = 50.0;
   int num_tc_threads_ = 1;
   int num_bg_threads_ = 0;
+  bool tc_threads_set_ = false;   // by set_threads
+  bool tc_threads_auto_ = false;  // chosen by initialize
 
   geo::LocalFrame reference_;
   std::uint64_t seed_ = 0;

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "aerie/base/random.hpp"
 #include "aerie/core/factory.hpp"
@@ -144,6 +146,45 @@ TEST(Scheduler, BitIdenticalForAnyNumberOfThreads) {
           << " BG threads";
     }
   }
+}
+
+// Without numTcThreads or set_threads the worker count follows the number of players (after
+// generators expand); either of them decides instead.
+TEST(Scheduler, ThreadCountIsChosenFromThePlayersUnlessGiven) {
+  const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+  EXPECT_EQ(Simulation::auto_tc_threads(1), 1U);
+  EXPECT_EQ(Simulation::auto_tc_threads(Simulation::kPlayersPerWorker - 1), 1U);
+  EXPECT_EQ(Simulation::auto_tc_threads(Simulation::kPlayersPerWorker), std::min(cores, 2U));
+  EXPECT_EQ(Simulation::auto_tc_threads(100'000), cores);
+
+  auto small = testing::load_text(flock_scenario(64, 0.0));
+  ASSERT_TRUE(small->station) << small->messages();
+  small->sim().initialize(1);
+  EXPECT_TRUE(small->sim().tc_threads_auto());
+  EXPECT_EQ(small->sim().tc_threads(), 1U);
+  EXPECT_EQ(small->sim().scheduler().tc_threads(), 1U);
+
+  const auto players = static_cast<int>(Simulation::kPlayersPerWorker);
+  auto large = testing::load_text(flock_scenario(players, 0.0));
+  ASSERT_TRUE(large->station) << large->messages();
+  large->sim().initialize(1);
+  EXPECT_TRUE(large->sim().tc_threads_auto());
+  EXPECT_EQ(large->sim().scheduler().tc_threads(), std::min(cores, 2U));
+
+  auto given = testing::load_text(
+      "( Simulation numTcThreads: 3 players: { ( TestFlocker id: 1 initAlt: 100 ) } )");
+  ASSERT_TRUE(given->station) << given->messages();
+  given->sim().set_threads(0, 0);  // 0 keeps the scenario's
+  given->sim().initialize(1);
+  EXPECT_FALSE(given->sim().tc_threads_auto());
+  EXPECT_EQ(given->sim().scheduler().tc_threads(), 3U);
+
+  auto overridden = testing::load_text(flock_scenario(64, 0.0));
+  ASSERT_TRUE(overridden->station) << overridden->messages();
+  overridden->sim().set_threads(2, 0);
+  overridden->sim().initialize(1);
+  EXPECT_FALSE(overridden->sim().tc_threads_auto());
+  EXPECT_EQ(overridden->sim().scheduler().tc_threads(), 2U);
 }
 
 TEST(Scheduler, SeveralWorkersRunPlayers) {
