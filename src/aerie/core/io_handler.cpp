@@ -156,7 +156,11 @@ void IoHub::start(Simulation& sim) {
     c->stride = std::max<std::uint64_t>(1, h->stride());
     c->spare.reserve(kMaxQueued + 2);
     auto item = std::make_unique<Channel::Item>();
-    item->snapshot = sim.snapshot();
+    if (c->delivery == IoHandler::Delivery::Timing) {
+      item->snapshot.stamp(sim.snapshot().frame(), sim.snapshot().time_s());
+    } else {
+      item->snapshot = sim.snapshot();
+    }
     item->initial = true;
     c->ready.push_back(std::move(item));
     Channel& ref = *c;
@@ -170,10 +174,15 @@ void IoHub::publish(const Snapshot& published, const FrameRecord& timing) {
   for (auto& cp : channels_) {
     Channel& c = *cp;
     if (c.delivery == IoHandler::Delivery::None) continue;
-    const bool every = c.delivery == IoHandler::Delivery::Every;
+    const bool timing_only = c.delivery == IoHandler::Delivery::Timing;
+    const bool every = c.delivery == IoHandler::Delivery::Every || timing_only;
     if (every && published.frame() % c.stride != 0) continue;
     std::unique_ptr<Channel::Item> item = c.take_spare();
-    item->snapshot = published;  // reuses the buffer's capacity: no allocation once warm
+    if (timing_only) {
+      item->snapshot.stamp(published.frame(), published.time_s());
+    } else {
+      item->snapshot = published;  // reuses the buffer's capacity: no allocation once warm
+    }
     item->timing = timing;
     item->initial = false;
     {

@@ -59,9 +59,11 @@ struct RunReport {
 
 class IoHandler : public Component {
  public:
-  // Latest: the newest snapshot; Every: every stride()-th, in order; None: no snapshots at all
-  // (a handler that only writes at the end, or only talks to the I/O thread).
-  enum class Delivery : std::uint8_t { Latest, Every, None };
+  // Latest: the newest snapshot; Every: every stride()-th, in order; Timing: as Every, but
+  // only the frame's timing and the snapshot's frame and time, no players (a frame log: the
+  // loop copies nothing per player for it); None: no snapshots at all (a handler that only
+  // writes at the end, or only talks to the I/O thread).
+  enum class Delivery : std::uint8_t { Latest, Every, None, Timing };
 
   static void declare_slots(SlotTable<IoHandler>& t);  // none of its own
 

@@ -19,7 +19,8 @@ class FrameScheduler;
 class FrameLogWriter final : public FileHandler {
  public:
   static void declare_slots(SlotTable<FrameLogWriter>& t);  // file (from FileHandler)
-  Delivery delivery() const override { return Delivery::Every; }
+  // Every frame's timing, in order, without copying its players (it writes none).
+  Delivery delivery() const override { return Delivery::Timing; }
   void open(const Simulation& sim) override;
   void on_snapshot(const Snapshot& published, const FrameRecord& timing) override;
   void on_finish(const RunReport& report) override;

@@ -105,22 +105,58 @@ TEST(IoHandler, InputsLandAtTheSameFrameForAnyThreadCount) {
   }
 }
 
-TEST(IoHandler, EveryHandlerGetsEveryStrideFrameInOrder) {
-  auto l = testing::load_text(flock(3));
+// Runs `frames` unpaced frames of a flock of `players` with one handler; returns its errors.
+std::vector<std::string> run_with_handler(int players, IoHandler& h, int frames) {
+  auto l = testing::load_text(flock(players));
   l->sim().initialize(1);
-  Recorder r;
-  r.stride_ = 5;
-  IoHub hub({&r}, {});
+  IoHub hub({&h}, {});
   hub.start(l->sim());
   l->sim().attach_io(&hub);
   ManualClock clock;
-  for (int k = 0; k < 100; ++k) l->sim().step(clock);
+  for (int k = 0; k < frames; ++k) l->sim().step(clock);
   l->sim().attach_io(nullptr);
-  hub.finish({});
+  return hub.finish({});
+}
+
+TEST(IoHandler, EveryHandlerGetsEveryStrideFrameInOrder) {
+  Recorder r;
+  r.stride_ = 5;
+  run_with_handler(3, r, 100);
   ASSERT_EQ(r.frames.size(), 21U);  // the initial snapshot, then 5, 10, ..., 100
   for (std::size_t i = 0; i < r.frames.size(); ++i) EXPECT_EQ(r.frames[i], 5 * i);
   EXPECT_EQ(r.delivered(), 20U);
   EXPECT_EQ(r.skipped(), 0U);
+}
+
+// A Timing handler (a frame log) gets every frame's timing in order and the snapshot's frame
+// and time, but no players: nothing is copied per player for it.
+class TimingKeeper final : public IoHandler {
+ public:
+  Delivery delivery() const override { return Delivery::Timing; }
+  void on_start(const Snapshot& s) override { sizes.push_back(s.size()); }
+  void on_snapshot(const Snapshot& s, const FrameRecord& r) override {
+    frames.push_back(s.frame());
+    record_frames.push_back(r.frame);
+    times.push_back(s.time_s());
+    sizes.push_back(s.size());
+  }
+  std::vector<std::uint64_t> frames, record_frames;
+  std::vector<double> times;
+  std::vector<std::size_t> sizes;
+};
+
+TEST(IoHandler, ATimingHandlerGetsEveryFramesTimingAndNoPlayers) {
+  TimingKeeper t;
+  EXPECT_TRUE(run_with_handler(30, t, 50).empty());
+  ASSERT_EQ(t.frames.size(), 50U);
+  for (std::size_t i = 0; i < t.frames.size(); ++i) {
+    EXPECT_EQ(t.frames[i], i + 1);
+    EXPECT_EQ(t.record_frames[i], i + 1);
+    EXPECT_DOUBLE_EQ(t.times[i], static_cast<double>(i + 1) * 0.02);  // 50 Hz
+  }
+  EXPECT_EQ(t.sizes, std::vector<std::size_t>(51, 0));  // the initial one too
+  EXPECT_EQ(t.delivered(), 50U);
+  EXPECT_EQ(t.skipped(), 0U);
 }
 
 // A Latest handler stuck in its first snapshot: the frames go on without it, and when it
@@ -166,16 +202,8 @@ class Thrower final : public IoHandler {
 };
 
 TEST(IoHandler, AnExceptionInAHandlerIsItsErrorNotACrash) {
-  auto l = testing::load_text(flock(2));
-  l->sim().initialize(1);
   Thrower t;
-  IoHub hub({&t}, {});
-  hub.start(l->sim());
-  l->sim().attach_io(&hub);
-  ManualClock clock;
-  for (int k = 0; k < 5; ++k) l->sim().step(clock);
-  l->sim().attach_io(nullptr);
-  const auto errors = hub.finish({});
+  const auto errors = run_with_handler(2, t, 5);
   ASSERT_EQ(errors.size(), 1U);
   EXPECT_NE(errors[0].find("the link fell over"), std::string::npos) << errors[0];
 }
