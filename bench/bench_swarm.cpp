@@ -57,12 +57,17 @@ void BM_Frame2Threads(benchmark::State& state) {
 BENCHMARK(BM_Frame1Thread)
     ->Arg(1)
     ->Arg(100)
+    ->Arg(300)
     ->Arg(1000)
     ->Arg(5000)
     ->Arg(10000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// From 100: where a second worker starts to pay (Simulation::auto_tc_threads picks one below
+// 500 players).
 BENCHMARK(BM_Frame2Threads)
+    ->Arg(100)
+    ->Arg(300)
     ->Arg(1000)
     ->Arg(5000)
     ->Arg(10000)

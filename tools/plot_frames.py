@@ -4,6 +4,7 @@
   plot_frames.py hist  STATS.json [-o hist.png]            update-duration histogram (thesis Fig. 27)
   plot_frames.py sizes A.json B.json ... [-o sizes.png]    one histogram per swarm size (Fig. 28)
   plot_frames.py prt   A.json B.json ... [-o prt.png]      P_rt versus swarm size
+  plot_frames.py growth A.json B.json ... [-o growth.png]  frame time versus size, log-log
 
 Histogram bins are whole milliseconds rounded up, as aerie records them (bin 3 holds updates
 longer than 2 ms and at most 3 ms). Bars within the frame period are blue, beyond it red.
@@ -97,6 +98,38 @@ def cmd_prt(args):
     print(args.output)
 
 
+def cmd_growth(args):
+    """Frame time against swarm size on log-log axes: the update's p50 and mean, and the whole
+    frame (wall time per frame: update, background pass, handoff), with the frame period; a
+    line of slope 1 through the middle run shows what linear growth would be."""
+    runs = sorted((load(p) for p in args.stats), key=lambda s: s.get("players", 0))
+    runs = [s for s in runs if s.get("players", 0) > 0 and s["frames"] > 0]
+    if not runs:
+        sys.exit("plot_frames.py growth: no run with players and frames")
+    sizes = [s["players"] for s in runs]
+    p50 = [max(s["update_ms"]["p50"], 1e-4) for s in runs]
+    mean = [max(s["update_ms"]["mean"], 1e-4) for s in runs]
+    frame = [max(1e3 * s["wall_s"] / s["frames"], 1e-4) for s in runs]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.plot(sizes, frame, marker="s", color=RED, label="whole frame (wall / frames)")
+    ax.plot(sizes, mean, marker="o", color=BLUE, label="update, mean")
+    ax.plot(sizes, p50, marker=".", color=BLUE, linestyle="--", label="update, p50")
+    mid = len(runs) // 2
+    linear = [mean[mid] * n / sizes[mid] for n in sizes]
+    ax.plot(sizes, linear, color="gray", linestyle=":", linewidth=1, label="linear growth")
+    ax.axhline(runs[0]["frame_period_ms"], color="green", linestyle="-.", linewidth=1,
+               label=f"frame period ({runs[0]['frame_period_ms']:g} ms)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("players")
+    ax.set_ylabel("ms per frame")
+    ax.set_title(f"Frame time versus swarm size ({runs[0].get('mode', '?')})")
+    ax.legend(loc="upper left", fontsize="small")
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=120)
+    print(args.output)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -113,6 +146,10 @@ def main(argv=None):
     p.add_argument("stats", nargs="+")
     p.add_argument("-o", "--output", default="prt.png")
     p.set_defaults(func=cmd_prt)
+    p = sub.add_parser("growth", help="frame time versus swarm size, log-log")
+    p.add_argument("stats", nargs="+")
+    p.add_argument("-o", "--output", default="growth.png")
+    p.set_defaults(func=cmd_growth)
     args = parser.parse_args(argv)
     args.func(args)
 

@@ -73,6 +73,19 @@ if(AERIE_BUILD_TESTS)
                  run ${demo}/simple.edl --trajectory-rate nan --fast)
   aerie_cli_test(run_seed_negative "--seed: expected a whole number from 0 to 18446744073709551615, got '-1'.*exit code 2"
                  run ${demo}/simple.edl --seed -1 --fast)
+  # Where the time goes and how far --fast gets: the phases of each size, then the largest
+  # size at 1x real time (one or two UAVs are far faster than that anywhere).
+  aerie_cli_test(sweep_phases_and_real_time
+                 "\n1 100.00%[^\n]*\n  phases ms \\(mean of 2 timed frames\\):[^\n]* dynamics [^\n]*\n.*largest size at least 1x real time \\(--fast\\): 2 .*exit code 0"
+                 sweep ${thesis}/demo2.epp --sizes 1,2 --duration 0.4 --fast --no-plots
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_phases)
+  # Demo 2 names no thread count: 67 players get one worker, --threads still decides.
+  aerie_cli_test(run_threads_chosen_from_players
+                 "67 players at 50 Hz, as fast as possible, 1 TC \\(chosen from the players\\) \\+ 0 BG.*exit code 0"
+                 run ${thesis}/demo2.epp --duration 0.1 --fast)
+  aerie_cli_test(run_threads_given
+                 "67 players at 50 Hz, as fast as possible, 2 TC \\+ 0 BG.*exit code 0"
+                 run ${thesis}/demo2.epp --duration 0.1 --fast --threads 2)
   aerie_cli_test(sweep_duration_nan "--duration: expected a finite number > 0, got 'nan'.*exit code 2"
                  sweep ${thesis}/demo2.epp --duration nan --fast)
   aerie_cli_test(sweep_duration_negative "--duration: expected a finite number > 0, got '-1'\n.*exit code 2"
@@ -97,6 +110,12 @@ if(AERIE_BUILD_TESTS)
                  "bad_players.edl:51:20: error: unknown slot 'tyep' in Player; did you mean 'type'\\?\n[^\n]*bad_players.edl:51:3: note: too many errors; stopping here\n[^\n]*bad_players.edl: 50 error\\(s\\)\nexit code 2"
                  check ${CMAKE_CURRENT_BINARY_DIR}/bad_players.edl)
 
+  # A sweep's pictures (tools/plot_frames.py), the log-log growth of frame time among them.
+  add_test(NAME cli.sweep_plots
+           COMMAND sh ${cli_tests}/sweep_plots.sh $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_plots)
+  set_tests_properties(cli.sweep_plots PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
+    "largest size at least 1x real time \\(--fast\\): 16 .*growth.png\n.*png: sizes.png\npng: prt.png\npng: growth.png")
   # Pictures of a run (tools/plot_run.py) from its trajectories and summary.
   add_test(NAME cli.plot_run_pictures
            COMMAND sh ${cli_tests}/plot_run.sh $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}

@@ -90,6 +90,43 @@ struct SizeResult {
   core::PhaseSummary phases;
 };
 
+// How many times real time a run went: simulated time over wall time (whole frames: update,
+// background pass, handoff to the handlers).
+double speed_of(const SizeResult& r) {
+  const double simulated_s = static_cast<double>(r.stats.frames) * r.stats.frame_period_ms / 1e3;
+  return r.wall_s > 0.0 ? simulated_s / r.wall_s : 0.0;
+}
+
+// As fast as possible: the largest size that still ran at least 1x real time, and the
+// smallest that did not.
+std::string real_time_report(const std::vector<SizeResult>& results) {
+  const SizeResult* largest_on_time = nullptr;
+  const SizeResult* smallest_late = nullptr;
+  for (const SizeResult& r : results) {
+    if (speed_of(r) >= 1.0) {
+      if (largest_on_time == nullptr || r.size > largest_on_time->size) largest_on_time = &r;
+    } else if (smallest_late == nullptr || r.size < smallest_late->size) {
+      smallest_late = &r;
+    }
+  }
+  char line[200];
+  std::string out;
+  if (largest_on_time != nullptr) {
+    std::snprintf(line, sizeof line,
+                  "largest size at least 1x real time (--fast): %lld (%.2fx real time)\n",
+                  largest_on_time->size, speed_of(*largest_on_time));
+  } else {
+    std::snprintf(line, sizeof line, "no size ran at 1x real time (--fast)\n");
+  }
+  out += line;
+  if (smallest_late != nullptr) {
+    std::snprintf(line, sizeof line, "smallest size below 1x real time: %lld (%.2fx)\n",
+                  smallest_late->size, speed_of(*smallest_late));
+    out += line;
+  }
+  return out;
+}
+
 CommandRun add_sweep(CLI::App& sub) {
   auto a = std::make_shared<SweepArgs>();
   add_scenario_options(sub, a->scenario);
@@ -119,8 +156,10 @@ CommandRun add_sweep(CLI::App& sub) {
   sub.footer(
       "Prints one row per size: size p_rt p50_ms p99_ms max_ms (thesis Table 3; P_rt per eq. 1, "
       "the share of frames whose update took at most the frame period). Writes "
-      "DIR/stats_<n>.json, DIR/sweep.csv, and with python3-matplotlib DIR/sizes.png (Figure 28) "
-      "and DIR/prt.png (P_rt versus size).");
+      "DIR/stats_<n>.json, DIR/sweep.csv, and with python3-matplotlib DIR/sizes.png (Figure 28), "
+      "DIR/prt.png (P_rt versus size) and DIR/growth.png (frame time versus size, log-log). "
+      "Each row is followed by the mean of each phase of the timed frames (phases_ms); with "
+      "--fast, the largest size that ran at least 1x real time is printed at the end.");
   return [a]() -> int {
     std::vector<long long> sizes;
     try {
@@ -146,7 +185,7 @@ CommandRun add_sweep(CLI::App& sub) {
     std::vector<SizeResult> results;
     std::cout << "size p_rt p50_ms p99_ms max_ms\n" << std::flush;
     csv << "size,players,frames,p_rt_percent,p50_ms,p99_ms,max_ms,mean_ms,late_frames,"
-           "max_lag_ms,wall_s\n";
+           "max_lag_ms,wall_s,speed_x\n";
     for (long long n : sizes) {
       if (g_sweep_stop.load()) break;
       ScenarioOptions o = no_plugins;
@@ -203,12 +242,13 @@ CommandRun add_sweep(CLI::App& sub) {
       csv << n << ',' << r.players << ',' << r.stats.frames << ',' << r.stats.p_rt_percent << ','
           << r.stats.p50_ms << ',' << r.stats.p99_ms << ',' << r.stats.max_ms << ','
           << r.stats.mean_ms << ',' << r.stats.late_frames << ',' << r.stats.max_lag_ms << ','
-          << r.wall_s << '\n';
+          << r.wall_s << ',' << speed_of(r) << '\n';
       results.push_back(r);
     }
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     csv.close();
+    if (a->fast && !results.empty()) std::cout << real_time_report(results) << std::flush;
     if (a->plots && !results.empty()) {
       const fs::path tool = find_tool("plot_frames.py", "AERIE_PLOT_TOOL");
       if (tool.empty()) {
@@ -223,7 +263,10 @@ CommandRun add_sweep(CLI::App& sub) {
             (base + " sizes" + files + " -o " + shell_quote((out / "sizes.png").string())).c_str());
         const int rc2 = std::system(
             (base + " prt" + files + " -o " + shell_quote((out / "prt.png").string())).c_str());
-        if (rc1 != 0 || rc2 != 0)
+        const int rc3 = std::system(
+            (base + " growth" + files + " -o " + shell_quote((out / "growth.png").string()))
+                .c_str());
+        if (rc1 != 0 || rc2 != 0 || rc3 != 0)
           std::cerr << "aerie sweep: plotting failed (python3-matplotlib?)\n";
       }
     }
