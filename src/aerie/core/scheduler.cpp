@@ -1,6 +1,7 @@
 #include "aerie/core/scheduler.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -229,7 +230,10 @@ void FrameScheduler::run_bg(unsigned worker, unsigned workers) {
   const FrameContext ctx{
       bg_frame_, static_cast<double>(bg_frame_) * dt_s_, dt_s_, *bg_previous_, sim_, worker};
   const bool timed = bg_pool_ && bg_timed_ && worker == 0;
-  const Clock::Time start = timed ? clock_->now() : Clock::Time{0};
+  // The steady clock, not the frame's: this job may outlive the run_frame call (and the Clock
+  // its caller passed, often a local), since the next frame is what waits for it.
+  using Steady = std::chrono::steady_clock;
+  const Steady::time_point start = timed ? Steady::now() : Steady::time_point{};
   for (const auto& g : bg_groups_) {
     const auto& due = g.due(bg_frame_);
     const std::size_t end = chunk_begin(due.size(), worker + 1, workers);
@@ -237,7 +241,9 @@ void FrameScheduler::run_bg(unsigned worker, unsigned workers) {
       due[i].system->update_data(ctx);
     }
   }
-  if (timed) bg_ns_ = (clock_->now() - start).count();
+  if (timed) {
+    bg_ns_ = std::chrono::duration_cast<std::chrono::nanoseconds>(Steady::now() - start).count();
+  }
 }
 
 }  // namespace aerie::core
