@@ -8,7 +8,8 @@
 #   node 1 --> 127.0.0.1:4001 relay ---- veth ----------> 10.231.0.2:4000 node 2
 #   node 1 <-- 127.0.0.1:4000 relay <--- 10.231.0.1:4002 <---------------- node 2
 #
-# Both nodes must see the whole swarm in one group at the end, every remote player arrived
+# Both nodes must see the whole swarm in one group at the end (its radius shrunk to under half
+# in a run of 5 minutes), no UAV lost, every remote player arrived
 # (and came back if it timed out: at most 2); the relay's loss near LOSS_PERCENT; the
 # dead-reckoning figures of both summaries are printed. Exits 77 (ctest: skipped) with the reason when namespaces
 # cannot be made here (not root, no ip, a kernel without them).
@@ -53,9 +54,10 @@ kill $relay_pid 2>/dev/null || true
 wait $relay_pid 2>/dev/null || true
 cat "$out/n1.log" "$out/n2.log"
 cat "$out/relay.log"
-python3 - "$out" "$size" "$delay" "$loss" <<'PY'
+python3 - "$out" "$size" "$delay" "$loss" "$duration" <<'PY'
 import json, re, sys
 out, size, delay, loss = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+duration = float(sys.argv[5])
 got = [tuple(map(int, m)) for m in re.findall(r"(\d+) received, (\d+) forwarded, (\d+) lost",
                                                open(f"{out}/relay.log").read())]
 assert len(got) == 2, f"relay: {got}"
@@ -80,6 +82,9 @@ for n in (1, 2):
     assert s["groups_end"] == 1, f"node {n}: {s['groups_end']} groups at the end"
     e, g = d["dead_reckoning_error_m"], d["pdu_gap_s"]
     radius = s["swarm_radius_m"]
+    if duration >= 300:  # the swarm has had the time to draw together (2538 -> ~510 m)
+        assert radius["end"] < 0.5 * radius["start"], f"node {n}: radius {radius}"
+    assert s["lost"]["count"] == 0, f"node {n}: UAVs lost: {s['lost']}"
     print(f"node {n}: one group; {remote} remote players; DR error at the next PDU mean "
           f"{e['mean']:.2f} m, p99 {e['p99']:.2f} m, max {e['max']:.2f} m ({e['samples']} PDUs);"
           f" PDU gap mean {g['mean']:.2f} s, max {g['max']:.2f} s; min separation "
