@@ -328,6 +328,61 @@ void FcsFunction::pass(double* p, double /*dt*/, bool /*trimming*/) const {
   finish(p, out);
 }
 
+Step flatten(const FcsComponent& c) {
+  Step s;
+  s.generic = &c;
+  const auto* const basic = dynamic_cast<const BasicComponent*>(&c);
+  if (basic == nullptr || basic->inputs.size() > Step::kMaxInputs ||
+      basic->outputs.size() > Step::kMaxOutputs) {
+    return s;
+  }
+  for (const Param& in : basic->inputs) {
+    if (!in.is_property) return s;
+  }
+  if (basic->clip &&
+      (basic->cyclic || basic->clip_min.is_property || basic->clip_max.is_property)) {
+    return s;
+  }
+  if (c.family == FcsComponent::Family::kSummer) {
+    s.op = Step::Op::kSummer;
+    s.bias = static_cast<const Summer&>(c).bias;
+  } else if (c.family == FcsComponent::Family::kGain) {
+    const auto& g = static_cast<const Gain&>(c);
+    if (g.gain.is_property || g.inputs.size() != 1) return s;
+    s.gain = g.gain.value;
+    s.in_min = g.in_min;
+    s.in_max = g.in_max;
+    s.out_min = g.out_min;
+    s.out_max = g.out_max;
+    switch (g.kind) {
+      case Gain::Kind::kPure:
+        s.op = Step::Op::kPureGain;
+        break;
+      case Gain::Kind::kAeroScale:
+        s.op = g.zero_centered ? Step::Op::kAeroScaleCentered : Step::Op::kAeroScale;
+        break;
+      case Gain::Kind::kScheduled:
+        return s;
+    }
+  } else {
+    return s;
+  }
+  s.input_count = static_cast<std::uint8_t>(basic->inputs.size());
+  for (std::size_t i = 0; i < basic->inputs.size(); ++i) {
+    s.input[i] = basic->inputs[i].id;
+    s.input_sign[i] = basic->inputs[i].value;
+  }
+  s.output_count = static_cast<std::uint8_t>(basic->outputs.size());
+  std::copy(basic->outputs.begin(), basic->outputs.end(), s.outputs.begin());
+  s.clip = basic->clip;
+  if (s.clip) {
+    s.clip_min = basic->clip_min.value;
+    s.clip_max = basic->clip_max.value;
+    s.clip_to_min = s.clip_max - s.clip_min < 0.0;
+  }
+  return s;
+}
+
 }  // namespace fcs
 
 namespace {
@@ -368,6 +423,46 @@ namespace {
   }
 }
 
+// One step: the flattened families with the operations of their pass() (inputs as
+// Param::get, the gain and clip limits as the constants they are), the others by their pass().
+[[gnu::always_inline]] inline void run_step(const fcs::Step& s, double* p, double dt,
+                                            bool trimming) {
+  using Op = fcs::Step::Op;
+  double out = 0.0;
+  switch (s.op) {
+    case Op::kGeneric:
+      run_component(*s.generic, p, dt, trimming);
+      return;
+    case Op::kSummer:
+      for (std::size_t i = 0; i < s.input_count; ++i) out += s.input_sign[i] * p[s.input[i]];
+      out += s.bias;
+      break;
+    case Op::kPureGain:
+      out = s.gain * (s.input_sign[0] * p[s.input[0]]);
+      break;
+    case Op::kAeroScaleCentered: {
+      const double in = s.input_sign[0] * p[s.input[0]];
+      if (in == 0.0) {
+        out = 0.0;
+      } else if (in > 0) {
+        out = (in / s.in_max) * s.out_max;
+      } else {
+        out = (in / s.in_min) * s.out_min;
+      }
+      out *= s.gain;
+      break;
+    }
+    case Op::kAeroScale: {
+      const double in = s.input_sign[0] * p[s.input[0]];
+      out = s.out_min + ((in - s.in_min) / (s.in_max - s.in_min)) * (s.out_max - s.out_min);
+      out *= s.gain;
+      break;
+    }
+  }
+  if (s.clip) out = s.clip_to_min ? s.clip_min : fcs::constrain(s.clip_min, out, s.clip_max);
+  for (std::size_t i = 0; i < s.output_count; ++i) fcs::write_output(s.outputs[i], p, out);
+}
+
 }  // namespace
 
 void FcsComponent::run(double* props, double dt, bool trimming) const {
@@ -406,9 +501,9 @@ void FlightControlSystem::run(double* props, double dt, bool trimming) const {
     }
     if (trimming || count >= ch.exec_rate) {
       const double channel_dt = step * ch.exec_rate;
-      const auto* const first = components_.data() + ch.first;
-      for (const auto* c = first; c != first + ch.count; ++c) {
-        run_component(**c, props, channel_dt, trimming);
+      const fcs::Step* const first = steps_.data() + ch.first;
+      for (const fcs::Step* s = first; s != first + ch.count; ++s) {
+        run_step(*s, props, channel_dt, trimming);
       }
     }
   }

@@ -29,6 +29,10 @@
 
 namespace aerie::fdm {
 
+namespace fcs {
+struct Step;  // fcs_components.hpp
+}  // namespace fcs
+
 // One compiled component. The concrete kinds are declared in fcs_components.hpp (internal to
 // the library); their passes are in fcs.cpp and their loading in fcs_load.cpp.
 class FcsComponent {
@@ -120,6 +124,8 @@ class FlightControlSystem final {
     PropertyId on_off = 0;
   };
   std::vector<std::unique_ptr<const FcsComponent>> components_;
+  // components_ flattened for run(), one step each (same indices); built at the end of load().
+  std::vector<fcs::Step> steps_;
   std::vector<Channel> channels_;
   std::vector<std::pair<PropertyId, PropertyId>> passthrough_;
   PropertyId dt_slot_ = 0;  // hidden: the step components use when run() gets dt == 0

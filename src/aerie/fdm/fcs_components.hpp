@@ -7,6 +7,7 @@
 // (docs/fdm-format.md has the full table). The loader fills the public members once; run() is
 // const and keeps all per-aircraft memory in hidden slots of the property array.
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -49,6 +50,18 @@ struct OutputSlot {
   bool has_mag = false;
 };
 
+// Sets one output slot and the ones FGFCS ties to it.
+[[gnu::always_inline]] inline void write_output(const OutputSlot& o, double* p, double out) {
+  p[o.slot] = out;
+  if (o.link == OutputSlot::Link::kRad) {
+    p[o.other] = out * kRadToDeg;
+    if (o.has_mag) p[o.mag] = std::fabs(out);
+  } else if (o.link == OutputSlot::Link::kDeg) {
+    p[o.other] = out * kDegToRad;
+    if (o.has_mag) p[o.mag] = std::fabs(p[o.other]);
+  }
+}
+
 // The parts every JSBSim component has (FGFCSComponent): inputs, outputs, clipping.
 class BasicComponent : public FcsComponent {
  public:
@@ -79,16 +92,7 @@ class BasicComponent : public FcsComponent {
   }
 
   [[gnu::always_inline]] void write(double* p, double out) const {
-    for (const OutputSlot& o : outputs) {
-      p[o.slot] = out;
-      if (o.link == OutputSlot::Link::kRad) {
-        p[o.other] = out * kRadToDeg;
-        if (o.has_mag) p[o.mag] = std::fabs(out);
-      } else if (o.link == OutputSlot::Link::kDeg) {
-        p[o.other] = out * kDegToRad;
-        if (o.has_mag) p[o.mag] = std::fabs(p[o.other]);
-      }
-    }
+    for (const OutputSlot& o : outputs) write_output(o, p, out);
   }
 
   void reset(double* /*props*/) const override {}  // stateless by default
@@ -239,5 +243,33 @@ class FcsFunction final : public BasicComponent {
   // FcsComponent::run of this family (defined in fcs.cpp and only used there, inlined).
   [[gnu::always_inline]] inline void pass(double* p, double dt, bool trimming) const;
 };
+
+// A component as FlightControlSystem::run executes it: plain data in one array, one switch per
+// component. The simple families most aircraft are made of (summers, pure gains and aerosurface
+// scales reading properties, with constant gain and clip limits and at most two outputs) are
+// evaluated from the step itself with the same operations in the same order as their pass();
+// any other component is called through `generic`.
+struct Step {
+  enum class Op : std::uint8_t { kGeneric, kSummer, kPureGain, kAeroScaleCentered, kAeroScale };
+  static constexpr std::size_t kMaxInputs = 4;
+  static constexpr std::size_t kMaxOutputs = 2;
+
+  Op op = Op::kGeneric;
+  std::uint8_t input_count = 0;
+  std::uint8_t output_count = 0;
+  bool clip = false;         // constant limits, not cyclic
+  bool clip_to_min = false;  // max < min: the output is always the min (see finish())
+  std::array<PropertyId, kMaxInputs> input{};
+  std::array<double, kMaxInputs> input_sign{};
+  double bias = 0.0;  // summer
+  double gain = 1.0;  // gains
+  double in_min = 0.0, in_max = 0.0, out_min = 0.0, out_max = 0.0;
+  double clip_min = 0.0, clip_max = 0.0;
+  std::array<OutputSlot, kMaxOutputs> outputs{};
+  const FcsComponent* generic = nullptr;
+};
+
+// The step of a loaded component (defined in fcs.cpp).
+Step flatten(const FcsComponent& c);
 
 }  // namespace aerie::fdm::fcs

@@ -676,6 +676,8 @@ FlightControlSystem FlightControlSystem::load(const std::vector<pugi::xml_node>&
   catalog.set_initial(fcs.dt_slot_, 1.0 / 120.0);  // JSBSim's default step until the first run
   FcsLoader loader(fcs, aircraft_dir, catalog, report);
   for (const pugi::xml_node el : elements) loader.load_element(el, doc);
+  fcs.steps_.reserve(fcs.components_.size());
+  for (const auto& c : fcs.components_) fcs.steps_.push_back(fcs::flatten(*c));
   return fcs;
 }
 
