@@ -519,6 +519,8 @@ void AircraftLoader::engine(pugi::xml_node el, std::size_t i) {
   e.induced_velocity = written(base + "/prop-induced-velocity_fps");
   e.acting_y = m_.catalog_.add_hidden(base + "/acting-y");
   e.acting_z = m_.catalog_.add_hidden(base + "/acting-z");
+  e.c_thrust_row = m_.catalog_.add_hidden(base + "/c-thrust-row");
+  e.c_power_row = m_.catalog_.add_hidden(base + "/c-power-row");
 
   const std::string file = el.attribute("file").as_string();
   auto path = file.empty() ? std::nullopt : engine_file(file);

@@ -24,6 +24,11 @@ StandardAtmosphere::StandardAtmosphere() {
       base_press_[b + 1] = base_press_[b] * std::exp(-kG0_fps2 * kMair * dh / (kRstar * tmb));
     }
   }
+  // The layer constants of at(), computed as it would compute them (the same bits).
+  for (int b = 0; b < kLayers; ++b) {
+    exponent_[b] = lapse_[b] != 0.0 ? kG0_fps2 * kMair / (kRstar * lapse_[b]) : 0.0;
+    isothermal_divisor_[b] = kRstar * base_temp_[b];
+  }
   sea_level_density_ = kSeaLevelPressure_psf / (kReng * kSeaLevelTemperature_R);
   sea_level_sound_speed_ = std::sqrt(kGamma * kReng * kSeaLevelTemperature_R);
 }
@@ -43,10 +48,9 @@ AtmosphereSample StandardAtmosphere::at(double altitude_ft) const {
   }
   const double tmb = base_temp_[b];
   if (lapse_[b] != 0.0) {
-    const double exponent = kG0_fps2 * kMair / (kRstar * lapse_[b]);
-    s.pressure_psf = base_press_[b] * std::pow(tmb / (tmb + lapse_[b] * dh), exponent);
+    s.pressure_psf = base_press_[b] * std::pow(tmb / (tmb + lapse_[b] * dh), exponent_[b]);
   } else {
-    s.pressure_psf = base_press_[b] * std::exp(-kG0_fps2 * kMair * dh / (kRstar * tmb));
+    s.pressure_psf = base_press_[b] * std::exp(-kG0_fps2 * kMair * dh / isothermal_divisor_[b]);
   }
   s.density_slug_ft3 = s.pressure_psf / (kReng * s.temperature_R);
   s.sound_speed_fps = std::sqrt(kGamma * kReng * s.temperature_R);

@@ -52,6 +52,8 @@ class StandardAtmosphere final {
   std::array<double, kLayers> base_temp_{};  // R
   std::array<double, kLayers> lapse_{};      // R/ft (last is 0)
   std::array<double, kLayers> base_press_{};
+  std::array<double, kLayers> exponent_{};            // g0 M / (R* lapse), pressure law
+  std::array<double, kLayers> isothermal_divisor_{};  // R* T_base, pressure law at lapse 0
   double sea_level_density_ = 0.0;
   double sea_level_sound_speed_ = 0.0;
 };

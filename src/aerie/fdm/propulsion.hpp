@@ -7,6 +7,7 @@
 // propellers (C_THRUST/C_POWER tables, optional CT_MACH/CP_MACH, ct/cp factors); direct
 // thrusters. Piston, turbine, turboprop and rocket engines are not supported yet.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,13 @@ struct LookupTable {
   [[nodiscard]] bool empty() const { return row_bp.empty(); }
   [[nodiscard]] double operator()(double row) const;
   [[nodiscard]] double operator()(double row, double col) const;
+  // operator()(row), the row search starting at `hint` (the row of the last lookup, which this
+  // one updates; any value is valid): a step's advance ratio barely moves, so one or two
+  // comparisons replace the search. The same value, bit for bit.
+  [[nodiscard]] double lookup_near(double row, double& hint) const;
+
+ private:
+  [[nodiscard]] double interpolate_rows(std::size_t r, double f) const;
 };
 
 struct Propeller {
@@ -56,19 +64,20 @@ struct Engine {
   Mat3 thruster_transform = Mat3::identity();
 
   // Slots (per-aircraft values).
-  PropertyId throttle_cmd = 0;            // fcs/throttle-cmd-norm[i] (input)
-  PropertyId throttle_pos = 0;            // fcs/throttle-pos-norm[i]
-  PropertyId advance_pos = 0;             // fcs/advance-pos-norm[i] (constant-speed props)
-  PropertyId rpm = 0;                     // propulsion/engine[i]/propeller-rpm (state)
-  PropertyId engine_rpm = 0;              // propulsion/engine[i]/engine-rpm
-  PropertyId pitch = 0;                   // propulsion/engine[i]/blade-angle (state/input)
-  PropertyId thrust = 0;                  // propulsion/engine[i]/thrust-lbs
-  PropertyId power_hp = 0;                // propulsion/engine[i]/power-hp
-  PropertyId advance_ratio = 0;           // propulsion/engine[i]/advance-ratio
-  PropertyId torque = 0;                  // propulsion/engine[i]/propeller-torque-ftlb
-  PropertyId power_required = 0;          // propulsion/engine[i]/propeller-power-ftlbps
-  PropertyId induced_velocity = 0;        // propulsion/engine[i]/prop-induced-velocity_fps
-  PropertyId acting_y = 0, acting_z = 0;  // hidden: P-factor acting point (in)
+  PropertyId throttle_cmd = 0;                   // fcs/throttle-cmd-norm[i] (input)
+  PropertyId throttle_pos = 0;                   // fcs/throttle-pos-norm[i]
+  PropertyId advance_pos = 0;                    // fcs/advance-pos-norm[i] (constant-speed props)
+  PropertyId rpm = 0;                            // propulsion/engine[i]/propeller-rpm (state)
+  PropertyId engine_rpm = 0;                     // propulsion/engine[i]/engine-rpm
+  PropertyId pitch = 0;                          // propulsion/engine[i]/blade-angle (state/input)
+  PropertyId thrust = 0;                         // propulsion/engine[i]/thrust-lbs
+  PropertyId power_hp = 0;                       // propulsion/engine[i]/power-hp
+  PropertyId advance_ratio = 0;                  // propulsion/engine[i]/advance-ratio
+  PropertyId torque = 0;                         // propulsion/engine[i]/propeller-torque-ftlb
+  PropertyId power_required = 0;                 // propulsion/engine[i]/propeller-power-ftlbps
+  PropertyId induced_velocity = 0;               // propulsion/engine[i]/prop-induced-velocity_fps
+  PropertyId acting_y = 0, acting_z = 0;         // hidden: P-factor acting point (in)
+  PropertyId c_thrust_row = 0, c_power_row = 0;  // hidden: last row of C_THRUST / C_POWER(J)
 };
 
 // What the propulsion step needs from the rest of the aircraft.

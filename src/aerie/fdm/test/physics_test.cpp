@@ -2,7 +2,9 @@
 // (../shared/reference/jsbsim-rascal/README.md) and against closed-form results.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "aerie/base/units.hpp"
@@ -148,6 +150,31 @@ TEST(Propulsion, LookupTableClampsAndInterpolates) {
   t2.values = {0.0, 1.0, 2.0, 3.0};
   EXPECT_DOUBLE_EQ(t2(0.5, 15.0), 1.5);
   EXPECT_DOUBLE_EQ(t2(2.0, 0.0), 2.0);
+}
+
+// The walk from the last row gives the same bits as the binary search, from any hint (stale,
+// out of range, NaN), on and between the breakpoints and beyond the ends.
+TEST(Propulsion, LookupNearTheLastRowIsTheSameLookup) {
+  LookupTable t;
+  t.row_bp = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0, 1.4};
+  t.values = {0.0776, 0.0744, 0.0712, 0.0655,  0.0588, 0.0518,
+              0.0419, 0.0318, 0.0172, -0.0058, -0.0549};
+  const double hints[] = {0.0, 1.0, 5.0, 10.0, 11.0, -3.0, 1e300, std::nan("")};
+  int compared = 0;
+  for (const double start : hints) {
+    double hint = start;
+    for (int i = -20; i <= 170; ++i) {
+      const double j = i * 0.01;
+      const double expected = t(j);
+      const double near = t.lookup_near(j, hint);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(near), std::bit_cast<std::uint64_t>(expected))
+          << "J " << j << " from hint " << start;
+      ASSERT_GE(hint, 1.0);
+      ASSERT_LE(hint, 10.0);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 8 * 191);
 }
 
 TEST(Propulsion, StructuralToBody) {
