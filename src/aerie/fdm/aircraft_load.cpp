@@ -180,115 +180,19 @@ class AircraftLoader {
 };
 
 void AircraftLoader::intern_slots() {
-  ModelSlots& s = m_.slots_;
-  const char* in = "input";
-  s.aileron_cmd = written("fcs/aileron-cmd-norm", in);
-  s.elevator_cmd = written("fcs/elevator-cmd-norm", in);
-  s.rudder_cmd = written("fcs/rudder-cmd-norm", in);
-  s.pitch_trim_cmd = written("fcs/pitch-trim-cmd-norm", in);
-  s.roll_trim_cmd = written("fcs/roll-trim-cmd-norm", in);
-  s.yaw_trim_cmd = written("fcs/yaw-trim-cmd-norm", in);
-  s.steer_cmd = written("fcs/steer-cmd-norm", in);
-  s.left_brake = written("fcs/left-brake-cmd-norm", in);
-  s.right_brake = written("fcs/right-brake-cmd-norm", in);
-  s.center_brake = written("fcs/center-brake-cmd-norm", in);
-  s.gear_cmd = written("gear/gear-cmd-norm", in);
-  s.gear_pos = written("gear/gear-pos-norm", in);
-  m_.catalog_.set_initial(s.gear_cmd, 1.0);
-  m_.catalog_.set_initial(s.gear_pos, 1.0);
-  for (const char* name : {"fcs/flap-cmd-norm", "fcs/speedbrake-cmd-norm", "fcs/spoiler-cmd-norm",
-                           "fcs/mixture-cmd-norm", "fcs/flap-pos-deg", "fcs/flap-pos-norm"}) {
-    written(name, in);
+  // The catalog is empty here: slot i is the i-th name (kModelSlots relies on it).
+  for (std::size_t i = 0; i < std::size(kModelSlotSpecs); ++i) {
+    const ModelSlotSpec& spec = kModelSlotSpecs[i];
+    const PropertyId id = written(spec.name, spec.input ? "input" : "engine");
+    if (id != i) {
+      report_.error(
+          doc_.where(doc_.root()),
+          str_cat({"internal: ", spec.name, " is not the model's slot ", std::to_string(i)}));
+    }
   }
-  s.sim_time = written("simulation/sim-time-sec");
-  s.sim_dt = written("simulation/dt");
-  s.rho = written("atmosphere/rho-slugs_ft3");
-  s.temperature = written("atmosphere/T-R");
-  s.pressure = written("atmosphere/P-psf");
-  s.sound_speed = written("atmosphere/a-fps");
-  s.rho_sl = written("atmosphere/rho-sl-slugs_ft3");
-  s.sigma = written("atmosphere/sigma");
-  s.wind_north = written("atmosphere/wind-north-fps", in);
-  s.wind_east = written("atmosphere/wind-east-fps", in);
-  s.wind_down = written("atmosphere/wind-down-fps", in);
-  s.qbar = written("aero/qbar-psf");
-  s.qbar_uw = written("aero/qbarUW-psf");
-  s.qbar_uv = written("aero/qbarUV-psf");
-  s.alpha = written("aero/alpha-rad");
-  s.beta = written("aero/beta-rad");
-  s.alpha_deg = written("aero/alpha-deg");
-  s.beta_deg = written("aero/beta-deg");
-  s.mag_beta = written("aero/mag-beta-rad");
-  s.alphadot = written("aero/alphadot-rad_sec");
-  s.betadot = written("aero/betadot-rad_sec");
-  s.alphadot_deg = written("aero/alphadot-deg_sec");
-  s.betadot_deg = written("aero/betadot-deg_sec");
-  s.vt_fps = written("velocities/vt-fps");
-  s.vtrue_kts = written("velocities/vtrue-kts");
-  s.mach = written("velocities/mach");
-  s.mach_u = written("velocities/machU");
-  s.ve_kts = written("velocities/ve-kts");
-  s.vg_fps = written("velocities/vg-fps");
-  s.p_aero = written("velocities/p-aero-rad_sec");
-  s.q_aero = written("velocities/q-aero-rad_sec");
-  s.r_aero = written("velocities/r-aero-rad_sec");
-  s.u_aero = written("velocities/u-aero-fps");
-  s.v_aero = written("velocities/v-aero-fps");
-  s.w_aero = written("velocities/w-aero-fps");
-  s.u = written("velocities/u-fps");
-  s.v = written("velocities/v-fps");
-  s.w = written("velocities/w-fps");
-  s.p = written("velocities/p-rad_sec");
-  s.q = written("velocities/q-rad_sec");
-  s.r = written("velocities/r-rad_sec");
-  s.v_north = written("velocities/v-north-fps");
-  s.v_east = written("velocities/v-east-fps");
-  s.v_down = written("velocities/v-down-fps");
-  s.h_dot = written("velocities/h-dot-fps");
-  s.h_sl = written("position/h-sl-ft");
-  s.h_agl = written("position/h-agl-ft");
-  s.lat_gc = written("position/lat-gc-rad");
-  s.lon = written("position/long-gc-rad");
-  s.h_b_cg = written("aero/h_b-cg-ft");
-  s.h_b_mac = written("aero/h_b-mac-ft");
-  s.cl_squared = written("aero/cl-squared");
-  s.bi2vel = written("aero/bi2vel");
-  s.ci2vel = written("aero/ci2vel");
-  s.alpha_wing = written("aero/alpha-wing-rad");
-  s.qbar_area = written("aero/qbar-area");
-  s.fbx_aero = written("forces/fbx-aero-lbs");
-  s.fby_aero = written("forces/fby-aero-lbs");
-  s.fbz_aero = written("forces/fbz-aero-lbs");
-  s.l_aero = written("moments/l-aero-lbsft");
-  s.m_aero = written("moments/m-aero-lbsft");
-  s.n_aero = written("moments/n-aero-lbsft");
-  s.lift = written("forces/fwz-aero-lbs");
-  s.drag = written("forces/fwx-aero-lbs");
-  s.side = written("forces/fwy-aero-lbs");
-  s.lod = written("forces/lod-norm");
-  s.fbx_prop = written("forces/fbx-prop-lbs");
-  s.fby_prop = written("forces/fby-prop-lbs");
-  s.fbz_prop = written("forces/fbz-prop-lbs");
-  s.l_prop = written("moments/l-prop-lbsft");
-  s.m_prop = written("moments/m-prop-lbsft");
-  s.n_prop = written("moments/n-prop-lbsft");
-  s.fbx_gear = written("forces/fbx-gear-lbs");
-  s.fby_gear = written("forces/fby-gear-lbs");
-  s.fbz_gear = written("forces/fbz-gear-lbs");
-  s.wow = written("gear/wow");
-  s.fbx_total = written("forces/fbx-total-lbs");
-  s.fby_total = written("forces/fby-total-lbs");
-  s.fbz_total = written("forces/fbz-total-lbs");
-  s.l_total = written("moments/l-total-lbsft");
-  s.m_total = written("moments/m-total-lbsft");
-  s.n_total = written("moments/n-total-lbsft");
-  s.udot = written("accelerations/udot-ft_sec2");
-  s.vdot = written("accelerations/vdot-ft_sec2");
-  s.wdot = written("accelerations/wdot-ft_sec2");
-  s.pdot = written("accelerations/pdot-rad_sec2");
-  s.qdot = written("accelerations/qdot-rad_sec2");
-  s.rdot = written("accelerations/rdot-rad_sec2");
-  s.nz = written("accelerations/Nz");
+  m_.slots_ = kModelSlots;
+  m_.catalog_.set_initial(kModelSlots.gear_cmd, 1.0);
+  m_.catalog_.set_initial(kModelSlots.gear_pos, 1.0);
 }
 
 void AircraftLoader::metrics(pugi::xml_node el) {

@@ -58,7 +58,8 @@ double AircraftModel::excess_power(const AircraftState& s, std::size_t i) const 
 AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kinematics& k,
                                                      double dt) const {
   double* p = s.props.data();
-  const ModelSlots& sl = slots_;
+  // The slots are the same constants for every model (model_slots.hpp): fixed offsets.
+  constexpr ModelSlots sl = kModelSlots;
   EomState& eom = s.eom;
 
   // Inertial: J2 gravitation at the new position.
@@ -362,9 +363,9 @@ void AircraftModel::step(AircraftState& s, double dt) const {
     why = Failure::kBelowTerrain;
   } else if (ground.sink_fps > kCrashSinkRate_fps) {
     why = Failure::kHardImpact;
-  } else if (p[slots_.h_sl] > kMaxAltitude_ft) {
+  } else if (p[kModelSlots.h_sl] > kMaxAltitude_ft) {
     why = Failure::kTooHigh;
-  } else if (norm_squared(k.uvw_fps) > kMaxSpeed2 || p[slots_.vt_fps] > kMaxSpeed_fps) {
+  } else if (norm_squared(k.uvw_fps) > kMaxSpeed2 || p[kModelSlots.vt_fps] > kMaxSpeed_fps) {
     why = Failure::kTooFast;
   } else if (norm_squared(k.pqr_rad_s) > kMaxRate2) {
     why = Failure::kTumbling;

@@ -2,6 +2,10 @@
 // The property slots an aircraft model computes each step, resolved once at load time (the
 // engine's part of JSBSim's property tree: aero/*, velocities/*, atmosphere/*, forces/*, ...).
 
+#include <cstddef>
+#include <iterator>
+#include <string_view>
+
 #include "aerie/fdm/property.hpp"
 
 namespace aerie::fdm {
@@ -35,5 +39,133 @@ struct ModelSlots {
   PropertyId fbx_total = 0, fby_total = 0, fbz_total = 0, l_total = 0, m_total = 0, n_total = 0;
   PropertyId udot = 0, vdot = 0, wdot = 0, pdot = 0, qdot = 0, rdot = 0, nz = 0;
 };
+
+// The names of the slots, in the order a model interns them first into its empty catalog: slot i
+// is always the i-th name, so a step can use the slots as the constants kModelSlots (stores at
+// fixed offsets rather than loading each slot number first). `input`: set from outside (pilot,
+// wind); `field`: the ModelSlots member (none for the inputs a step does not read).
+struct ModelSlotSpec {
+  std::string_view name;
+  PropertyId ModelSlots::*field;
+  bool input;
+};
+inline constexpr ModelSlotSpec kModelSlotSpecs[] = {
+    {"fcs/aileron-cmd-norm", &ModelSlots::aileron_cmd, true},
+    {"fcs/elevator-cmd-norm", &ModelSlots::elevator_cmd, true},
+    {"fcs/rudder-cmd-norm", &ModelSlots::rudder_cmd, true},
+    {"fcs/pitch-trim-cmd-norm", &ModelSlots::pitch_trim_cmd, true},
+    {"fcs/roll-trim-cmd-norm", &ModelSlots::roll_trim_cmd, true},
+    {"fcs/yaw-trim-cmd-norm", &ModelSlots::yaw_trim_cmd, true},
+    {"fcs/steer-cmd-norm", &ModelSlots::steer_cmd, true},
+    {"fcs/left-brake-cmd-norm", &ModelSlots::left_brake, true},
+    {"fcs/right-brake-cmd-norm", &ModelSlots::right_brake, true},
+    {"fcs/center-brake-cmd-norm", &ModelSlots::center_brake, true},
+    {"gear/gear-cmd-norm", &ModelSlots::gear_cmd, true},
+    {"gear/gear-pos-norm", &ModelSlots::gear_pos, true},
+    {"fcs/flap-cmd-norm", nullptr, true},
+    {"fcs/speedbrake-cmd-norm", nullptr, true},
+    {"fcs/spoiler-cmd-norm", nullptr, true},
+    {"fcs/mixture-cmd-norm", nullptr, true},
+    {"fcs/flap-pos-deg", nullptr, true},
+    {"fcs/flap-pos-norm", nullptr, true},
+    {"simulation/sim-time-sec", &ModelSlots::sim_time, false},
+    {"simulation/dt", &ModelSlots::sim_dt, false},
+    {"atmosphere/rho-slugs_ft3", &ModelSlots::rho, false},
+    {"atmosphere/T-R", &ModelSlots::temperature, false},
+    {"atmosphere/P-psf", &ModelSlots::pressure, false},
+    {"atmosphere/a-fps", &ModelSlots::sound_speed, false},
+    {"atmosphere/rho-sl-slugs_ft3", &ModelSlots::rho_sl, false},
+    {"atmosphere/sigma", &ModelSlots::sigma, false},
+    {"atmosphere/wind-north-fps", &ModelSlots::wind_north, true},
+    {"atmosphere/wind-east-fps", &ModelSlots::wind_east, true},
+    {"atmosphere/wind-down-fps", &ModelSlots::wind_down, true},
+    {"aero/qbar-psf", &ModelSlots::qbar, false},
+    {"aero/qbarUW-psf", &ModelSlots::qbar_uw, false},
+    {"aero/qbarUV-psf", &ModelSlots::qbar_uv, false},
+    {"aero/alpha-rad", &ModelSlots::alpha, false},
+    {"aero/beta-rad", &ModelSlots::beta, false},
+    {"aero/alpha-deg", &ModelSlots::alpha_deg, false},
+    {"aero/beta-deg", &ModelSlots::beta_deg, false},
+    {"aero/mag-beta-rad", &ModelSlots::mag_beta, false},
+    {"aero/alphadot-rad_sec", &ModelSlots::alphadot, false},
+    {"aero/betadot-rad_sec", &ModelSlots::betadot, false},
+    {"aero/alphadot-deg_sec", &ModelSlots::alphadot_deg, false},
+    {"aero/betadot-deg_sec", &ModelSlots::betadot_deg, false},
+    {"velocities/vt-fps", &ModelSlots::vt_fps, false},
+    {"velocities/vtrue-kts", &ModelSlots::vtrue_kts, false},
+    {"velocities/mach", &ModelSlots::mach, false},
+    {"velocities/machU", &ModelSlots::mach_u, false},
+    {"velocities/ve-kts", &ModelSlots::ve_kts, false},
+    {"velocities/vg-fps", &ModelSlots::vg_fps, false},
+    {"velocities/p-aero-rad_sec", &ModelSlots::p_aero, false},
+    {"velocities/q-aero-rad_sec", &ModelSlots::q_aero, false},
+    {"velocities/r-aero-rad_sec", &ModelSlots::r_aero, false},
+    {"velocities/u-aero-fps", &ModelSlots::u_aero, false},
+    {"velocities/v-aero-fps", &ModelSlots::v_aero, false},
+    {"velocities/w-aero-fps", &ModelSlots::w_aero, false},
+    {"velocities/u-fps", &ModelSlots::u, false},
+    {"velocities/v-fps", &ModelSlots::v, false},
+    {"velocities/w-fps", &ModelSlots::w, false},
+    {"velocities/p-rad_sec", &ModelSlots::p, false},
+    {"velocities/q-rad_sec", &ModelSlots::q, false},
+    {"velocities/r-rad_sec", &ModelSlots::r, false},
+    {"velocities/v-north-fps", &ModelSlots::v_north, false},
+    {"velocities/v-east-fps", &ModelSlots::v_east, false},
+    {"velocities/v-down-fps", &ModelSlots::v_down, false},
+    {"velocities/h-dot-fps", &ModelSlots::h_dot, false},
+    {"position/h-sl-ft", &ModelSlots::h_sl, false},
+    {"position/h-agl-ft", &ModelSlots::h_agl, false},
+    {"position/lat-gc-rad", &ModelSlots::lat_gc, false},
+    {"position/long-gc-rad", &ModelSlots::lon, false},
+    {"aero/h_b-cg-ft", &ModelSlots::h_b_cg, false},
+    {"aero/h_b-mac-ft", &ModelSlots::h_b_mac, false},
+    {"aero/cl-squared", &ModelSlots::cl_squared, false},
+    {"aero/bi2vel", &ModelSlots::bi2vel, false},
+    {"aero/ci2vel", &ModelSlots::ci2vel, false},
+    {"aero/alpha-wing-rad", &ModelSlots::alpha_wing, false},
+    {"aero/qbar-area", &ModelSlots::qbar_area, false},
+    {"forces/fbx-aero-lbs", &ModelSlots::fbx_aero, false},
+    {"forces/fby-aero-lbs", &ModelSlots::fby_aero, false},
+    {"forces/fbz-aero-lbs", &ModelSlots::fbz_aero, false},
+    {"moments/l-aero-lbsft", &ModelSlots::l_aero, false},
+    {"moments/m-aero-lbsft", &ModelSlots::m_aero, false},
+    {"moments/n-aero-lbsft", &ModelSlots::n_aero, false},
+    {"forces/fwz-aero-lbs", &ModelSlots::lift, false},
+    {"forces/fwx-aero-lbs", &ModelSlots::drag, false},
+    {"forces/fwy-aero-lbs", &ModelSlots::side, false},
+    {"forces/lod-norm", &ModelSlots::lod, false},
+    {"forces/fbx-prop-lbs", &ModelSlots::fbx_prop, false},
+    {"forces/fby-prop-lbs", &ModelSlots::fby_prop, false},
+    {"forces/fbz-prop-lbs", &ModelSlots::fbz_prop, false},
+    {"moments/l-prop-lbsft", &ModelSlots::l_prop, false},
+    {"moments/m-prop-lbsft", &ModelSlots::m_prop, false},
+    {"moments/n-prop-lbsft", &ModelSlots::n_prop, false},
+    {"forces/fbx-gear-lbs", &ModelSlots::fbx_gear, false},
+    {"forces/fby-gear-lbs", &ModelSlots::fby_gear, false},
+    {"forces/fbz-gear-lbs", &ModelSlots::fbz_gear, false},
+    {"gear/wow", &ModelSlots::wow, false},
+    {"forces/fbx-total-lbs", &ModelSlots::fbx_total, false},
+    {"forces/fby-total-lbs", &ModelSlots::fby_total, false},
+    {"forces/fbz-total-lbs", &ModelSlots::fbz_total, false},
+    {"moments/l-total-lbsft", &ModelSlots::l_total, false},
+    {"moments/m-total-lbsft", &ModelSlots::m_total, false},
+    {"moments/n-total-lbsft", &ModelSlots::n_total, false},
+    {"accelerations/udot-ft_sec2", &ModelSlots::udot, false},
+    {"accelerations/vdot-ft_sec2", &ModelSlots::vdot, false},
+    {"accelerations/wdot-ft_sec2", &ModelSlots::wdot, false},
+    {"accelerations/pdot-rad_sec2", &ModelSlots::pdot, false},
+    {"accelerations/qdot-rad_sec2", &ModelSlots::qdot, false},
+    {"accelerations/rdot-rad_sec2", &ModelSlots::rdot, false},
+    {"accelerations/Nz", &ModelSlots::nz, false},
+};
+
+inline constexpr ModelSlots kModelSlots = [] {
+  ModelSlots s;
+  for (std::size_t i = 0; i < std::size(kModelSlotSpecs); ++i) {
+    if (kModelSlotSpecs[i].field != nullptr)
+      s.*(kModelSlotSpecs[i].field) = static_cast<PropertyId>(i);
+  }
+  return s;
+}();
 
 }  // namespace aerie::fdm
