@@ -16,8 +16,11 @@ using jsbsim::kFpsToKts;
 using units::kRadToDeg;
 constexpr double kStandardGravity = jsbsim::kSlugToLb;  // ft/s^2, for Nz
 
-bool finite(const Vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+// x * 0 is a zero for every finite x and NaN for an infinity or a NaN, and a sum of zeros is a
+// zero: the sum is NaN exactly when one of the values is not finite. One test for the 16 values
+// of the envelope check instead of one each.
+double zero_unless_non_finite(const Vec3& v) {
+  return v.x * 0.0 + v.y * 0.0 + v.z * 0.0;
 }
 
 // A concatenated list of functions (Function::concatenate): stores each output, returns the sum.
@@ -356,8 +359,11 @@ void AircraftModel::step(AircraftState& s, double dt) const {
   constexpr double kMaxSpeed2 = kMaxSpeed_fps * kMaxSpeed_fps;
   constexpr double kMaxRate2 = kMaxBodyRate_rad_s * kMaxBodyRate_rad_s;
   Failure why = Failure::kNone;
-  if (!finite(e.pos_eci_ft) || !finite(e.vel_eci_fps) || !finite(e.pqr_eci_rad_s) ||
-      !finite(e.uvwi_dot) || !finite(e.pqri_dot) || !std::isfinite(e.q_eci_to_body.w)) {
+  const double non_finite_probe =
+      zero_unless_non_finite(e.pos_eci_ft) + zero_unless_non_finite(e.vel_eci_fps) +
+      zero_unless_non_finite(e.pqr_eci_rad_s) + zero_unless_non_finite(e.uvwi_dot) +
+      zero_unless_non_finite(e.pqri_dot) + e.q_eci_to_body.w * 0.0;
+  if (std::isnan(non_finite_probe)) {
     why = Failure::kNonFinite;
   } else if (ground.cg_agl_ft < -kCrashDepth_ft) {
     why = Failure::kBelowTerrain;
