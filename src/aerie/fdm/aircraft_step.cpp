@@ -61,8 +61,11 @@ double AircraftModel::excess_power(const AircraftState& s, std::size_t i) const 
 AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kinematics& k,
                                                      double dt) const {
   double* p = s.props.data();
-  // The slots are the same constants for every model (model_slots.hpp): fixed offsets.
+  // The slots are the same constants for every model (model_slots.hpp): fixed offsets. The
+  // attitude and flight-path angles are interned last (only if something reads them are they
+  // computed): those come from slots_.
   constexpr ModelSlots sl = kModelSlots;
+  const ModelSlots& late = slots_;
   EomState& eom = s.eom;
 
   // Inertial: J2 gravitation at the new position.
@@ -87,12 +90,12 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
   p[sl.h_dot] = -k.vned_fps.z;
   if (euler_read_) {
     const Vec3 euler = euler_angles(k.tl2b);
-    p[sl.phi] = euler.x;
-    p[sl.theta] = euler.y;
-    p[sl.psi] = euler.z;
-    p[sl.phi_deg] = euler.x * kRadToDeg;
-    p[sl.theta_deg] = euler.y * kRadToDeg;
-    p[sl.psi_deg] = euler.z * kRadToDeg;
+    p[late.phi] = euler.x;
+    p[late.theta] = euler.y;
+    p[late.psi] = euler.z;
+    p[late.phi_deg] = euler.x * kRadToDeg;
+    p[late.theta_deg] = euler.y * kRadToDeg;
+    p[late.psi_deg] = euler.z * kRadToDeg;
   }
 
   // Atmosphere at h-sl.
@@ -178,7 +181,7 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
   // sqrt of the sum of squares rather than std::hypot: no overflow is possible here and it is
   // several times cheaper.
   p[sl.vg_fps] = std::sqrt(k.vned_fps.x * k.vned_fps.x + k.vned_fps.y * k.vned_fps.y);
-  if (gamma_read_) p[sl.gamma] = std::atan2(-k.vned_fps.z, p[sl.vg_fps]);
+  if (gamma_read_) p[late.gamma] = std::atan2(-k.vned_fps.z, p[sl.vg_fps]);
   p[sl.p_aero] = aero_pqr.x;
   p[sl.q_aero] = aero_pqr.y;
   p[sl.r_aero] = aero_pqr.z;

@@ -27,8 +27,11 @@ struct ModelSlots {
   PropertyId vt_fps = 0, vtrue_kts = 0, mach = 0, mach_u = 0, ve_kts = 0, vg_fps = 0;
   PropertyId p_aero = 0, q_aero = 0, r_aero = 0, u_aero = 0, v_aero = 0, w_aero = 0;
   PropertyId u = 0, v = 0, w = 0, p = 0, q = 0, r = 0;
-  PropertyId v_north = 0, v_east = 0, v_down = 0, h_dot = 0, gamma = 0;
-  PropertyId phi = 0, theta = 0, psi = 0, phi_deg = 0, theta_deg = 0, psi_deg = 0;
+  PropertyId v_north = 0, v_east = 0, v_down = 0, h_dot = 0;
+  // Interned last by the loader (a step computes them only when something else reads them, which
+  // it can tell only at the end): not in kModelSlotSpecs, so 0 in kModelSlots. Use the model's
+  // own ModelSlots for these.
+  PropertyId gamma = 0, phi = 0, theta = 0, psi = 0, phi_deg = 0, theta_deg = 0, psi_deg = 0;
   PropertyId h_sl = 0, h_agl = 0, lat_gc = 0, lon = 0, h_b_cg = 0, h_b_mac = 0;
   // aerodynamics
   PropertyId cl_squared = 0, bi2vel = 0, ci2vel = 0, alpha_wing = 0, qbar_area = 0;

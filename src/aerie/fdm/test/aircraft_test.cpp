@@ -327,6 +327,50 @@ TEST(Trim, ImpossibleSpeedFailsWithAReason) {
 
 // Potential energy per unit mass in the rotating frame: J2 gravitation plus the centrifugal
 // potential.
+// The attitude and flight-path angles are computed only for a model that reads them, and their
+// slots are interned after all others: a step writes them to their own slots (and to nothing
+// else: the pilot commands, the first slots, keep their values).
+TEST(Aircraft, AttitudeAndFlightPathAnglesGoToTheirOwnSlotsWhenRead) {
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(rascal_xml().c_str()));
+  pugi::xml_node aero = doc.child("fdm_config").child("aerodynamics");
+  pugi::xml_document probe;
+  ASSERT_TRUE(probe.load_string(
+      "<function name='aero/probe-angles'><sum><property>attitude/phi-rad</property>"
+      "<property>flight-path/gamma-rad</property></sum></function>"));
+  aero.prepend_copy(probe.first_child());
+  std::ostringstream out;
+  doc.save(out);
+  LoadReport report;
+  auto m = AircraftModel::load_string(out.str(), testing::rascal_dir(), report);
+  ASSERT_NE(m, nullptr) << report.format();
+  InitialState ic;
+  ic.lat_deg = 39.0;
+  ic.lon_deg = -105.0;
+  ic.alt_msl_ft = 5000.0;
+  ic.phi_rad = 0.3;
+  ic.theta_rad = 0.1;
+  ic.uvw_fps = {70.0, 0.0, 0.0};
+  ic.prop_rpm = 4000.0;
+  ic.controls = {0.125, -0.25, 0.0625, 0.5};
+  AircraftState s = m->make_state();
+  m->initialize(s, ic);
+  auto slot = [&](const char* name) { return s.props[*m->find_property(name)]; };
+  for (int i = 0; i < 3; ++i) {
+    const FlightData d = m->data(s);
+    EXPECT_NEAR(slot("attitude/phi-rad"), d.phi_deg * std::numbers::pi / 180.0, 1e-12);
+    EXPECT_NEAR(slot("attitude/theta-deg"), d.theta_deg, 1e-9);
+    const double gamma = std::atan2(-d.vned_fps.z, std::hypot(d.vned_fps.x, d.vned_fps.y));
+    EXPECT_NEAR(slot("flight-path/gamma-rad"), gamma, 1e-12);
+    EXPECT_GT(slot("flight-path/gamma-rad"), 0.05);  // climbing: pitched up, wings level in v
+    EXPECT_EQ(slot("aero/probe-angles"), slot("attitude/phi-rad") + slot("flight-path/gamma-rad"));
+    EXPECT_EQ(slot("fcs/aileron-cmd-norm"), 0.125);
+    EXPECT_EQ(slot("fcs/elevator-cmd-norm"), -0.25);
+    EXPECT_EQ(slot("fcs/rudder-cmd-norm"), 0.0625);
+    m->step(s, kDt);
+  }
+}
+
 double potential(const Vec3& p) {
   const double r = norm(p);
   const double s = p.z / r;
