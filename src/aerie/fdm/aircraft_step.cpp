@@ -16,8 +16,11 @@ using jsbsim::kFpsToKts;
 using units::kRadToDeg;
 constexpr double kStandardGravity = jsbsim::kSlugToLb;  // ft/s^2, for Nz
 
-bool finite(const Vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+// x * 0 is a zero for every finite x and NaN for an infinity or a NaN, and a sum of zeros is a
+// zero: the sum is NaN exactly when one of the values is not finite. One test for the 16 values
+// of the envelope check instead of one each.
+double zero_unless_non_finite(const Vec3& v) {
+  return v.x * 0.0 + v.y * 0.0 + v.z * 0.0;
 }
 
 // A concatenated list of functions (Function::concatenate): stores each output, returns the sum.
@@ -58,7 +61,11 @@ double AircraftModel::excess_power(const AircraftState& s, std::size_t i) const 
 AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kinematics& k,
                                                      double dt) const {
   double* p = s.props.data();
-  const ModelSlots& sl = slots_;
+  // The slots are the same constants for every model (model_slots.hpp): fixed offsets. The
+  // attitude and flight-path angles are interned last (only if something reads them are they
+  // computed): those come from slots_.
+  constexpr ModelSlots sl = kModelSlots;
+  const ModelSlots& late = slots_;
   EomState& eom = s.eom;
 
   // Inertial: J2 gravitation at the new position.
@@ -83,12 +90,12 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
   p[sl.h_dot] = -k.vned_fps.z;
   if (euler_read_) {
     const Vec3 euler = euler_angles(k.tl2b);
-    p[sl.phi] = euler.x;
-    p[sl.theta] = euler.y;
-    p[sl.psi] = euler.z;
-    p[sl.phi_deg] = euler.x * kRadToDeg;
-    p[sl.theta_deg] = euler.y * kRadToDeg;
-    p[sl.psi_deg] = euler.z * kRadToDeg;
+    p[late.phi] = euler.x;
+    p[late.theta] = euler.y;
+    p[late.psi] = euler.z;
+    p[late.phi_deg] = euler.x * kRadToDeg;
+    p[late.theta_deg] = euler.y * kRadToDeg;
+    p[late.psi_deg] = euler.z * kRadToDeg;
   }
 
   // Atmosphere at h-sl.
@@ -174,7 +181,7 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
   // sqrt of the sum of squares rather than std::hypot: no overflow is possible here and it is
   // several times cheaper.
   p[sl.vg_fps] = std::sqrt(k.vned_fps.x * k.vned_fps.x + k.vned_fps.y * k.vned_fps.y);
-  if (gamma_read_) p[sl.gamma] = std::atan2(-k.vned_fps.z, p[sl.vg_fps]);
+  if (gamma_read_) p[late.gamma] = std::atan2(-k.vned_fps.z, p[sl.vg_fps]);
   p[sl.p_aero] = aero_pqr.x;
   p[sl.q_aero] = aero_pqr.y;
   p[sl.r_aero] = aero_pqr.z;
@@ -355,16 +362,19 @@ void AircraftModel::step(AircraftState& s, double dt) const {
   constexpr double kMaxSpeed2 = kMaxSpeed_fps * kMaxSpeed_fps;
   constexpr double kMaxRate2 = kMaxBodyRate_rad_s * kMaxBodyRate_rad_s;
   Failure why = Failure::kNone;
-  if (!finite(e.pos_eci_ft) || !finite(e.vel_eci_fps) || !finite(e.pqr_eci_rad_s) ||
-      !finite(e.uvwi_dot) || !finite(e.pqri_dot) || !std::isfinite(e.q_eci_to_body.w)) {
+  const double non_finite_probe =
+      zero_unless_non_finite(e.pos_eci_ft) + zero_unless_non_finite(e.vel_eci_fps) +
+      zero_unless_non_finite(e.pqr_eci_rad_s) + zero_unless_non_finite(e.uvwi_dot) +
+      zero_unless_non_finite(e.pqri_dot) + e.q_eci_to_body.w * 0.0;
+  if (std::isnan(non_finite_probe)) {
     why = Failure::kNonFinite;
   } else if (ground.cg_agl_ft < -kCrashDepth_ft) {
     why = Failure::kBelowTerrain;
   } else if (ground.sink_fps > kCrashSinkRate_fps) {
     why = Failure::kHardImpact;
-  } else if (p[slots_.h_sl] > kMaxAltitude_ft) {
+  } else if (p[kModelSlots.h_sl] > kMaxAltitude_ft) {
     why = Failure::kTooHigh;
-  } else if (norm_squared(k.uvw_fps) > kMaxSpeed2 || p[slots_.vt_fps] > kMaxSpeed_fps) {
+  } else if (norm_squared(k.uvw_fps) > kMaxSpeed2 || p[kModelSlots.vt_fps] > kMaxSpeed_fps) {
     why = Failure::kTooFast;
   } else if (norm_squared(k.pqr_rad_s) > kMaxRate2) {
     why = Failure::kTumbling;
