@@ -45,6 +45,12 @@ void FlightModel::declare_slots(core::SlotTable<FlightModel>& t) {
       .range(10, 10000);
   t.speed("cruise", &FlightModel::cruise_mps_, "Trim airspeed when the player's initVelocity is 0")
       .range(1, 300);
+  t.identifier(
+      "stepPhase", &FlightModel::step_phase_,
+      {{"auto", StepPhase::Auto}, {"aligned", StepPhase::Aligned}, {"spread", StepPhase::Spread}},
+      "aligned: every engine steps up to each frame's end; spread: staggered by player, "
+      "up to one step short, so that every frame carries the same number of steps; "
+      "auto (the default): spread in a simulation of 500 players or more");
 }
 
 std::filesystem::path FlightModel::resolve_aircraft(const std::string& name,
@@ -109,6 +115,13 @@ void FlightModel::reset(core::Simulation& sim) {
   trim_pitch_rad_ = ic.theta_rad;
   commands_ = trim_commands_;
   steps_ = 0;
+  // The golden ratio's fractions spread any number of players evenly over a step.
+  constexpr double kGoldenFraction = 0.6180339887498949;
+  const double spread = std::fmod(static_cast<double>(p->index()) * kGoldenFraction, 1.0);
+  const bool spreads = step_phase_ == StepPhase::Spread ||
+                       (step_phase_ == StepPhase::Auto &&
+                        sim.players().size() >= core::Simulation::kPlayersPerWorker);
+  step_lag_s_ = spreads ? spread / rate_hz_ : 0.0;
   publish();
 }
 
@@ -140,7 +153,7 @@ bool FlightModel::continue_steps() {
 
 bool FlightModel::run_steps() {
   const double dt = 1.0 / rate_hz_;
-  while (static_cast<double>(steps_) * dt < frame_end_s_ - 1e-9) {
+  while (static_cast<double>(steps_) * dt + step_lag_s_ < frame_end_s_ - 1e-9) {
     if (step_observer_ != nullptr) {
       if (!fresh_) publish();
       fresh_ = false;

@@ -12,6 +12,16 @@
 //    cannot be found, loaded or trimmed there is a scenario error at this component.
 //  - It steps at `rate` (120 Hz by default, as the reference): frame k steps until the
 //    engine's time reaches k / frameRate, i.e. 2 or 3 steps a frame at 50 Hz.
+//  - `stepPhase: spread` staggers that schedule by player: player i's engine stops each frame
+//    up to one step short of the frame's end, by a fraction frac(0.618.. i) of a step. At 50 Hz
+//    every UAV still takes 2 or 3 steps a frame, but no longer all in the same frames: a
+//    frame's total work is the same in every frame instead of 1.5 times larger in the
+//    two frames in five that take 3 steps for every UAV (what bounds a large swarm's
+//    worst frame). The state a UAV publishes is at its engine's time, within one step of the
+//    frame's end either way; the engine itself steps exactly as with `aligned`. The default,
+//    `auto`, spreads in a simulation of 500 players or more (where the worst frame bounds
+//    real time, and where a second TC worker is chosen) and aligns below, so a small swarm
+//    flies exactly as before.
 //  - After stepping it fills the vehicle state (SI) and its owner's published state. A
 //    failed aircraft (non-finite, or out of the engine's envelope) marks the player not
 //    alive; the others fly on.
@@ -59,8 +69,12 @@ class FlightModel final : public VehicleDynamics {
   // Steps until frame_end_s_ or until the observer holds a step; true when done.
   bool run_steps();
 
+  enum class StepPhase : std::uint8_t { Auto, Aligned, Spread };
+
   std::string aircraft_ = "aircraft/rascal110";
   double rate_hz_ = 120.0;
+  StepPhase step_phase_ = StepPhase::Auto;
+  double step_lag_s_ = 0.0;    // how far short of each frame's end this engine stops
   double cruise_mps_ = 23.15;  // 45 kt
 
   std::filesystem::path resolved_;
