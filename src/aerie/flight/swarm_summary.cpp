@@ -11,7 +11,6 @@ namespace aerie::flight {
 namespace {
 
 constexpr std::size_t kEventsKept = 20;
-constexpr double kFirstSearch_m = 100.0;
 
 std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
   if (a > b) std::swap(a, b);
@@ -60,14 +59,18 @@ void SwarmSummary::observe(const SummaryFrame& f) {
     }
     swarm_size_ = static_cast<std::size_t>(std::count(f.swarming.begin(), f.swarming.end(), 1));
   }
+  // hypot only near the lost range: well inside it, x^2 + y^2 (a few ulps off) settles it.
+  const double inside = settings_.lost_range_m * (1.0 - 1e-6);
+  const double inside2 = inside * inside;
   for (std::size_t i = 0; i < n; ++i) {
     const char* reason = nullptr;
+    const Vec3& p = f.positions_ned_m[i];
     if (f.failed[i]) {
       reason = "flight model failed";
     } else if (f.altitude_agl_m[i] <= 0.0) {
       reason = "ground contact";
-    } else if (std::hypot(f.positions_ned_m[i].x, f.positions_ned_m[i].y) >
-               settings_.lost_range_m) {
+    } else if (!(p.x * p.x + p.y * p.y <= inside2) &&
+               std::hypot(p.x, p.y) > settings_.lost_range_m) {
       reason = "beyond the lost range";
     }
     if (reason != nullptr && lost_ids_.insert(f.ids[i]).second) {
@@ -82,46 +85,117 @@ void SwarmSummary::observe(const SummaryFrame& f) {
   }
 }
 
+SwarmSummary::ClosePair SwarmSummary::scan_pairs(const SummaryFrame& f, double range_m) {
+  // Stripes along north a little wider than the range, so that every pair within range lies
+  // in one stripe or two neighbouring ones. Sorted by stripe (a counting sort), stripe s and
+  // s+1 are contiguous: each point is checked against the points after it up to the end of
+  // the next stripe, one short loop of predictable branches (a 2-D grid visits many cells
+  // holding zero or one point, and pays a mispredicted branch for each). Each pair is seen
+  // once. There are at most about 2 stripes per point: beyond that the stripe index wraps
+  // around (modulo the count), so a far outlier shares a stripe with distant points, which
+  // the distance test drops, instead of stretching the stripes. Cost: O(N + stripes) plus
+  // about 1.5 x (points per stripe) checks per point.
+  const std::size_t m = finite_.size();
+  const bool unbounded = !(range_m < 1e9);  // the last resort: one stripe, every pair
+  const double inv_width = unbounded ? 0.0 : 1.0 / (range_m * (1.0 + 1e-6));
+  const double r2 = unbounded ? std::numeric_limits<double>::infinity() : range_m * range_m;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (std::uint32_t i : finite_) {
+    lo = std::min(lo, f.positions_ned_m[i].x);
+    hi = std::max(hi, f.positions_ned_m[i].x);
+  }
+  const std::int64_t most = 2 * static_cast<std::int64_t>(m) + 16;
+  const double span = (hi - lo) * inv_width;  // may overflow to inf: then it wraps
+  const bool wrap = !(span < static_cast<double>(most - 1));
+  const std::int64_t stripes = wrap ? most : static_cast<std::int64_t>(span) + 1;
+  scan_cell_.resize(m);
+  cell_start_.assign(static_cast<std::size_t>(stripes) + 1, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    const double x = std::min((f.positions_ned_m[finite_[k]].x - lo) * inv_width, 1e15);
+    auto s = static_cast<std::int64_t>(x);
+    if (s >= stripes) s %= stripes;
+    scan_cell_[k] = static_cast<std::uint32_t>(s);
+    ++cell_start_[static_cast<std::size_t>(s) + 1];
+  }
+  for (std::size_t s = 0; s < static_cast<std::size_t>(stripes); ++s) {
+    cell_start_[s + 1] += cell_start_[s];
+  }
+  scan_order_.resize(m);
+  scan_pos_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::uint32_t slot = cell_start_[scan_cell_[k]]++;
+    scan_order_[slot] = finite_[k];
+    scan_pos_[slot] = f.positions_ned_m[finite_[k]];
+  }
+  // cell_start_[s] is now the end of stripe s, the start of stripe s+1.
+
+  ClosePair best;
+  const double nm2 = settings_.near_miss_m * settings_.near_miss_m;
+  // Rare (pairs within range): out of the scan loop, which stays a few flops per candidate.
+  auto record = [&](std::uint32_t k, std::uint32_t l, double d2) {
+    const std::uint32_t a = std::min(scan_order_[k], scan_order_[l]);
+    const std::uint32_t b = std::max(scan_order_[k], scan_order_[l]);
+    if (best.d2 < 0.0 || d2 < best.d2 ||
+        (d2 == best.d2 && std::pair(a, b) < std::pair(best.a, best.b))) {
+      best = {d2, a, b};
+    }
+    if (d2 < nm2) close_now_.emplace_back(a, b);
+  };
+  const Vec3* pos = scan_pos_.data();
+  auto scan = [&](std::uint32_t k, std::uint32_t from, std::uint32_t to) {
+    const Vec3 p = pos[k];
+    for (std::uint32_t l = from; l < to; ++l) {
+      const Vec3 d = pos[l] - p;
+      const double d2 = dot(d, d);
+      if (d2 <= r2) [[unlikely]] {
+        record(k, l, d2);
+      }
+    }
+  };
+  std::uint32_t begin = 0;
+  for (std::size_t s = 0; s < static_cast<std::size_t>(stripes); ++s) {
+    const std::uint32_t end = cell_start_[s];
+    const bool last = s + 1 == static_cast<std::size_t>(stripes);
+    const std::uint32_t reach = last ? end : cell_start_[s + 1];
+    for (std::uint32_t k = begin; k < end; ++k) scan(k, k + 1, reach);
+    if (last && wrap) {  // the next stripe of the last is the first (stripes >= 3)
+      for (std::uint32_t k = begin; k < end; ++k) scan(k, 0, cell_start_[0]);
+    }
+    begin = end;
+  }
+  return best;
+}
+
 void SwarmSummary::separation(const SummaryFrame& f) {
   const std::size_t n = f.ids.size();
-  if (n < 2) return;
-  flag_uav_.assign(n, 1);
-  flag_side_.assign(n, 0);
-  index_.build({f.positions_ned_m, f.velocities_ned_mps, flag_uav_, flag_side_}, kFirstSearch_m);
-  double best2 = -1.0;
-  std::uint32_t ba = 0, bb = 0;
-  const double nm2 = settings_.near_miss_m * settings_.near_miss_m;
-  conflict_now_.clear();
-  // Widen the search until some pair is found: the frame's minimum is then exact, as every
-  // pair closer than the range has been seen.
-  for (double range = std::max(kFirstSearch_m, settings_.near_miss_m); best2 < 0.0; range *= 4.0) {
-    for (std::uint32_t i = 0; i < n; ++i) {
-      index_.for_each_within({f.positions_ned_m[i], range, {}, i}, [&](const Neighbour& nb) {
-        if (nb.index < i) return;
-        if (best2 < 0.0 || nb.distance_squared_m2 < best2) {
-          best2 = nb.distance_squared_m2;
-          ba = i;
-          bb = nb.index;
-        }
-        if (nb.distance_squared_m2 < nm2)
-          conflict_now_.push_back(pair_key(f.ids[i], f.ids[nb.index]));
-      });
-    }
-    if (range > 1e8) break;
-    if (best2 < 0.0) conflict_now_.clear();
+  finite_.clear();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Vec3& p = f.positions_ned_m[i];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite_.push_back(i);
   }
-  for (std::uint64_t key : conflict_now_) {
+  conflict_now_.clear();
+  if (finite_.size() < 2) return;
+  // Widen the search until some pair is found: the frame's minimum is then exact, as every
+  // pair closer than the range has been seen (and so has every near miss: range >= near_miss).
+  ClosePair best;
+  for (double range = std::max(settings_.near_miss_m, search_hint_m_);; range *= 2.0) {
+    close_now_.clear();
+    best = scan_pairs(f, range);
+    if (best.d2 >= 0.0) break;
+  }
+  // The brute-force order (a, then b), so that the events kept are the same whatever the grid.
+  std::sort(close_now_.begin(), close_now_.end());
+  for (const auto& [ia, ib] : close_now_) {
+    const std::uint64_t key = pair_key(f.ids[ia], f.ids[ib]);
+    conflict_now_.push_back(key);
     if (in_conflict_.insert(key).second) {
       ++near_miss_count_;
       if (near_miss_events_.size() < kEventsKept) {
-        const auto a = static_cast<std::int64_t>(key >> 32U);
-        const auto b = static_cast<std::int64_t>(key & 0xffffffffU);
-        const std::size_t ia =
-            static_cast<std::size_t>(std::find(f.ids.begin(), f.ids.end(), a) - f.ids.begin());
-        const std::size_t ib =
-            static_cast<std::size_t>(std::find(f.ids.begin(), f.ids.end(), b) - f.ids.begin());
-        near_miss_events_.push_back(
-            {f.time_s, a, b, norm(f.positions_ned_m[ia] - f.positions_ned_m[ib])});
+        const bool a_first = f.ids[ia] <= f.ids[ib];
+        near_miss_events_.push_back({f.time_s, a_first ? f.ids[ia] : f.ids[ib],
+                                     a_first ? f.ids[ib] : f.ids[ia],
+                                     norm(f.positions_ned_m[ia] - f.positions_ned_m[ib])});
       }
     }
   }
@@ -136,11 +210,12 @@ void SwarmSummary::separation(const SummaryFrame& f) {
       }
     }
   }
-  const double d = std::sqrt(best2);
+  const double d = std::sqrt(best.d2);
+  search_hint_m_ = d * 1.25 + 1.0;
   if (min_sep_m_ < 0.0 || d < min_sep_m_) {
     min_sep_m_ = d;
-    min_a_ = std::min(f.ids[ba], f.ids[bb]);
-    min_b_ = std::max(f.ids[ba], f.ids[bb]);
+    min_a_ = std::min(f.ids[best.a], f.ids[best.b]);
+    min_b_ = std::max(f.ids[best.a], f.ids[best.b]);
     min_sep_time_s_ = f.time_s;
   }
 }

@@ -6,7 +6,9 @@
 //
 // Definitions:
 //  - separation: 3-D distance between two UAVs (swarming or navigating); the minimum is over
-//    every frame observed, exact (a grid search that widens until it finds a pair);
+//    every frame observed, exact (a grid search that widens until it finds a pair); among
+//    equal distances, the pair of lowest frame indices (i, j) as a scan over i < j would
+//    find it; a UAV whose position is not finite takes no part;
 //  - near miss: a pair coming closer than near_miss_m (default 10 m); one encounter counts
 //    once until the pair separates again;
 //  - swarm: the UAVs that carry an onboard control agent; navigators: the other UAVs;
@@ -28,7 +30,6 @@
 #include <nlohmann/json.hpp>
 
 #include "aerie/base/vec3.hpp"
-#include "aerie/flight/neighbour_index.hpp"
 
 namespace aerie::flight {
 
@@ -99,6 +100,14 @@ class SwarmSummary final {
     std::int64_t id;
     std::string reason;
   };
+  // The closest pair among the frame's finite points (input indices a < b), of all pairs
+  // within range_m; d2 < 0 when there is none.
+  struct ClosePair {
+    double d2 = -1.0;
+    std::uint32_t a = 0;
+    std::uint32_t b = 0;
+  };
+  ClosePair scan_pairs(const SummaryFrame& f, double range_m);
   void separation(const SummaryFrame& f);
   void sample(const SummaryFrame& f);
   int count_groups(const SummaryFrame& f);
@@ -119,9 +128,16 @@ class SwarmSummary final {
   std::vector<std::int64_t> navigator_ids_;
   std::vector<SummarySample> samples_;
   std::size_t swarm_size_ = 0;
+  // The separation search's first range: the last frame's minimum and a margin (it widens
+  // when that finds no pair), so a frame's pair scan looks at few pairs per UAV.
+  double search_hint_m_ = 0.0;
   // Scratch, reused every frame.
-  NeighbourIndex index_;
-  std::vector<std::uint8_t> flag_uav_, flag_side_;
+  std::vector<std::uint32_t> finite_;      // input indices of the points with finite positions
+  std::vector<std::uint32_t> scan_cell_;   // by position in finite_: its cell
+  std::vector<std::uint32_t> cell_start_;  // counting sort of finite_ by cell
+  std::vector<std::uint32_t> scan_order_;  // input indices by cell
+  std::vector<Vec3> scan_pos_;             // their positions, in the same order
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> close_now_;  // near misses (a < b)
   std::vector<Vec3> swarm_pos_, swarm_vel_;
   std::vector<std::uint32_t> parent_;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed_;
