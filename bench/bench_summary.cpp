@@ -2,13 +2,18 @@
 // misses, and the 1 Hz radius/groups sample, so one frame in 50 at 50 Hz samples), at 1,000,
 // 5,000 and 10,000 UAVs uniform over demo2's disc (3 nm at 10,000: about 100 m apart) between
 // 13,700 and 14,300 ft. The positions drift a little every frame, as they do in flight.
+// Handoff: the main thread's copy of a published snapshot into the summary's mailbox
+// (io_handler.cpp), whole (states and 136-byte UAV details) or states only (what the
+// summary reads: reads_details() false).
 //   build/bin/bench_summary --benchmark_filter=Observe/10000
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
 
+#include "aerie/core/snapshot.hpp"
 #include "aerie/flight/swarm_summary.hpp"
+#include "aerie/flight/uav_detail.hpp"
 
 namespace {
 
@@ -46,7 +51,33 @@ void BM_Observe(benchmark::State& state) {
   state.counters["near_misses"] = static_cast<double>(summary.near_misses());
 }
 
+void handoff(benchmark::State& state, bool details) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<std::int32_t> index(n, 0);
+  aerie::core::Snapshot published, mailbox;
+  published.reset(n, &index, sizeof(UavDetail));
+  for (auto _ : state) {
+    if (details) {
+      mailbox = published;
+    } else {
+      mailbox.assign_states(published);
+    }
+    benchmark::DoNotOptimize(mailbox.players().data());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(n * (sizeof(aerie::core::PlayerState) +
+                                                         (details ? sizeof(UavDetail) : 0))));
+}
+void BM_HandoffWhole(benchmark::State& state) {
+  handoff(state, true);
+}
+void BM_HandoffStatesOnly(benchmark::State& state) {
+  handoff(state, false);
+}
+
 }  // namespace
 
+BENCHMARK(BM_HandoffWhole)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HandoffStatesOnly)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe)->Arg(1000)->Arg(5000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -83,6 +83,15 @@ struct IoHub::Channel {
   IoHandler* handler = nullptr;
   IoHandler::Delivery delivery = IoHandler::Delivery::Latest;
   std::uint64_t stride = 1;
+  bool details = true;  // the handler reads the detail records
+
+  void copy(Snapshot& to, const Snapshot& from) const {
+    if (details) {
+      to = from;  // reuses the buffer's capacity: no allocation once warm
+    } else {
+      to.assign_states(from);
+    }
+  }
 
   std::mutex mutex;
   std::condition_variable ready_cv;  // the handler waits for an item
@@ -154,12 +163,13 @@ void IoHub::start(Simulation& sim) {
     c->handler = h;
     c->delivery = h->delivery();
     c->stride = std::max<std::uint64_t>(1, h->stride());
+    c->details = h->reads_details();
     c->spare.reserve(kMaxQueued + 2);
     auto item = std::make_unique<Channel::Item>();
     if (c->delivery == IoHandler::Delivery::Timing) {
       item->snapshot.stamp(sim.snapshot().frame(), sim.snapshot().time_s());
     } else {
-      item->snapshot = sim.snapshot();
+      c->copy(item->snapshot, sim.snapshot());
     }
     item->initial = true;
     c->ready.push_back(std::move(item));
@@ -181,7 +191,7 @@ void IoHub::publish(const Snapshot& published, const FrameRecord& timing) {
     if (timing_only) {
       item->snapshot.stamp(published.frame(), published.time_s());
     } else {
-      item->snapshot = published;  // reuses the buffer's capacity: no allocation once warm
+      c.copy(item->snapshot, published);
     }
     item->timing = timing;
     item->initial = false;

@@ -9,7 +9,8 @@
 //     frame: check and open what the handler writes; throw BadInput to refuse the run.
 //   * Every handler has its own thread. After each frame the frame loop copies the published
 //     snapshot into the handler's mailbox (a recycled buffer: no allocation once warm) and
-//     goes on: it never waits for a handler's work. A Latest handler gets the newest snapshot
+//     goes on: it never waits for a handler's work (without the detail records for a handler
+//     that does not read them, reads_details()). A Latest handler gets the newest snapshot
 //     and counts those it never saw (skipped()); an Every handler gets every snapshot it asks
 //     for (every stride()-th frame) in order, for outputs that must be complete and
 //     reproducible. If an Every handler falls more than kMaxQueued snapshots behind, the
@@ -73,6 +74,10 @@ class IoHandler : public Component {
   virtual Delivery delivery() const { return Delivery::Latest; }
   // Every handlers: take every stride()-th frame (frames 0, s, 2s, ...). Asked after open().
   virtual std::uint64_t stride() const { return 1; }
+  // Whether the handler reads the players' detail records (Snapshot::detail). One that does
+  // not gets snapshots without them (detail_size() 0): the hand-off copies only the states,
+  // half of a UAV's 256 bytes. Asked after open().
+  virtual bool reads_details() const { return true; }
 
   // Files this handler will write, known before anything is opened, so that two outputs naming
   // one file, or an output naming an input, are refused before either is touched.

@@ -116,6 +116,16 @@ class Snapshot final {
     frame_ = frame;
     time_s_ = time_s;
   }
+  // This snapshot becomes `other` without its detail records (detail_size() 0), reusing the
+  // buffers' capacity: the hand-off to a handler that reads no details (io_handler.hpp).
+  void assign_states(const Snapshot& other) {
+    states_ = other.states_;
+    details_.clear();
+    detail_size_ = 0;
+    index_ = other.index_;
+    frame_ = other.frame_;
+    time_s_ = other.time_s_;
+  }
   PlayerState* data() { return states_.data(); }
   std::span<std::byte> detail_data(std::size_t index) {
     return {details_.data() + index * detail_size_, detail_size_};

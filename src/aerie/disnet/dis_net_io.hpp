@@ -138,6 +138,7 @@ class DisNetIO final : public core::IoHandler {
 
   Delivery delivery() const override { return Delivery::Every; }
   std::uint64_t stride() const override { return stride_; }
+  bool reads_details() const override { return false; }  // entity states only
   void validate(edl::Diagnostics& diags) const override;
   bool build_slot(const edl::Node& form, const edl::Slot& slot, core::Builder& builder) override;
 

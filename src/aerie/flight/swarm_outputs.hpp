@@ -30,6 +30,8 @@ class SummaryWriter final : public core::IoHandler {
   static void declare_slots(core::SlotTable<SummaryWriter>& t);
 
   Delivery delivery() const override { return Delivery::Every; }
+  // The summary reads states only; a user metric may read the UAV detail.
+  bool reads_details() const override { return !metrics_.empty(); }
   std::vector<std::filesystem::path> output_paths() const override;
   void open(const core::Simulation& sim) override;
   void on_start(const core::Snapshot& initial) override { on_snapshot(initial, {}); }
@@ -72,6 +74,7 @@ class TrajectoryWriter final : public core::FileHandler {
 
   Delivery delivery() const override { return Delivery::Every; }
   std::uint64_t stride() const override { return stride_; }
+  bool reads_details() const override { return false; }
   void open(const core::Simulation& sim) override;
   void on_start(const core::Snapshot& initial) override { on_snapshot(initial, {}); }
   void on_snapshot(const core::Snapshot& published, const core::FrameRecord& timing) override;

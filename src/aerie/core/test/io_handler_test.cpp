@@ -283,6 +283,25 @@ class DetailKeeper final : public IoHandler {
   std::uint64_t seen_on_time = 0;
 };
 
+// A handler that reads no details gets the same states without the records.
+class StateKeeper final : public IoHandler {
+ public:
+  Delivery delivery() const override { return Delivery::Every; }
+  bool reads_details() const override { return false; }
+  void on_start(const Snapshot& s) override { check(s); }
+  void on_snapshot(const Snapshot& s, const FrameRecord& /*r*/) override {
+    check(s);
+    states.push_back(bytes_of(s));
+  }
+  void check(const Snapshot& s) {
+    ok = ok && s.detail_size() == 0 && s.detail(0).empty() && s.size() == 3 && s.index_of(9) == 2 &&
+         s.find(3) == &s[0];
+  }
+  bool ok = true;
+  std::vector<std::string> states;
+};
+
+// ... and one that reads none (reads_details() false) gets the same states without them.
 TEST(IoHandler, PlayersDetailRecordsReachTheHandlersWithTheirSnapshot) {
   auto l = testing::load_text(
       "( Simulation latitude: 39 longitude: -105 players: {\n"
@@ -293,7 +312,9 @@ TEST(IoHandler, PlayersDetailRecordsReachTheHandlersWithTheirSnapshot) {
   EXPECT_EQ(l->sim().player_detail_size(), 16U);
   EXPECT_THROW(l->sim().reserve_player_detail(8), std::logic_error);
   DetailKeeper keeper;
-  IoHub hub({&keeper}, {});
+  StateKeeper without;
+  Recorder all;
+  IoHub hub({&keeper, &without, &all}, {});
   hub.start(l->sim());
   l->sim().attach_io(&hub);
   ManualClock clock;
@@ -302,6 +323,9 @@ TEST(IoHandler, PlayersDetailRecordsReachTheHandlersWithTheirSnapshot) {
   hub.finish({});
   EXPECT_TRUE(keeper.ok);
   EXPECT_EQ(keeper.delivered(), 30U);
+  EXPECT_TRUE(without.ok);
+  EXPECT_EQ(without.states.size(), 30U);
+  EXPECT_EQ(without.states, all.snapshots);
   // A player that writes none keeps zeros.
   const Snapshot& s = l->sim().snapshot();
   for (const std::byte b : s.detail(1)) EXPECT_EQ(b, std::byte{0});
