@@ -109,26 +109,26 @@ SwarmSummary::ClosePair SwarmSummary::scan_pairs(const SummaryFrame& f, double r
   const double span = (hi - lo) * inv_width;  // may overflow to inf: then it wraps
   const bool wrap = !(span < static_cast<double>(most - 1));
   const std::int64_t stripes = wrap ? most : static_cast<std::int64_t>(span) + 1;
-  scan_cell_.resize(m);
-  cell_start_.assign(static_cast<std::size_t>(stripes) + 1, 0);
+  scan_stripe_.resize(m);
+  stripe_start_.assign(static_cast<std::size_t>(stripes) + 1, 0);
   for (std::size_t k = 0; k < m; ++k) {
     const double x = std::min((f.positions_ned_m[finite_[k]].x - lo) * inv_width, 1e15);
     auto s = static_cast<std::int64_t>(x);
     if (s >= stripes) s %= stripes;
-    scan_cell_[k] = static_cast<std::uint32_t>(s);
-    ++cell_start_[static_cast<std::size_t>(s) + 1];
+    scan_stripe_[k] = static_cast<std::uint32_t>(s);
+    ++stripe_start_[static_cast<std::size_t>(s) + 1];
   }
   for (std::size_t s = 0; s < static_cast<std::size_t>(stripes); ++s) {
-    cell_start_[s + 1] += cell_start_[s];
+    stripe_start_[s + 1] += stripe_start_[s];
   }
   scan_order_.resize(m);
   scan_pos_.resize(m);
   for (std::size_t k = 0; k < m; ++k) {
-    const std::uint32_t slot = cell_start_[scan_cell_[k]]++;
+    const std::uint32_t slot = stripe_start_[scan_stripe_[k]]++;
     scan_order_[slot] = finite_[k];
     scan_pos_[slot] = f.positions_ned_m[finite_[k]];
   }
-  // cell_start_[s] is now the end of stripe s, the start of stripe s+1.
+  // stripe_start_[s] is now the end of stripe s, the start of stripe s+1.
 
   ClosePair best;
   const double nm2 = settings_.near_miss_m * settings_.near_miss_m;
@@ -155,12 +155,12 @@ SwarmSummary::ClosePair SwarmSummary::scan_pairs(const SummaryFrame& f, double r
   };
   std::uint32_t begin = 0;
   for (std::size_t s = 0; s < static_cast<std::size_t>(stripes); ++s) {
-    const std::uint32_t end = cell_start_[s];
+    const std::uint32_t end = stripe_start_[s];
     const bool last = s + 1 == static_cast<std::size_t>(stripes);
-    const std::uint32_t reach = last ? end : cell_start_[s + 1];
+    const std::uint32_t reach = last ? end : stripe_start_[s + 1];
     for (std::uint32_t k = begin; k < end; ++k) scan(k, k + 1, reach);
     if (last && wrap) {  // the next stripe of the last is the first (stripes >= 3)
-      for (std::uint32_t k = begin; k < end; ++k) scan(k, 0, cell_start_[0]);
+      for (std::uint32_t k = begin; k < end; ++k) scan(k, 0, stripe_start_[0]);
     }
     begin = end;
   }

@@ -132,11 +132,11 @@ class SwarmSummary final {
   // when that finds no pair), so a frame's pair scan looks at few pairs per UAV.
   double search_hint_m_ = 0.0;
   // Scratch, reused every frame.
-  std::vector<std::uint32_t> finite_;      // input indices of the points with finite positions
-  std::vector<std::uint32_t> scan_cell_;   // by position in finite_: its cell
-  std::vector<std::uint32_t> cell_start_;  // counting sort of finite_ by cell
-  std::vector<std::uint32_t> scan_order_;  // input indices by cell
-  std::vector<Vec3> scan_pos_;             // their positions, in the same order
+  std::vector<std::uint32_t> finite_;        // input indices of the points with finite positions
+  std::vector<std::uint32_t> scan_stripe_;   // by position in finite_: its stripe
+  std::vector<std::uint32_t> stripe_start_;  // counting sort of finite_ by stripe
+  std::vector<std::uint32_t> scan_order_;    // input indices by stripe
+  std::vector<Vec3> scan_pos_;               // their positions, in the same order
   std::vector<std::pair<std::uint32_t, std::uint32_t>> close_now_;  // near misses (a < b)
   std::vector<Vec3> swarm_pos_, swarm_vel_;
   std::vector<std::uint32_t> parent_;
