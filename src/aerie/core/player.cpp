@@ -121,6 +121,11 @@ void Player::reset(Simulation& sim, std::size_t index, std::uint16_t type_index)
   for (System* s : all_systems_) s->reset(sim);
 }
 
+void Player::hot_memory(HotMemory& out) const {
+  out.add_object(*this);
+  for (const System* s : tc_systems_) s->hot_memory(out);
+}
+
 void Player::update_tc(const FrameContext& ctx) {
   update_systems_tc(ctx);
   integrate_constant_velocity(ctx.dt_s);

@@ -101,6 +101,10 @@ class Player : public Component {
     }
     state_.time_s = ctx.time_s;
   }
+  // Adds the memory step_tc touches every frame (hot_memory.hpp), after reset: the scheduler
+  // prefetches the next player's while one runs. The default: the Player part of the object
+  // and what its direct systems add; a derived player adds its whole object.
+  virtual void hot_memory(HotMemory& out) const;
   // See StateSource; null (the default) simulates the player here. Not owned.
   void set_state_source(StateSource* source) { state_source_ = source; }
   bool simulated_here() const { return state_source_ == nullptr; }

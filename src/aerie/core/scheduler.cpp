@@ -67,6 +67,18 @@ FrameScheduler::FrameScheduler(Simulation& sim, std::vector<Player*> players, un
             [](const BgGroup& a, const BgGroup& b) { return a.period < b.period; });
 
   services_ = sim.services();
+  HotMemory hot;
+  hot_begin_.reserve(players_.size() + 1);
+  for (const Player* p : players_) {
+    hot_begin_.push_back(static_cast<std::uint32_t>(hot_regions_.size()));
+    hot.clear();
+    p->hot_memory(hot);
+    hot_regions_.insert(hot_regions_.end(), hot.regions().begin(), hot.regions().end());
+  }
+  hot_begin_.push_back(static_cast<std::uint32_t>(hot_regions_.size()));
+  if (const char* ahead = std::getenv("AERIE_PREFETCH_AHEAD")) {
+    prefetch_ahead_ = std::strtoull(ahead, nullptr, 10);
+  }
   if (const char* every = std::getenv("AERIE_PHASE_SAMPLE_EVERY")) {
     phase_every_ = std::strtoull(every, nullptr, 10);
   }
@@ -214,6 +226,14 @@ void FrameScheduler::run_tc(unsigned worker) {
     t_phase_laps = laps;
   }
   for (std::size_t i = chunk_begin(n, worker, tc_threads_); i < end; ++i) {
+    // The player prefetch_ahead_ places on (within this chunk: the next worker's players are
+    // its own) comes from memory while this one runs.
+    if (prefetch_ahead_ > 0 && i + prefetch_ahead_ < end) {
+      const std::size_t next = i + prefetch_ahead_;
+      for (std::uint32_t r = hot_begin_[next]; r < hot_begin_[next + 1]; ++r) {
+        prefetch_region(hot_regions_[r]);
+      }
+    }
     Player* p = players_[i];
     p->step_tc(ctx);
     if (laps != nullptr) laps->lap(phases::kPublish);

@@ -12,6 +12,9 @@
 //      contiguous chunk of players, runs step_tc(ctx) on each and copies the player's state
 //      into the write buffer; when all are done, the write buffer becomes snapshot k;
 //   4. without background threads: the background work of frame k runs on the TC workers.
+// While a worker runs a player it prefetches the hot memory (hot_memory.hpp) of the player
+// AERIE_PREFETCH_AHEAD (default 1; 0: off) places on in its chunk, listed once here at
+// construction, so that player's objects come from memory during this one's work.
 // The update duration (statistics) is measured around 1-3. A player's chunk depends only on
 // its index and N, and nothing a player computes depends on another player's live state, so
 // the snapshots are bit-identical for any N and any number of background threads.
@@ -33,6 +36,7 @@
 #include <vector>
 
 #include "aerie/core/clock.hpp"
+#include "aerie/core/hot_memory.hpp"
 #include "aerie/core/phase_timer.hpp"
 #include "aerie/core/snapshot.hpp"
 #include "aerie/core/worker_pool.hpp"
@@ -99,6 +103,11 @@ class FrameScheduler final {
 
   Simulation& sim_;
   std::vector<Player*> players_;
+  // Every player's hot memory (Player::hot_memory), flattened: player i's regions are
+  // [hot_begin_[i], hot_begin_[i + 1]). run_tc prefetches them prefetch_ahead_ players ahead.
+  std::vector<MemoryRegion> hot_regions_;
+  std::vector<std::uint32_t> hot_begin_;
+  std::size_t prefetch_ahead_ = 1;
   unsigned tc_threads_;
   unsigned bg_threads_;
   std::vector<std::int32_t> id_index_;

@@ -23,6 +23,7 @@
 #include <cstdint>
 
 #include "aerie/core/component.hpp"
+#include "aerie/core/hot_memory.hpp"
 #include "aerie/core/slot.hpp"
 #include "aerie/core/snapshot.hpp"
 
@@ -59,6 +60,9 @@ class System : public Component {
   virtual void update_tc(const FrameContext& /*ctx*/) {}
   virtual void update_data(const FrameContext& /*ctx*/) {}
   virtual void apply_staged(const FrameContext& /*ctx*/) {}
+  // Adds the memory update_tc touches every frame (hot_memory.hpp), valid from reset on; the
+  // scheduler prefetches it one player ahead. The default adds nothing.
+  virtual void hot_memory(HotMemory& /*out*/) const {}
 
  private:
   friend class Player;

@@ -112,6 +112,11 @@ void FlightModel::reset(core::Simulation& sim) {
   publish();
 }
 
+void FlightModel::hot_memory(core::HotMemory& out) const {
+  out.add_object(*this);
+  out.add(state_.props.data(), state_.props.size() * sizeof(double));
+}
+
 void FlightModel::command(const ActuatorCommands& c) {
   commands_ = c;
   model_->set_controls(state_, c);

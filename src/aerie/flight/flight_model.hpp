@@ -33,6 +33,8 @@ class FlightModel final : public VehicleDynamics {
   void reset(core::Simulation& sim) override;
   void update_tc(const core::FrameContext& ctx) override;
   bool continue_steps() override;
+  // This object and the engine's property array (its per-aircraft state beside the EOM).
+  void hot_memory(core::HotMemory& out) const override;
 
   // The vehicle interface.
   const VehicleState& vehicle_state() const override { return vehicle_; }

@@ -34,6 +34,10 @@ class Navigation final : public core::System {
   double capture_radius_m() const { return capture_m_; }
 
   void validate(edl::Diagnostics& diags) const override;
+  void hot_memory(core::HotMemory& out) const override {
+    out.add_object(*this);
+    out.add(resolved_.data(), resolved_.size() * sizeof(DynamicWaypoint));
+  }
 
  private:
   std::vector<Waypoint*> route_;

@@ -24,6 +24,8 @@ class ReynoldsAgent final : public OnboardControlAgent, private ReynoldsParams {
   const ReynoldsParams& params() const { return *this; }
   void write_detail(UavDetail& detail) const override;
   void reset(core::Simulation& sim) override;
+  // The UAV's frame asks has_waypoint() and write_detail() of every agent.
+  void hot_memory(core::HotMemory& out) const override { out.add_object(*this); }
 
  protected:
   bool decide(const AgentView& view, Vec3& waypoint_ned_m) override;

@@ -19,6 +19,7 @@ class SimAP final : public SwarmAutopilot, private SimAPGains {
 
   void engage(VehicleDynamics& vehicle) override;
   void update_tc(const core::FrameContext& ctx) override;
+  void hot_memory(core::HotMemory& out) const override { out.add_object(*this); }
 
   const SimAPGains& gains() const { return *this; }
   SimAPGains& gains() { return *this; }

@@ -1,5 +1,6 @@
 #include "aerie/flight/uav.hpp"
 
+#include <array>
 #include <cstring>
 
 #include "aerie/core/factory.hpp"
@@ -81,6 +82,16 @@ void UAV::reset(core::Simulation& sim, std::size_t index, std::uint16_t type_ind
       pilot_->set_mode(AutopilotMode::Route);
     }
   }
+}
+
+void UAV::hot_memory(core::HotMemory& out) const {
+  out.add_object(*this);
+  const std::array<const core::System*, 4> own{nav_, pilot_, oca_, dynamics_};
+  for (const core::System* s : own) {
+    if (s != nullptr) s->hot_memory(out);
+  }
+  for (const core::System* s : before_dynamics_) s->hot_memory(out);
+  for (const core::System* s : after_dynamics_) s->hot_memory(out);
 }
 
 bool UAV::begin_tc(const core::FrameContext& ctx) {

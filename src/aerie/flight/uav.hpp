@@ -36,6 +36,8 @@ class UAV final : public core::Player {
   // ReynoldsAgent), the type of any other agent, "navigator" (a route and no agent), or "uav".
   std::string role() const override;
   void reset(core::Simulation& sim, std::size_t index, std::uint16_t type_index) override;
+  // The UAV object and what its systems add (the flight model's state block among them).
+  void hot_memory(core::HotMemory& out) const override;
 
   VehicleDynamics* dynamics() const { return dynamics_; }
   SwarmAutopilot* pilot() const { return pilot_; }

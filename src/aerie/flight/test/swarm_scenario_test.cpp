@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -16,9 +17,12 @@
 #include "aerie/core/scenario.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/edl/reader.hpp"
+#include "aerie/flight/flight_model.hpp"
 #include "aerie/flight/navigation.hpp"
 #include "aerie/flight/onboard_control_agent.hpp"
 #include "aerie/flight/random_swarm.hpp"
+#include "aerie/flight/reynolds_agent.hpp"
+#include "aerie/flight/simap.hpp"
 #include "aerie/flight/swarm_autopilot.hpp"
 #include "aerie/flight/swarm_outputs.hpp"
 #include "aerie/flight/tags.hpp"
@@ -173,6 +177,65 @@ TEST(SwarmScenario, IdenticalAcrossThreadCounts) {
 // (firstDecisionWithin 1 s) rather than at their phase, frames 51 to 152.
 TEST(SwarmScenario, EarlyFirstDecisionsAreIdenticalAcrossThreadCounts) {
   expect_identical_across_thread_counts({{"SWARM_SIZE", "150"}}, 100, 153);
+}
+
+// What the scheduler prefetches one player ahead (core/hot_memory.hpp): every UAV of demo 2
+// lists its own object, its autopilot, agent and flight model, and the flight model's property
+// array, the per-aircraft block a step reads and writes most.
+TEST(SwarmScenario, UavHotMemoryCoversItsSystemsAndFlightModelState) {
+  auto l = load(kDemo2, {{"SWARM_SIZE", "4"}});
+  l->sim().initialize(3);
+  auto covered = [](const core::HotMemory& hot, const void* p, std::size_t bytes) {
+    const auto* b = static_cast<const std::byte*>(p);
+    for (const core::MemoryRegion& r : hot.regions()) {
+      if (b >= r.begin && b + bytes <= r.begin + r.bytes) return true;
+    }
+    return false;
+  };
+  std::size_t uavs = 0;
+  for (const core::Player* p : l->sim().players()) {
+    const auto* uav = dynamic_cast<const UAV*>(p);
+    ASSERT_NE(uav, nullptr);
+    const auto* fm = dynamic_cast<const FlightModel*>(uav->dynamics());
+    ASSERT_NE(fm, nullptr);
+    ASSERT_NE(uav->pilot(), nullptr);
+    core::HotMemory hot;
+    uav->hot_memory(hot);
+    EXPECT_TRUE(covered(hot, uav, sizeof(UAV))) << uav->id();
+    EXPECT_TRUE(covered(hot, uav->pilot(), sizeof(SimAP))) << uav->id();
+    EXPECT_TRUE(covered(hot, fm, sizeof(FlightModel))) << uav->id();
+    const std::vector<double>& props = fm->aircraft_state().props;
+    ASSERT_FALSE(props.empty());
+    EXPECT_TRUE(covered(hot, props.data(), props.size() * sizeof(double))) << uav->id();
+    if (uav->agent() != nullptr) {
+      EXPECT_TRUE(covered(hot, uav->agent(), sizeof(ReynoldsAgent))) << uav->id();
+    }
+    if (uav->navigation() != nullptr) {
+      EXPECT_TRUE(covered(hot, uav->navigation(), sizeof(Navigation))) << uav->id();
+    }
+    ++uavs;
+  }
+  EXPECT_EQ(uavs, 7U);  // 4 swarming UAVs and the 3 navigators
+}
+
+// Prefetching changes timing only: with it off (AERIE_PREFETCH_AHEAD=0) or two players ahead,
+// the snapshot after 200 frames is bit-identical to the default (one ahead).
+TEST(SwarmScenario, IdenticalWithAndWithoutPrefetch) {
+  std::vector<core::PlayerState> reference;
+  for (const char* ahead : {"1", "0", "2"}) {
+    ASSERT_EQ(setenv("AERIE_PREFETCH_AHEAD", ahead, 1), 0);
+    auto l = load(kDemo2, {{"SWARM_SIZE", "20"}, {"AGENT_RATE", "5"}});
+    l->sim().initialize(3);
+    const auto out = run_frames(l->sim(), 200);
+    ASSERT_EQ(out.size(), 23U);
+    if (reference.empty()) {
+      reference = out;
+      continue;
+    }
+    EXPECT_EQ(std::memcmp(out.data(), reference.data(), out.size() * sizeof(core::PlayerState)), 0)
+        << "prefetching " << ahead << " ahead differs from 1 ahead";
+  }
+  ASSERT_EQ(unsetenv("AERIE_PREFETCH_AHEAD"), 0);
 }
 
 TEST(SwarmScenario, Demo2FlocksForTenMinutesWithoutLossOrCollision) {
