@@ -73,6 +73,9 @@ class FrameScheduler final {
   unsigned bg_threads() const { return bg_threads_; }
   // The TC worker that ran each player in the last frame (by player index).
   const std::vector<std::uint16_t>& worker_of_player() const { return worker_of_player_; }
+  // How many players ahead run_tc prefetches (0: off); between frames, main thread.
+  std::size_t prefetch_ahead() const { return prefetch_ahead_; }
+  void set_prefetch_ahead(std::size_t players) { prefetch_ahead_ = players; }
   // Number of systems with background work.
   std::size_t background_systems() const { return bg_count_; }
 

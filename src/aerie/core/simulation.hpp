@@ -104,6 +104,7 @@ class Simulation final : public Component {
   std::uint64_t frame() const { return snapshot().frame(); }
   double time_s() const { return snapshot().time_s(); }
   const FrameScheduler& scheduler() const { return *scheduler_; }
+  FrameScheduler& scheduler() { return *scheduler_; }
 
   // The I/O handlers' hub (the Station attaches it around a run): it gets every published
   // snapshot and its inputs are applied at each frame start. Null detaches.
