@@ -77,9 +77,9 @@ BENCHMARK(BM_Frame2Threads)
     ->Arg(10000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-// Prefetching one player ahead (core/hot_memory.hpp) against none, on one thread, alternating
-// frame by frame so that a shared machine's load weighs on both alike: the counters are the
-// thread's CPU time per UAV and frame with each setting (the iteration time is a pair).
+// Prefetching range(1) players ahead (core/hot_memory.hpp) against none, on one thread,
+// alternating frame by frame so that a shared machine's load weighs on both alike: the counters
+// are the thread's CPU time per UAV and frame with each setting (the iteration time is a pair).
 void BM_PrefetchAB(benchmark::State& state) {
   const long long n = state.range(0);
   auto s = load_demo2(n, 1);
@@ -95,19 +95,26 @@ void BM_PrefetchAB(benchmark::State& state) {
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
     return static_cast<double>(t.tv_sec) * 1e9 + static_cast<double>(t.tv_nsec);
   };
-  std::array<double, 2> cpu_ns{0.0, 0.0};
+  const auto ahead = static_cast<std::size_t>(state.range(1));
+  std::array<double, 2> cpu_ns{0.0, 0.0};  // off, ahead
   for (auto _ : state) {
-    for (std::size_t ahead : {0U, 1U}) {
-      sim.scheduler().set_prefetch_ahead(ahead);
+    for (std::size_t setting : {0U, 1U}) {
+      sim.scheduler().set_prefetch_ahead(setting == 0 ? 0 : ahead);
       const double t0 = thread_cpu_ns();
       sim.step(clock);
-      cpu_ns[ahead] += thread_cpu_ns() - t0;
+      cpu_ns[setting] += thread_cpu_ns() - t0;
     }
   }
   const double frames_uavs = static_cast<double>(state.iterations()) * static_cast<double>(n + 3);
   state.counters["cpu_us_per_uav_off"] = cpu_ns[0] / frames_uavs / 1e3;
-  state.counters["cpu_us_per_uav_ahead1"] = cpu_ns[1] / frames_uavs / 1e3;
+  state.counters["cpu_us_per_uav_ahead"] = cpu_ns[1] / frames_uavs / 1e3;
 }
-BENCHMARK(BM_PrefetchAB)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PrefetchAB)
+    ->ArgNames({"uavs", "ahead"})
+    ->Args({1000, 1})
+    ->Args({10000, 1})
+    ->Args({10000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK_MAIN();
