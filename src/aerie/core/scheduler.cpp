@@ -228,7 +228,7 @@ void FrameScheduler::run_tc(unsigned worker) {
   for (std::size_t i = chunk_begin(n, worker, tc_threads_); i < end; ++i) {
     // The player prefetch_ahead_ places on (within this chunk: the next worker's players are
     // its own) comes from memory while this one runs.
-    if (prefetch_ahead_ > 0 && i + prefetch_ahead_ < end) {
+    if (prefetch_ahead_ > 0 && prefetch_ahead_ < end - i) {
       const std::size_t next = i + prefetch_ahead_;
       for (std::uint32_t r = hot_begin_[next]; r < hot_begin_[next + 1]; ++r) {
         prefetch_region(hot_regions_[r]);
