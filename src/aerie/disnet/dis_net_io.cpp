@@ -199,9 +199,15 @@ void DisNetIO::declare_slots(core::SlotTable<DisNetIO>& t) {
   t.time("remoteTimeout", &DisNetIO::remote_timeout_s_,
          "A remote entity silent this long leaves (12 s: the DIS heartbeat times 2.4)")
       .range(1e-3, 3600);
-  t.frequency("maxSenderRate", &DisNetIO::max_sender_rate_hz_,
-              "PDUs a second one sender (address:port) may send; beyond, they are dropped")
+  t.frequency("maxEntityRate", &DisNetIO::max_entity_rate_hz_,
+              "PDUs a second one remote entity may send; beyond, its PDUs are dropped as a "
+              "flood (100: twice the default checkRate)")
       .range(1, 1e7);
+  t.frequency("maxSenderRate", &DisNetIO::max_sender_rate_hz_,
+              "PDUs a second one sender (address:port) may send, all its entities together; "
+              "beyond, they are dropped as a flood (100000: several times what a node of "
+              "10,000 UAVs sends at the default thresholds)")
+      .range(1, 1e9);
   t.identifier("timestamps", &DisNetIO::absolute_timestamps_,
                {{"relative", false}, {"absolute", true}},
                "DIS timestamps: relative (clocks not synchronised: a received state is taken at "
@@ -319,6 +325,9 @@ void DisNetIO::open(const core::Simulation& sim) {
     io_->stop();
     throw core::BadInput("DIS output " + to_url(endpoint_) + ": " + why);
   }
+  // The port our PDUs leave from: what a receiver (and our own input, on a loopback or a
+  // multicast group) sees as this node's sender.
+  output_port_ = transport_->local_port();
   if (!input_.empty()) open_input(sim);
 }
 
@@ -331,6 +340,7 @@ void DisNetIO::open_input(const core::Simulation& sim) {
   rs.application_id = settings_.application_id;
   rs.timeout_s = remote_timeout_s_;
   rs.max_pdus_per_sender_per_s = max_sender_rate_hz_;
+  rs.max_pdus_per_entity_per_s = max_entity_rate_hz_;
   remote_slots_.clear();
   slot_player_ids_.clear();
   for (std::size_t i = 0; i < sim.players().size(); ++i) {
@@ -606,10 +616,10 @@ DisNetCounters DisNetIO::counters() const {
 std::string DisNetIO::console_report() const {
   const DisNetCounters c = counters();
   std::ostringstream s;
-  s << "DIS to " << endpoint_.host << ':' << endpoint_.port << ": " << c.pdus << " PDUs, "
-    << c.bytes << " bytes (entity state: " << c.first << " first, " << c.threshold << " threshold, "
-    << c.heartbeat << " heartbeat, " << c.change << " change; " << c.remove << " remove entity), "
-    << c.drops << " send drops\n";
+  s << "DIS to " << endpoint_.host << ':' << endpoint_.port << " from port " << output_port_ << ": "
+    << c.pdus << " PDUs, " << c.bytes << " bytes (entity state: " << c.first << " first, "
+    << c.threshold << " threshold, " << c.heartbeat << " heartbeat, " << c.change << " change; "
+    << c.remove << " remove entity), " << c.drops << " send drops\n";
   if (remote_) {
     const ReceiveCounters& r = remote_->counters();
     s << "DIS input " << input_ << ": " << r.datagrams << " datagrams, " << r.entity_states
@@ -705,16 +715,13 @@ namespace {
 nlohmann::json error_json(std::uint64_t samples, double mean, double p99, double max) {
   return {{"samples", samples}, {"mean", mean}, {"p99", p99}, {"max", max}};
 }
-std::string entity_text(const dis::EntityId& id) {
-  return std::to_string(id.site) + ":" + std::to_string(id.application) + ":" +
-         std::to_string(id.entity);
-}
 }  // namespace
 
 std::string DisNetIO::summary_json() const {
   const DisNetCounters c = counters();
   nlohmann::json j;
   j["output"] = output_;
+  j["output_port"] = output_port_;
   j["input"] = input_;
   j["node"] = node_;
   j["nodes"] = nodes_;

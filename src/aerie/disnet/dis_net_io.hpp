@@ -170,6 +170,9 @@ class DisNetIO final : public core::IoHandler {
   std::string summary_json() const;
   // The input's local port once bound (0 without input): for tests that bind port 0.
   std::uint16_t input_port() const;
+  // The local port the PDUs leave from, once open: the sender others (and our own input, when
+  // the PDUs loop back) see.
+  std::uint16_t output_port() const { return output_port_; }
   // After the run (main thread): what the input saw. Null without input.
   const RemoteEntities* remote_entities() const { return remote_.get(); }
 
@@ -222,7 +225,8 @@ class DisNetIO final : public core::IoHandler {
   int node_ = 1;
   int nodes_ = 1;
   double remote_timeout_s_ = 12.0;
-  double max_sender_rate_hz_ = 2000.0;
+  double max_entity_rate_hz_ = 100.0;
+  double max_sender_rate_hz_ = 100000.0;
   bool absolute_timestamps_ = false;
   edl::Location input_location_{};
 
@@ -231,6 +235,7 @@ class DisNetIO final : public core::IoHandler {
   EntitySettings settings_;
   SendThresholds thresholds_;
   io::Endpoint endpoint_;
+  std::uint16_t output_port_ = 0;
   std::vector<Entity> entities_;  // by snapshot index
   std::vector<std::uint32_t> ids_;
   double last_time_s_ = 0.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <sstream>
 #include <utility>
 
 #include "aerie/dis/orientation.hpp"
@@ -26,6 +27,14 @@ constexpr double kMaxAngularRate_rad_s = 100.0;
 constexpr double kMinGeocentric_m = 6.0e6;  // keeps the geodetic conversion well away from 0
 constexpr double kMaxGeocentric_m = 7.0e6;
 
+// A rate for a message: 2000, not 2000.000000.
+std::string rate_text(double per_s) {
+  if (per_s == std::floor(per_s) && per_s < 1e15) return std::to_string(std::llround(per_s));
+  std::ostringstream s;
+  s << per_s;
+  return s.str();
+}
+
 std::uint16_t length_field(std::span<const std::uint8_t> pdu) {
   return static_cast<std::uint16_t>((pdu[8] << 8U) | pdu[9]);
 }
@@ -44,6 +53,11 @@ Kinematics received_kinematics(const dis::EntityStatePdu& pdu, DrAlgorithm algor
   k.velocity_mps = algorithm >= DrAlgorithm::Fpb ? k.body_to_ecef * pdu.linear_velocity_ecef_mps
                                                  : pdu.linear_velocity_ecef_mps;
   return k;
+}
+
+std::string entity_text(const dis::EntityId& id) {
+  return std::to_string(id.site) + ":" + std::to_string(id.application) + ":" +
+         std::to_string(id.entity);
 }
 
 std::string implausible(const dis::EntityStatePdu& pdu) {
@@ -112,21 +126,32 @@ std::optional<std::size_t> RemoteEntities::bound_slot(const dis::EntityId& id) c
   return settings_.capacity + static_cast<std::size_t>(it - b.begin());
 }
 
-SenderStats& RemoteEntities::sender(std::string_view from, double now_s, bool& flooded) {
+std::pair<SenderStats*, RemoteEntities::Window*> RemoteEntities::sender(std::string_view from) {
   auto it = senders_.find(from);
   if (it == senders_.end()) {
     const std::string key =
         senders_.size() < kMaxTrackedSenders ? std::string(from) : std::string(kOtherSenders);
     it = senders_.try_emplace(key).first;
   }
-  Window& w = windows_[it->first];
-  if (now_s < w.start_s || now_s - w.start_s >= 1.0) {
-    w.start_s = now_s;
-    w.count = 0.0;
+  return {&it->second, &windows_[it->first]};
+}
+
+bool RemoteEntities::Window::over(double now_s, double limit) {
+  if (now_s < start_s || now_s - start_s >= 1.0) {
+    start_s = now_s;
+    count = 0.0;
   }
-  w.count += 1.0;
-  flooded = w.count > settings_.max_pdus_per_sender_per_s;
-  return it->second;
+  count += 1.0;
+  return count > limit;
+}
+
+void RemoteEntities::forget_quiet_entities(double now_s) {
+  // Once a second: a window that started more than a second ago would restart anyway.
+  if (now_s >= entity_windows_pruned_s_ && now_s - entity_windows_pruned_s_ < 1.0) return;
+  entity_windows_pruned_s_ = now_s;
+  std::erase_if(entity_windows_, [now_s](const auto& e) {
+    return now_s < e.second.start_s || now_s - e.second.start_s >= 1.0;
+  });
 }
 
 void RemoteEntities::refuse(SenderStats& sender, std::string why) {
@@ -137,35 +162,28 @@ void RemoteEntities::refuse(SenderStats& sender, std::string why) {
 
 void RemoteEntities::receive(std::span<const std::uint8_t> datagram, std::string_view from,
                              Receipt at, std::vector<RemoteEvent>& out) {
-  const double now_s = at.sim_s;
   ++counters_.datagrams;
-  bool flooded = false;
-  SenderStats& s = sender(from, now_s, flooded);
+  auto [s, rate] = sender(from);
   if (datagram.size() > settings_.max_datagram_bytes) {
-    refuse(s, "datagram of " + std::to_string(datagram.size()) + " bytes (at most " +
-                  std::to_string(settings_.max_datagram_bytes) + ")");
+    refuse(*s, "datagram of " + std::to_string(datagram.size()) + " bytes (at most " +
+                   std::to_string(settings_.max_datagram_bytes) + ")");
     return;
   }
   while (!datagram.empty()) {
     if (datagram.size() < dis::kHeaderSize) {
-      refuse(s, "DIS header needs 12 bytes, got " + std::to_string(datagram.size()));
+      refuse(*s, "DIS header needs 12 bytes, got " + std::to_string(datagram.size()));
       return;
     }
     const std::size_t length = length_field(datagram);
     if (length < dis::kHeaderSize || length > datagram.size()) {
-      refuse(s, "length field says " + std::to_string(length) + " bytes, datagram has " +
-                    std::to_string(datagram.size()));
+      refuse(*s, "length field says " + std::to_string(length) + " bytes, datagram has " +
+                     std::to_string(datagram.size()));
       return;
     }
-    if (flooded) {
-      ++s.flood;
-      refuse(s,
-             "more than " + std::to_string(settings_.max_pdus_per_sender_per_s) + " PDUs a second");
-    } else if (!handle(datagram, s, at, out)) {  // decode checks the length field itself
-      return;  // after a refused PDU the rest of the datagram cannot be trusted
-    }
+    // decode checks the length field itself; after a refused PDU the rest of the datagram
+    // cannot be trusted.
+    if (!handle(datagram, *s, *rate, at, out)) return;
     datagram = datagram.subspan(length);
-    if (!datagram.empty()) sender(from, now_s, flooded);  // each PDU counts
   }
 }
 
@@ -189,8 +207,23 @@ double RemoteEntities::valid_time(std::uint32_t timestamp, Receipt at) {
   return at.sim_s - age;
 }
 
-bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s, Receipt at,
-                            std::vector<RemoteEvent>& out) {
+bool RemoteEntities::own_pdu(std::span<const std::uint8_t> pdu, dis::EntityId& id) const {
+  // Entity State: the entity id follows the header; Remove Entity: the originating id, then
+  // the receiving id, the entity removed.
+  const std::size_t at = static_cast<dis::PduType>(pdu[2]) == dis::PduType::kEntityState
+                             ? dis::kHeaderSize
+                             : dis::kHeaderSize + 6;
+  // Within this PDU (the datagram may go on); if it is too short the decoder says so.
+  if (std::min<std::size_t>(pdu.size(), length_field(pdu)) < at + 6) return false;
+  const auto u16 = [&](std::size_t i) {
+    return static_cast<std::uint16_t>((pdu[at + i] << 8U) | pdu[at + i + 1]);
+  };
+  id = {u16(0), u16(2), u16(4)};
+  return own(id);
+}
+
+bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s, Window& rate,
+                            Receipt at, std::vector<RemoteEvent>& out) {
   const double now_s = at.sim_s;
   const std::uint8_t version = bytes[0];
   if (version != dis::kProtocolVersion6 && version != dis::kProtocolVersion7) {
@@ -206,6 +239,28 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
     ++counters_.other_type;
     return true;
   }
+  dis::EntityId id{};
+  if (own_pdu(bytes, id)) {
+    ++counters_.own;
+    return true;
+  }
+  if (rate.over(now_s, settings_.max_pdus_per_sender_per_s)) {
+    ++s.flood;
+    refuse(s, "more than " + rate_text(settings_.max_pdus_per_sender_per_s) +
+                  " PDUs a second from this sender");
+    return true;
+  }
+  const auto entity_rate = entity_windows_.find(key(id));
+  Window* entity_window = entity_rate != entity_windows_.end() ? &entity_rate->second : nullptr;
+  if (entity_window == nullptr && entity_windows_.size() < kMaxTrackedEntities) {
+    entity_window = &entity_windows_[key(id)];
+  }
+  if (entity_window != nullptr && entity_window->over(now_s, settings_.max_pdus_per_entity_per_s)) {
+    ++s.flood;
+    refuse(s, "entity " + entity_text(id) + ": more than " +
+                  rate_text(settings_.max_pdus_per_entity_per_s) + " PDUs a second");
+    return true;
+  }
   const dis::DecodeResult r = dis::decode(bytes);
   if (!r) {
     refuse(s, r.error);
@@ -214,10 +269,6 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
   if (const auto* rm = std::get_if<dis::RemoveEntityPdu>(&*r.pdu)) {
     // A Remove Entity names the entity it removes as its receiver; the sender is its
     // simulation (site, application, 0).
-    if (own(rm->receiving_id)) {
-      ++counters_.own;
-      return true;
-    }
     ++s.pdus;
     const auto slot = find(rm->receiving_id);
     if (!slot) return true;
@@ -228,10 +279,6 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
     return true;
   }
   const auto& es = std::get<dis::EntityStatePdu>(*r.pdu);
-  if (own(es.entity_id)) {
-    ++counters_.own;
-    return true;
-  }
   const auto algorithm = dr_algorithm_from_wire(es.dead_reckoning.algorithm);
   if (!algorithm) {
     refuse(s, "dead-reckoning algorithm " + std::to_string(es.dead_reckoning.algorithm) +
@@ -239,9 +286,7 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
     return true;
   }
   if (std::string why = implausible(es); !why.empty()) {
-    refuse(s, "Entity State of " + std::to_string(es.entity_id.site) + ":" +
-                  std::to_string(es.entity_id.application) + ":" +
-                  std::to_string(es.entity_id.entity) + ": " + why);
+    refuse(s, "Entity State of " + entity_text(es.entity_id) + ": " + why);
     return true;
   }
   const double valid_s = valid_time(es.header.timestamp, at);
@@ -304,6 +349,7 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
 }
 
 void RemoteEntities::expire(double now_s, std::vector<RemoteEvent>& out) {
+  forget_quiet_entities(now_s);
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     Slot& s = slots_[i];
     if (!s.used || now_s - s.receipt_s < settings_.timeout_s) continue;

@@ -7,8 +7,12 @@
 //     application and one of our entity ids; counted, ignored;
 //   - bad input (truncated, lying length field, wrong version, non-finite numbers, a location
 //     no aircraft has, absurd speeds, an unknown dead-reckoning algorithm, an oversized
-//     datagram, more PDUs a second than the flood limit): counted per sender (address:port)
-//     with the last reason, dropped.
+//     datagram, a flood): counted per sender (address:port) with the last reason, dropped.
+// Floods are cut per entity (one entity id sending more than max_pdus_per_entity_per_s) and,
+// far above what a federation node sends, per sender: a node of 2,000 UAVs sends ~3,500
+// Entity States a second, so a per-sender limit near that would drop a legitimate node
+// (docs/federation.md). Own PDUs are recognised (by their entity id) before any rate is
+// counted: they are ignored as own, never taken for a flood.
 // What is left turns into arrivals (a remote entity gets a free slot), updates and departures
 // (Remove Entity, or silence for the timeout), in the order they happened. Slots are the
 // capacity the simulation reserved (remote_player.hpp), then one bound slot for each player
@@ -37,6 +41,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "aerie/dis/pdu.hpp"
@@ -54,7 +59,12 @@ struct ReceiveSettings {
   // (players another node of the federation owns) and no other.
   std::vector<std::uint16_t> bound_entities;
   double timeout_s = 12.0;  // silence after which an entity leaves
-  double max_pdus_per_sender_per_s = 2000.0;
+  // An entity sending more than this is flooding: twice the most an aerie entity sends (one
+  // Entity State per check at the default checkRate of 50 Hz).
+  double max_pdus_per_entity_per_s = 100.0;
+  // All a sender's PDUs: several times what 10,000 entities send at the default thresholds
+  // (~17,500 a second), a bound on the decoding work a hostile sender can cause.
+  double max_pdus_per_sender_per_s = 100000.0;
   std::size_t max_datagram_bytes = 8192;  // larger is no DIS a UDP network carries
   bool absolute_timestamps = false;       // see the file comment
 };
@@ -162,6 +172,8 @@ struct SlotFigures {
 class RemoteEntities {
  public:
   static constexpr std::size_t kMaxTrackedSenders = 256;
+  // Entity rate windows kept at most (beyond, new entities are limited per sender only).
+  static constexpr std::size_t kMaxTrackedEntities = 1U << 18U;
 
   explicit RemoteEntities(ReceiveSettings settings);
 
@@ -206,15 +218,26 @@ class RemoteEntities {
   static constexpr std::size_t kMaxSlotErrorSamples = 512;
   // The state's time for a PDU stamped `timestamp` received at `at`.
   double valid_time(std::uint32_t timestamp, Receipt at);
-  // False when the PDU itself was unreadable (not just refused for its content).
-  bool handle(std::span<const std::uint8_t> pdu, SenderStats& sender, Receipt at,
+  struct Window {
+    double start_s = -1.0;
+    double count = 0.0;
+    // Counts one more event at `now_s` in a one-second window: true when over `limit`.
+    bool over(double now_s, double limit);
+  };
+  // One PDU (`pdu` starts at it and goes on to the datagram's end), `rate` its sender's
+  // window. False when the PDU itself was unreadable (not just refused for its content).
+  bool handle(std::span<const std::uint8_t> pdu, SenderStats& sender, Window& rate, Receipt at,
               std::vector<RemoteEvent>& out);
+  // Whether the PDU is one of ours looping back, from the entity id it names (before it is
+  // decoded and counted against any rate).
+  bool own_pdu(std::span<const std::uint8_t> pdu, dis::EntityId& id) const;
   void refuse(SenderStats& sender, std::string why);
   void release(std::size_t slot, double now_s);
   bool own(const dis::EntityId& id) const;
   std::optional<std::size_t> find(const dis::EntityId& id) const;
   std::optional<std::size_t> bound_slot(const dis::EntityId& id) const;
-  SenderStats& sender(std::string_view from, double now_s, bool& flooded);
+  std::pair<SenderStats*, Window*> sender(std::string_view from);
+  void forget_quiet_entities(double now_s);
 
   ReceiveSettings settings_;
   ReceiveCounters counters_;
@@ -222,11 +245,9 @@ class RemoteEntities {
   std::unordered_map<std::uint64_t, std::size_t> slot_of_;  // entity id -> slot in use
   std::vector<std::size_t> free_;                           // free shared slots, lowest last
   std::map<std::string, SenderStats, std::less<>> senders_;
-  struct Window {
-    double start_s = -1.0;
-    double count = 0.0;
-  };
   std::map<std::string, Window, std::less<>> windows_;
+  std::unordered_map<std::uint64_t, Window> entity_windows_;  // entity id -> its rate
+  double entity_windows_pruned_s_ = 0.0;
   static constexpr std::size_t kMaxErrorSamples = 1U << 20U;  // p99 from the first million
   SeriesStats errors_m_{kMaxErrorSamples};
   double gap_sum_s_ = 0.0;
@@ -240,6 +261,9 @@ class RemoteEntities {
 // whatever the algorithm (body-axis forms carry it in body axes), acceleration as carried.
 Kinematics received_kinematics(const dis::EntityStatePdu& pdu, DrAlgorithm algorithm,
                                double time_s);
+
+// "site:application:entity".
+std::string entity_text(const dis::EntityId& id);
 
 // Why an Entity State's numbers are no aircraft's ("" if they are fine).
 std::string implausible(const dis::EntityStatePdu& pdu);

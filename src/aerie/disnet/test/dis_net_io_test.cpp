@@ -203,9 +203,10 @@ TEST(Network, PlayersArriveOverLoopbackAndLeaveAtTheEnd) {
   ASSERT_EQ(removes.size(), 2U);
   EXPECT_EQ(removes[0].receiving_id.entity + removes[1].receiving_id.entity, 3);
   EXPECT_EQ(removes[0].originating_id, (dis::EntityId{5, 6, 0}));
+  EXPECT_NE(d->output_port(), 0);
   EXPECT_EQ(d->console_report(),
-            "DIS to 127.0.0.1:" + std::to_string(rx.port()) + ": 8 PDUs, " +
-                std::to_string(c.bytes) +
+            "DIS to 127.0.0.1:" + std::to_string(rx.port()) + " from port " +
+                std::to_string(d->output_port()) + ": 8 PDUs, " + std::to_string(c.bytes) +
                 " bytes (entity state: 2 first, 0 threshold, 4 heartbeat, 0 change; 2 remove "
                 "entity), 0 send drops\n");
 }

@@ -327,20 +327,79 @@ TEST(RemoteEntities, BadInputIsCountedPerSenderWithItsReasonAndDropped) {
 }
 
 TEST(RemoteEntities, AFloodIsCutAtTheRateLimitPerSender) {
-  ReceiveSettings s = settings();
+  ReceiveSettings s = settings(2000);
   s.max_pdus_per_sender_per_s = 100;
   RemoteEntities r(s);
   std::vector<RemoteEvent> ev;
-  const Bytes pdu = bytes_of(state_pdu(2, 1, 10));
-  for (int i = 0; i < 1000; ++i) r.receive(pdu, "flood:1", 0.5, ev);
-  r.receive(bytes_of(state_pdu(2, 1, 20)), "calm:1", 0.5, ev);
+  // 1,000 entities once each within one second: each is calm, the sender is not.
+  for (std::uint16_t id = 1; id <= 1000; ++id) {
+    r.receive(bytes_of(state_pdu(2, 1, id)), "flood:1", 0.5, ev);
+  }
+  r.receive(bytes_of(state_pdu(3, 1, 20)), "calm:1", 0.5, ev);
   EXPECT_EQ(r.senders().at("flood:1").pdus, 100U);
   EXPECT_EQ(r.senders().at("flood:1").flood, 900U);
+  EXPECT_EQ(r.senders().at("flood:1").last_error, "more than 100 PDUs a second from this sender");
   EXPECT_EQ(r.senders().at("calm:1").pdus, 1U);
-  EXPECT_EQ(r.present(), 2U);
+  EXPECT_EQ(r.present(), 101U);
   // A new second, a new allowance.
-  r.receive(pdu, "flood:1", 1.6, ev);
+  r.receive(bytes_of(state_pdu(2, 1, 1000)), "flood:1", 1.6, ev);
   EXPECT_EQ(r.senders().at("flood:1").pdus, 101U);
+}
+
+TEST(RemoteEntities, ANodeOf5000EntitiesAtOnePduASecondEachIsNoFlood) {
+  // A federation node: 5,000 UAVs, each sending once a second (more than a node of 2,000 at
+  // the default thresholds, ~3,500 a second), spread over the second as checks go.
+  constexpr std::uint16_t kEntities = 5000;
+  RemoteEntities r(settings(kEntities));
+  std::vector<RemoteEvent> ev;
+  std::vector<Bytes> pdus;
+  for (std::uint16_t id = 1; id <= kEntities; ++id) pdus.push_back(bytes_of(state_pdu(2, 1, id)));
+  for (int second = 0; second < 3; ++second) {
+    for (std::uint16_t i = 0; i < kEntities; ++i) {
+      const double t = second + static_cast<double>(i) / kEntities;
+      r.receive(pdus[i], "192.0.2.2:33222", t, ev);
+    }
+  }
+  EXPECT_EQ(r.counters().bad, 0U);
+  EXPECT_EQ(r.counters().entity_states, 3U * kEntities);
+  EXPECT_EQ(r.present(), kEntities);
+  EXPECT_EQ(r.senders().at("192.0.2.2:33222").flood, 0U);
+}
+
+TEST(RemoteEntities, OneEntityAt500PdusASecondIsAFloodItsNeighboursAreNot) {
+  RemoteEntities r(settings());
+  std::vector<RemoteEvent> ev;
+  const Bytes loud = bytes_of(state_pdu(2, 1, 10));
+  const Bytes quiet = bytes_of(state_pdu(2, 1, 11));
+  for (int i = 0; i < 500; ++i) {
+    r.receive(loud, "10.0.0.2:3000", 0.1 + i / 500.0, ev);
+    if (i % 50 == 0) r.receive(quiet, "10.0.0.2:3000", 0.1 + i / 500.0, ev);
+  }
+  const SenderStats& st = r.senders().at("10.0.0.2:3000");
+  EXPECT_EQ(st.flood, 400U);  // the default: 100 a second an entity
+  EXPECT_EQ(st.pdus, 110U);   // 100 of the loud one, all 10 of the quiet one
+  EXPECT_EQ(st.last_error, "entity 2:1:10: more than 100 PDUs a second");
+  EXPECT_EQ(r.present(), 2U);
+}
+
+TEST(RemoteEntities, OwnPdusLoopingBackAreIgnoredAsOwnNeverCountedAsAFlood) {
+  ReceiveSettings s = settings();
+  s.max_pdus_per_sender_per_s = 10;
+  s.max_pdus_per_entity_per_s = 10;
+  RemoteEntities r(s);
+  std::vector<RemoteEvent> ev;
+  dis::RemoveEntityPdu own_remove;
+  own_remove.receiving_id = {1, 1, 3};
+  for (int i = 0; i < 1000; ++i) {
+    r.receive(bytes_of(state_pdu(1, 1, 1 + (i % 3))), "127.0.0.1:5000", 0.5, ev);
+    r.receive(bytes_of(own_remove), "127.0.0.1:5000", 0.5, ev);
+  }
+  EXPECT_EQ(r.counters().own, 2000U);
+  EXPECT_EQ(r.counters().bad, 0U);
+  EXPECT_TRUE(ev.empty());
+  // The own PDUs used none of the port's allowance: another node's entity from it is taken.
+  r.receive(bytes_of(state_pdu(1, 1, 7)), "127.0.0.1:5000", 0.5, ev);
+  EXPECT_EQ(ev.size(), 1U);
 }
 
 TEST(RemoteEntities, SendersPastTheTrackedLimitShareOneLine) {
