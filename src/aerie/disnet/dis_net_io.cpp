@@ -131,6 +131,31 @@ DisOutput parse_dis_input(std::string_view text) {
   return in;
 }
 
+std::string id_list_text(std::vector<std::uint32_t> ids, std::size_t max_items) {
+  std::sort(ids.begin(), ids.end());
+  std::string text;
+  std::size_t items = 0;
+  for (std::size_t i = 0; i < ids.size(); ++items) {
+    if (items == max_items) {
+      text += ", ...";
+      break;
+    }
+    if (items > 0) text += ", ";
+    const std::uint32_t step = i + 1 < ids.size() ? ids[i + 1] - ids[i] : 0;
+    std::size_t end = i + 1;  // one past the run of `step` from ids[i]
+    while (step > 0 && end < ids.size() && ids[end] - ids[end - 1] == step) ++end;
+    if (end - i < 3) {
+      text += std::to_string(ids[i]);
+      ++i;
+      continue;
+    }
+    text += std::to_string(ids[i]) + "-" + std::to_string(ids[end - 1]);
+    if (step > 1) text += " step " + std::to_string(step);
+    i = end;
+  }
+  return text;
+}
+
 std::string_view address_kind(const io::Endpoint& endpoint) {
   const auto v4 = ipv4(endpoint.host);
   if (!v4) return "unicast";
@@ -643,21 +668,22 @@ std::string DisNetIO::console_report() const {
       s << "  " << inbox_drops_.load() << " datagrams dropped: more than " << kMaxInbox
         << " between two checks\n";
     }
-    // Which players came from the network, and how old their last PDU was at the end.
-    std::ostringstream ids;
+    // Which players came from the network (abbreviated: the summary JSON has each), and how
+    // old their last PDU was at the end.
+    std::vector<std::uint32_t> ids;
     std::size_t n = 0;
     double age_sum = 0.0;
     double age_max = 0.0;
     for (std::size_t slot = 0; slot < slot_player_ids_.size(); ++slot) {
       if (remote_->in_slot(slot) == nullptr) continue;
       const double age = last_time_s_ - remote_->last_receipt_s(slot);
-      ids << (n == 0 ? "" : " ") << slot_player_ids_[slot];
+      ids.push_back(slot_player_ids_[slot]);
       ++n;
       age_sum += age;
       age_max = std::max(age_max, age);
     }
     if (n > 0) {
-      s << "  networked players at the end (" << n << "): " << ids.str()
+      s << "  networked players at the end (" << n << "): " << id_list_text(std::move(ids))
         << "; age of their last PDU: mean " << age_sum / static_cast<double>(n) << " s, max "
         << age_max << " s\n";
     }

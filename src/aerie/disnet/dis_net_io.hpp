@@ -92,6 +92,9 @@ DisOutput parse_dis_output(std::string_view text);
 // The udpin endpoint of a DIS input text (udp://HOST:PORT, udpin://HOST:PORT or HOST:PORT;
 // HOST a multicast group to join, or a local address, 0.0.0.0 for all), or an error.
 DisOutput parse_dis_input(std::string_view text);
+// Player ids for one line of a log: sorted, arithmetic runs of three or more as ranges
+// ("2, 100-104 step 2"), at most `max_items` items, then "...".
+std::string id_list_text(std::vector<std::uint32_t> ids, std::size_t max_items = 20);
 // "unicast", "broadcast" or "multicast" (IPv4 address classes; names count as unicast).
 std::string_view address_kind(const io::Endpoint& endpoint);
 

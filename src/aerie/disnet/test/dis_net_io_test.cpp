@@ -60,6 +60,20 @@ TEST(Output, RefusesWhatIsNoDestinationWithTheReason) {
   EXPECT_FALSE(parse_dis_output(""));
 }
 
+TEST(Output, PlayerIdListsAreAbbreviatedAsRanges) {
+  EXPECT_EQ(id_list_text({}), "");
+  EXPECT_EQ(id_list_text({7}), "7");
+  EXPECT_EQ(id_list_text({9, 7}), "7, 9");
+  EXPECT_EQ(id_list_text({4, 3, 5, 6, 10}), "3-6, 10");
+  // Node 1 of 2 sees a navigator and every other UAV of 4,000.
+  std::vector<std::uint32_t> federation{2};
+  for (std::uint32_t id = 100; id <= 4098; id += 2) federation.push_back(id);
+  EXPECT_EQ(id_list_text(federation), "2, 100-4098 step 2");
+  // No runs: the first items, then "...".
+  EXPECT_EQ(id_list_text({1, 2, 4, 8, 16, 32, 64}, 4), "1, 2, 4, 8, ...");
+  EXPECT_EQ(id_list_text({1, 2, 4, 8}, 4), "1, 2, 4, 8");
+}
+
 TEST(Scenario, ABadOutputIsAnErrorAtItsPlace) {
   const auto l = core::load_scenario_text(
       "( Station simulation: ( Simulation players: { } )\n"
