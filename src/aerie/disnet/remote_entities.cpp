@@ -187,7 +187,8 @@ void RemoteEntities::receive(std::span<const std::uint8_t> datagram, std::string
   }
 }
 
-double RemoteEntities::valid_time(std::uint32_t timestamp, Receipt at) {
+double RemoteEntities::valid_time(std::uint32_t timestamp, Receipt at, bool& timestamped) {
+  timestamped = false;
   if (!settings_.absolute_timestamps) return at.sim_s;
   if ((timestamp & 1U) == 0 || !std::isfinite(at.utc_s)) {
     ++counters_.receipt_fallbacks;
@@ -201,6 +202,7 @@ double RemoteEntities::valid_time(std::uint32_t timestamp, Receipt at) {
     ++counters_.receipt_fallbacks;  // clocks not synchronised after all
     return at.sim_s;
   }
+  timestamped = true;
   ++aged_;
   age_sum_s_ += age;
   age_max_s_ = std::max(age_max_s_, age);
@@ -289,11 +291,18 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
     refuse(s, "Entity State of " + entity_text(es.entity_id) + ": " + why);
     return true;
   }
-  const double valid_s = valid_time(es.header.timestamp, at);
+  bool timestamped = false;
+  double valid_s = valid_time(es.header.timestamp, at, timestamped);
   auto slot = find(es.entity_id);
   if (slot && valid_s < slots_[*slot].state.sent.time_s) {
-    ++counters_.out_of_order;  // an older state than the one held: a reordered datagram
-    return true;
+    if (timestamped) {
+      ++counters_.out_of_order;  // an older state than the one held: a reordered datagram
+      return true;
+    }
+    // Dated by its receipt, it came after the state held: the receipt's simulation time went
+    // back because the frames fell further behind the wall clock (WallClockMap follows the
+    // lag). It is the newer state: keep the states in the order they came.
+    valid_s = slots_[*slot].state.sent.time_s;
   }
   ++s.pdus;
   ++counters_.entity_states;

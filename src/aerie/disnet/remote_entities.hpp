@@ -28,6 +28,9 @@
 //     timestamp, both taken past the hour). A PDU with a relative timestamp, or one whose age
 //     is beyond the timeout (clocks not synchronised after all), falls back to its receipt
 //     and is counted; one older than the state already held is counted and ignored.
+// A state dated by its receipt is never older than the one held (datagrams are taken in the
+// order they came): if the receipt maps to an earlier time (the frames fell further behind
+// the wall clock), it takes the held state's time.
 // The extrapolation runs from that time. Dead-reckoning error: when an entity's next Entity
 // State arrives, how far the extrapolation of the previous one to the new one's time was from
 // it (the staleness cost); per slot and over all.
@@ -216,8 +219,9 @@ class RemoteEntities {
   };
   // p99 per slot from its first 512 errors: 4 KB a slot, 40 MB for 10,000 remote entities.
   static constexpr std::size_t kMaxSlotErrorSamples = 512;
-  // The state's time for a PDU stamped `timestamp` received at `at`.
-  double valid_time(std::uint32_t timestamp, Receipt at);
+  // The state's time for a PDU stamped `timestamp` received at `at`; `timestamped` says
+  // whether it is the timestamp's (else the receipt's).
+  double valid_time(std::uint32_t timestamp, Receipt at, bool& timestamped);
   struct Window {
     double start_s = -1.0;
     double count = 0.0;

@@ -177,6 +177,21 @@ TEST(RemoteEntities, AbsoluteTimestampsPlaceAStateAtItsTimestampRelativeOnesAtIt
   EXPECT_EQ(rel.counters().receipt_fallbacks, 0U);
 }
 
+TEST(RemoteEntities, AStateDatedByItsReceiptIsNeverTakenForAnOlderOne) {
+  // The frames fell further behind the wall clock between two PDUs: the second receipt maps
+  // to an earlier simulation time than the first. It is the newer state all the same.
+  RemoteEntities r(settings());
+  std::vector<RemoteEvent> ev;
+  r.receive(bytes_of(north_of_origin(44, 0)), "10.0.0.2:3000", 10.0, ev);
+  r.receive(bytes_of(north_of_origin(44, 30)), "10.0.0.2:3000", 9.5, ev);
+  ASSERT_EQ(ev.size(), 2U);
+  EXPECT_EQ(ev[1].kind, RemoteEvent::Kind::Update);
+  EXPECT_EQ(r.counters().out_of_order, 0U);
+  EXPECT_EQ(r.counters().entity_states, 2U);
+  EXPECT_DOUBLE_EQ(r.in_slot(0)->sent.time_s, 10.0);
+  EXPECT_EQ(r.in_slot(0)->sent.location_m, ev[1].state.sent.location_m);
+}
+
 TEST(WallClockMap, TakesTheSmallestOffsetOfRecentSnapshotsAndFollowsALastingShift) {
   WallClockMap m;
   // Snapshots every 20 ms, seen 1 to 3 ms after the steady clock's 100 s + their time, one
