@@ -25,6 +25,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "aerie/disnet/dis_net_io.hpp"
 #include "aerie/experiment/experiment.hpp"
 #include "command.hpp"
 #include "number_options.hpp"
@@ -336,10 +337,16 @@ CommandRun add_experiment(CLI::App& sub) {
         define += value;
         point.defines.push_back(std::move(define));
       }
-      if (!load_scenario_or_report(point)) {
+      const auto loaded = load_scenario_or_report(point);
+      if (!loaded) {
         std::cerr << "aerie experiment: the scenario refuses grid point "
                   << runs[i].folder.substr(0, runs[i].folder.rfind('/')) << '\n';
         return kExitBadInput;
+      }
+      // A DisNetIO's figures are in the run summary only (as with `aerie run --summary`):
+      // each run then writes its summary.json beside its metrics.
+      for (const core::IoHandler* h : loaded->station->all_io_handlers()) {
+        if (dynamic_cast<const disnet::DisNetIO*>(h) != nullptr) spec.summaries = true;
       }
     }
     spec.scenario = absolute_path(a->scenario.file).string();

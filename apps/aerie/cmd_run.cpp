@@ -215,13 +215,7 @@ CommandRun add_run(CLI::App& sub) {
           return kExitBadInput;
         }
       }
-      for (core::IoHandler* h : s->station->all_io_handlers()) {
-        if (auto* d = dynamic_cast<disnet::DisNetIO*>(h)) {
-          if (!a->dis_timestamps.empty())
-            d->set_absolute_timestamps(a->dis_timestamps == "absolute");
-          d->enroll_summary(sim);  // its figures in --summary's "dis" section
-        }
-      }
+      enrol_dis_in_summary(*s->station, sim, a->dis_timestamps);  // --summary's "dis" section
       start_handlers(*s);
     } catch (const core::BadInput& e) {
       std::cerr << "aerie: " << e.what() << '\n';

@@ -210,6 +210,7 @@ CommandRun add_sweep(CLI::App& sub) {
         flags.summary = (fs::path(a->out) / ("summary_" + std::to_string(n) + ".json")).string();
       }
       add_output_handlers(*s->station, flags, false);
+      enrol_dis_in_summary(*s->station, sim);  // as `aerie run` does
       core::RunOptions opt;
       opt.duration_s = a->duration_s;
       opt.realtime = !a->fast;

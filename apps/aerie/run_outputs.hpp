@@ -1,5 +1,6 @@
 #pragma once
-// The outputs of `run` and `sweep` and the run itself with its I/O handlers. The flags
+// The outputs of `run` and `sweep` and the run itself with its I/O handlers (and DisNetIO's
+// part of the summary). The flags
 // (--stats, --frames-csv, --summary, --trajectories) are shortcuts that add the same handlers
 // a scenario can list in its Station's `ioHandlers`. Header-only, as scenario_options.hpp.
 
@@ -16,6 +17,7 @@
 #include "aerie/core/scenario.hpp"
 #include "aerie/core/simulation.hpp"
 #include "aerie/core/station.hpp"
+#include "aerie/disnet/dis_net_io.hpp"
 #include "aerie/flight/swarm_outputs.hpp"
 #include "number_options.hpp"
 #include "scenario_options.hpp"
@@ -110,6 +112,22 @@ inline void add_output_handlers(core::Station& station, const OutputFlags& f, bo
     h->set_rate_hz(f.trajectory_rate_hz);
     station.add_io_handler(std::move(h), "--trajectories");
   }
+}
+
+// Every DisNetIO of the Station reports in the run summary's "dis" section (--summary), with
+// `timestamps` ("relative" or "absolute"; empty: the scenario's) set first. Set-up, before
+// the handlers start. Returns how many there are.
+inline int enrol_dis_in_summary(core::Station& station, core::Simulation& sim,
+                                const std::string& timestamps = {}) {
+  int found = 0;
+  for (core::IoHandler* h : station.all_io_handlers()) {
+    if (auto* d = dynamic_cast<disnet::DisNetIO*>(h)) {
+      if (!timestamps.empty()) d->set_absolute_timestamps(timestamps == "absolute");
+      d->enroll_summary(sim);
+      ++found;
+    }
+  }
+  return found;
 }
 
 // What a run with its handlers gave.

@@ -19,9 +19,12 @@ using nlohmann::json;
 json Spec::to_json() const {
   json vary = json::array();
   for (const Factor& f : factors) vary.push_back({{"name", f.name}, {"values", f.values}});
-  return {{"scenario", scenario}, {"defines", defines},      {"includes", includes},
-          {"plugins", plugins},   {"metrics", metric_types}, {"vary", vary},
-          {"seeds", seeds},       {"duration_s", duration_s}};
+  json j = {{"scenario", scenario}, {"defines", defines},      {"includes", includes},
+            {"plugins", plugins},   {"metrics", metric_types}, {"vary", vary},
+            {"seeds", seeds},       {"duration_s", duration_s}};
+  // Only when set: an experiment.json written before the field existed still matches.
+  if (summaries) j["summaries"] = true;
+  return j;
 }
 
 Spec Spec::from_json(const json& j) {
@@ -44,6 +47,7 @@ Spec Spec::from_json(const json& j) {
     }
     s.seeds = need("seeds").get<std::vector<std::uint64_t>>();
     s.duration_s = need("duration_s").get<double>();
+    s.summaries = j.value("summaries", false);
   } catch (const json::exception& e) {
     throw std::invalid_argument(e.what());
   }
@@ -52,6 +56,10 @@ Spec Spec::from_json(const json& j) {
 
 fs::path metrics_path(const fs::path& dir, const PlannedRun& run) {
   return dir / run.folder / "metrics.json";
+}
+
+fs::path summary_path(const fs::path& dir, const PlannedRun& run) {
+  return dir / run.folder / "summary.json";
 }
 
 bool run_done(const fs::path& dir, const PlannedRun& run) {
@@ -76,6 +84,7 @@ std::vector<std::string> run_argv(const Spec& spec, const PlannedRun& run, const
   a.insert(a.end(), {"--seed", std::to_string(run.seed), "--duration", duration, "--fast",
                      "--quiet", "--metrics", metrics_path(dir, run).string()});
   for (const std::string& m : spec.metric_types) a.insert(a.end(), {"--metric", m});
+  if (spec.summaries) a.insert(a.end(), {"--summary", summary_path(dir, run).string()});
   return a;
 }
 

@@ -4,7 +4,8 @@
 // CSVs that gather their metrics (docs/experiments.md). The experiment folder holds
 //   experiment.json   what was asked (this Spec), so `--collect DIR` and a resume need nothing else
 //   runs/<point>/seed-<s>/metrics.json, log.txt   per run; metrics.json appears only when the run
-//                     finished, so a run without it is run again on resume
+//                     finished, so a run without it is run again on resume; summary.json too
+//                     when the Spec asks for summaries
 //   runs.csv          one row per finished run: the varied values, the seed, every metric
 //   summary.csv       one row per grid point and metric: n, mean, sd, min, max, 95 % CI of the mean
 
@@ -29,6 +30,9 @@ struct Spec {
   std::vector<Factor> factors;            // --vary
   std::vector<std::uint64_t> seeds;
   double duration_s = 0.0;
+  // Each run also writes its run summary (summary.json, as `aerie run --summary`): set when
+  // the scenario has a DisNetIO, whose figures only the summary's "dis" section carries.
+  bool summaries = false;
 
   nlohmann::json to_json() const;
   // Throws std::invalid_argument naming the field that is missing or wrong.
@@ -43,6 +47,7 @@ std::string plan_line(const std::vector<std::string>& argv, const std::filesyste
 std::string shell_quote(std::string_view word);
 
 std::filesystem::path metrics_path(const std::filesystem::path& dir, const PlannedRun& run);
+std::filesystem::path summary_path(const std::filesystem::path& dir, const PlannedRun& run);
 bool run_done(const std::filesystem::path& dir, const PlannedRun& run);
 
 struct Collected {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -87,6 +88,20 @@ TEST(Spec, RoundTripsThroughJsonAndNamesAMissingField) {
   nlohmann::json j = s.to_json();
   j.erase("seeds");
   EXPECT_THROW(Spec::from_json(j), std::invalid_argument);
+}
+
+TEST(Spec, SummariesAreKeptOnlyWhenAskedForSoOlderExperimentsStillMatch) {
+  Spec s = small_spec();
+  EXPECT_FALSE(s.to_json().contains("summaries"));  // an experiment.json from before matches
+  const PlannedRun r = expand(s.factors, s.seeds)[0];
+  const auto plain = run_argv(s, r, "aerie", "/tmp/exp");
+  EXPECT_EQ(std::count(plain.begin(), plain.end(), "--summary"), 0);
+  s.summaries = true;  // the scenario has a DisNetIO
+  EXPECT_TRUE(Spec::from_json(s.to_json()).summaries);
+  const auto argv = run_argv(s, r, "aerie", "/tmp/exp");
+  ASSERT_GE(argv.size(), 2U);
+  EXPECT_EQ(argv[argv.size() - 2], "--summary");
+  EXPECT_EQ(argv.back(), "/tmp/exp/runs/W=1/seed-1/summary.json");
 }
 
 TEST(Plan, LinesRunUnchangedInAShell) {
