@@ -2,11 +2,16 @@
 // of two senders, at any time, is taken or counted and dropped, never a crash; every event
 // names a slot within the capacity, a slot is filled only by an Arrive and emptied only by a
 // Leave, every bad PDU is counted against its sender, and a filled slot's state dead-reckons
-// to finite numbers. The first byte picks the sender and how far time moves on.
+// to finite numbers, dated within the timeout of its receipt. The first byte picks the timestamps:
+// bit 0 relative (0) or absolute (1), and for absolute the UTC clock at the start, (byte >> 1)
+// * 30 s from one second before an hour's turn (so ages cross the hour), unknown (NaN) at 127.
+// Then a run of records: [control byte][length byte][2 x length bytes]; the control byte
+// picks the sender (bit 0) and how far time moves on (the rest, 50 ms steps).
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -23,18 +28,24 @@ bool finite(const aerie::Vec3& v) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return 0;
+  const std::uint8_t mode = data[0];
   aerie::disnet::ReceiveSettings settings;
   settings.own_entities = {1, 2};
   settings.capacity = 3;
   settings.timeout_s = 2.0;
   settings.max_pdus_per_sender_per_s = 50;
+  settings.max_pdus_per_entity_per_s = 20;
+  settings.absolute_timestamps = (mode & 1U) != 0;
+  constexpr double kHourTurn = 472222.0 * 3600.0;  // some hour's turn in 2023 (UTC seconds)
+  const double utc0 = (mode >> 1U) == 127 ? std::numeric_limits<double>::quiet_NaN()
+                                          : kHourTurn - 1.0 + (mode >> 1U) * 30.0;
   aerie::disnet::RemoteEntities remote(settings);
   std::vector<bool> filled(settings.capacity, false);
   const aerie::geo::LocalFrame reference({0.68, -1.83, 0});
   std::vector<RemoteEvent> events;
   double now = 0.0;
-  // The input is a run of records: [control byte][length byte][that many bytes]...
-  std::span<const std::uint8_t> rest(data, size);
+  std::span<const std::uint8_t> rest(data + 1, size - 1);
   while (rest.size() >= 2) {
     const std::uint8_t control = rest[0];
     const std::size_t length = std::min<std::size_t>(rest[1] * 2U, rest.size() - 2);
@@ -43,7 +54,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     now += (control >> 1U) * 0.05;
     events.clear();
     const std::uint64_t bad_before = remote.counters().bad;
-    remote.receive(datagram, (control & 1U) != 0 ? "10.0.0.1:3000" : "10.0.0.2:3000", now, events);
+    const aerie::disnet::Receipt at{now, utc0 + now};
+    remote.receive(datagram, (control & 1U) != 0 ? "10.0.0.1:3000" : "10.0.0.2:3000", at, events);
     remote.expire(now, events);
     std::uint64_t dropped = 0;
     for (const auto& [from, s] : remote.senders()) dropped += s.dropped;
@@ -64,6 +76,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           break;
       }
       if (e.kind != RemoteEvent::Kind::Leave) {
+        // Absolute: its timestamp's time, within the timeout of its receipt; else the receipt.
+        if (!(std::abs(e.state.sent.time_s - now) <= settings.timeout_s)) __builtin_trap();
         aerie::core::PlayerState s;
         aerie::disnet::write_state(e.state, now + 1.0, reference, s);
         if (!std::isfinite(s.lat_rad) || !std::isfinite(s.alt_m) || !finite(s.pos_ned_m) ||
@@ -76,6 +90,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const bool f : filled) in_use += f ? 1 : 0;
     if (in_use != remote.present()) __builtin_trap();
   }
-  (void)remote.staleness();
+  const aerie::disnet::StalenessFigures f = remote.staleness();
+  if (!std::isfinite(f.mean_age_at_receipt_s) || !std::isfinite(f.max_age_at_receipt_s) ||
+      (!settings.absolute_timestamps && f.aged != 0)) {
+    __builtin_trap();
+  }
   return 0;
 }
