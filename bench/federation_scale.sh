@@ -4,8 +4,9 @@
 # together; prints one table row per node: P_rt, the update time, the remote players (arrived,
 # present at the end, removed: a node that ends first removes its players from the others'),
 # the Entity States received, bad input and floods, the dead-reckoning error at
-# the next PDU, and what the node sent per player it owns (PDUs and bytes a second), with its
-# CPU time (user + system).
+# the next PDU, what the node sent per player it owns (PDUs and bytes a second), how late its
+# DisNetIO took the snapshots (frame lateness and its queue: what the others see as the age of
+# its PDUs), the age of the PDUs it received (absolute timestamps only), and its CPU time.
 #
 #   bench/federation_scale.sh [--bin build/bin] [--nodes 2] [--uavs 2000] [--duration 30]
 #                             [--radius-nm 3] [--tc-threads 1] [--timestamps relative]
@@ -35,7 +36,7 @@ while [ $# -gt 0 ]; do
     --timestamps) timestamps=$2; shift 2 ;;
     --group) group=$2; shift 2 ;;
     --keep) keep=$2; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "federation_scale.sh: unknown argument $1 (--help)" >&2; exit 2 ;;
   esac
 done
@@ -63,13 +64,14 @@ done
 for p in "${pids[@]}"; do wait "$p"; done
 
 echo "| node | P_rt % | update ms mean / p99 | remote: arrived / at end / removed | entity states in | bad / flood |" \
-  "DR error m mean / p99 / max | timed out | sent PDU/s a player | sent B/s a player | CPU s |"
-echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+  "DR error m mean / p99 / max | timed out | sent PDU/s a player | sent B/s a player |" \
+  "snapshot delay ms mean / max | age at receipt ms mean / max | CPU s |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for ((k = 1; k <= nodes; k++)); do
   stats=$work/n$k.json
   summary=$work/s$k.json
   if ! jq -e '.dis[0].received' "$summary" > /dev/null 2>&1 || [ ! -s "$stats" ]; then
-    echo "| $k | failed | | | | | | | | | |"
+    echo "| $k | failed | | | | | | | | | | | |"
     tail -5 "$work/n$k.log" >&2
     continue
   fi
@@ -87,7 +89,11 @@ for ((k = 1; k <= nodes; k++)); do
       "\(r($dis.dead_reckoning_error_m.mean)) / \(r($dis.dead_reckoning_error_m.p99)) / \(r($dis.dead_reckoning_error_m.max))",
       $dis.received.timed_out,
       r($dis.sent.pdus / $d / $owned),
-      r($dis.sent.bytes / $d / $owned) ] | map(tostring) | join(" | ")' "$stats" "$summary")
+      r($dis.sent.bytes / $d / $owned),
+      "\(r($dis.snapshot_delay_s.mean * 1000)) / \(r($dis.snapshot_delay_s.max * 1000))",
+      (if $dis.age_at_receipt_s then
+         "\(r($dis.age_at_receipt_s.mean * 1000)) / \(r($dis.age_at_receipt_s.max * 1000))"
+       else "-" end) ] | map(tostring) | join(" | ")' "$stats" "$summary")
   cpu=$(awk 'END { printf "%.1f", $1 + $2 }' "$work/n$k.time" 2> /dev/null)
   echo "| $k | $row | ${cpu:--} |"
 done

@@ -502,9 +502,12 @@ void DisNetIO::on_snapshot(const core::Snapshot& published, const core::FrameRec
 
 void DisNetIO::process(const core::Snapshot& snapshot) {
   last_time_s_ = snapshot.time_s();
+  // How long after its time this snapshot reached us (the frame's lateness and our queue,
+  // beyond the smallest of the last snapshots): what a receiver sees as the PDUs' age.
+  const double ago = steady_now_s() - clock_.steady_time(snapshot.time_s());
+  snapshot_delays_.add(std::max(0.0, ago));
   if (absolute_timestamps_) {
     // The UTC time of this snapshot's states: now, less how long ago they were valid.
-    const double ago = steady_now_s() - clock_.steady_time(snapshot.time_s());
     absolute_stamp_ = dis_absolute_timestamp(utc_now_s() - ago);
   }
   const std::size_t n = std::min(snapshot.size(), entities_.size());
@@ -645,6 +648,9 @@ std::string DisNetIO::console_report() const {
     << c.pdus << " PDUs, " << c.bytes << " bytes (entity state: " << c.first << " first, "
     << c.threshold << " threshold, " << c.heartbeat << " heartbeat, " << c.change << " change; "
     << c.remove << " remove entity), " << c.drops << " send drops\n";
+  s << "  snapshots taken after their time (frame lateness and this handler's queue): mean "
+    << snapshot_delays_.mean() << " s, p99 " << snapshot_delays_.p99() << " s, max "
+    << snapshot_delays_.max() << " s\n";
   if (remote_) {
     const ReceiveCounters& r = remote_->counters();
     s << "DIS input " << input_ << ": " << r.datagrams << " datagrams, " << r.entity_states
@@ -752,6 +758,9 @@ std::string DisNetIO::summary_json() const {
   j["node"] = node_;
   j["nodes"] = nodes_;
   j["timestamps"] = absolute_timestamps_ ? "absolute" : "relative";
+  j["snapshot_delay_s"] = {{"mean", snapshot_delays_.mean()},
+                           {"p99", snapshot_delays_.p99()},
+                           {"max", snapshot_delays_.max()}};
   j["sent"] = {{"pdus", c.pdus},           {"bytes", c.bytes},         {"first", c.first},
                {"threshold", c.threshold}, {"heartbeat", c.heartbeat}, {"change", c.change},
                {"remove", c.remove},       {"drops", c.drops}};

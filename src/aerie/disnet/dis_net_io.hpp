@@ -254,6 +254,7 @@ class DisNetIO final : public core::IoHandler {
   std::vector<std::uint32_t> slot_player_ids_;  // by slot: the player it fills
   std::vector<RemoteEvent> events_;
   WallClockMap clock_;
+  SeriesStats snapshot_delays_{1U << 16U};  // p99 from the first 65,536 (22 min at 50 Hz)
   std::mutex inbox_mutex_;
   std::vector<Arrived> inbox_;  // the I/O thread's, under inbox_mutex_
   std::vector<Arrived> taken_;  // the handler's

@@ -218,11 +218,15 @@ TEST(Network, PlayersArriveOverLoopbackAndLeaveAtTheEnd) {
   EXPECT_EQ(removes[0].receiving_id.entity + removes[1].receiving_id.entity, 3);
   EXPECT_EQ(removes[0].originating_id, (dis::EntityId{5, 6, 0}));
   EXPECT_NE(d->output_port(), 0);
-  EXPECT_EQ(d->console_report(),
+  const std::string report = d->console_report();
+  const std::size_t first_line = report.find('\n') + 1;
+  EXPECT_EQ(report.substr(0, first_line),
             "DIS to 127.0.0.1:" + std::to_string(rx.port()) + " from port " +
                 std::to_string(d->output_port()) + ": 8 PDUs, " + std::to_string(c.bytes) +
                 " bytes (entity state: 2 first, 0 threshold, 4 heartbeat, 0 change; 2 remove "
                 "entity), 0 send drops\n");
+  EXPECT_TRUE(report.substr(first_line).starts_with("  snapshots taken after their time"))
+      << report;
 }
 
 // One DisNetIO fed snapshots by hand (as the handler thread would), sending to `output`.
