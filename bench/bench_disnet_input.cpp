@@ -49,6 +49,7 @@ disnet::ReceiveSettings settings(std::size_t n) {
   disnet::ReceiveSettings s;
   s.capacity = n;
   s.max_pdus_per_sender_per_s = 1e12;
+  s.max_pdus_per_entity_per_s = 1e12;  // each entity comes round every n microseconds here
   return s;
 }
 

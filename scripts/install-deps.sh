@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build g++ clang libclang-rt-14-dev clang-format clang-tidy
   libgtest-dev libgmock-dev libbenchmark-dev
   libpugixml-dev nlohmann-json3-dev libcli11-dev libboost-dev libzstd-dev zstd
-  python3 python3-matplotlib parallel socat
+  python3 python3-matplotlib parallel socat jq
   chromium
 )
 # Node.js and npm come with the machine; Debian's are the fallback where they do not.
