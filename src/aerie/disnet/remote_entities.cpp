@@ -292,6 +292,7 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
     return true;
   }
   bool timestamped = false;
+  bool undated = false;  // its true time is unknown: no dead-reckoning error, no gap from it
   double valid_s = valid_time(es.header.timestamp, at, timestamped);
   auto slot = find(es.entity_id);
   if (slot && valid_s < slots_[*slot].state.sent.time_s) {
@@ -303,6 +304,7 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
     // back because the frames fell further behind the wall clock (WallClockMap follows the
     // lag). It is the newer state: keep the states in the order they came.
     valid_s = slots_[*slot].state.sent.time_s;
+    undated = true;
   }
   ++s.pdus;
   ++counters_.entity_states;
@@ -318,15 +320,17 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
   RemoteEvent::Kind kind = RemoteEvent::Kind::Update;
   if (slot) {
     Slot& old = slots_[*slot];
-    const Kinematics guess = extrapolate(old.state.sent, old.state.algorithm, valid_s);
-    const double error = norm(guess.location_m - state.sent.location_m);
-    errors_m_.add(error);
-    old.errors.add(error);
-    const double gap = valid_s - old.state.sent.time_s;
-    gap_sum_s_ += gap;
-    gap_max_s_ = std::max(gap_max_s_, gap);
-    old.gap_sum_s += gap;
-    old.gap_max_s = std::max(old.gap_max_s, gap);
+    if (!undated) {
+      const Kinematics guess = extrapolate(old.state.sent, old.state.algorithm, valid_s);
+      const double error = norm(guess.location_m - state.sent.location_m);
+      errors_m_.add(error);
+      old.errors.add(error);
+      const double gap = valid_s - old.state.sent.time_s;
+      gap_sum_s_ += gap;
+      gap_max_s_ = std::max(gap_max_s_, gap);
+      old.gap_sum_s += gap;
+      old.gap_max_s = std::max(old.gap_max_s, gap);
+    }
     // The state's age over the time since the last receipt: from its age then to its age now.
     const double held = std::max(0.0, now_s - old.receipt_s);
     const double age_now = std::max(0.0, now_s - old.state.sent.time_s);

@@ -190,6 +190,10 @@ TEST(RemoteEntities, AStateDatedByItsReceiptIsNeverTakenForAnOlderOne) {
   EXPECT_EQ(r.counters().entity_states, 2U);
   EXPECT_DOUBLE_EQ(r.in_slot(0)->sent.time_s, 10.0);
   EXPECT_EQ(r.in_slot(0)->sent.location_m, ev[1].state.sent.location_m);
+  // Its true time is unknown: no dead-reckoning error is measured against it.
+  EXPECT_EQ(r.staleness().samples, 0U);
+  r.receive(bytes_of(north_of_origin(44, 55)), "10.0.0.2:3000", 10.5, ev);
+  EXPECT_EQ(r.staleness().samples, 1U);
 }
 
 TEST(WallClockMap, TakesTheSmallestOffsetOfRecentSnapshotsAndFollowsALastingShift) {
