@@ -507,8 +507,12 @@ void DisNetIO::process(const core::Snapshot& snapshot) {
   const double ago = steady_now_s() - clock_.steady_time(snapshot.time_s());
   snapshot_delays_.add(std::max(0.0, ago));
   if (absolute_timestamps_) {
-    // The UTC time of this snapshot's states: now, less how long ago they were valid.
-    absolute_stamp_ = dis_absolute_timestamp(utc_now_s() - ago);
+    // The UTC time of this snapshot's states: now, less how long ago they were valid. Never
+    // before the last snapshot's: when the frames catch up, WallClockMap's offset drops at
+    // once, and a later state stamped earlier than the one before it would be refused as out
+    // of order by every receiver.
+    last_stamp_utc_s_ = std::max(last_stamp_utc_s_, utc_now_s() - ago);
+    absolute_stamp_ = dis_absolute_timestamp(last_stamp_utc_s_);
   }
   const std::size_t n = std::min(snapshot.size(), entities_.size());
   for (std::size_t i = 0; i < n; ++i) {

@@ -243,6 +243,7 @@ class DisNetIO final : public core::IoHandler {
   std::vector<std::uint32_t> ids_;
   double last_time_s_ = 0.0;
   std::uint32_t absolute_stamp_ = 1;  // of the snapshot being processed (absolute timestamps)
+  double last_stamp_utc_s_ = 0.0;     // its UTC time
   std::uint32_t request_id_ = 0;
   std::unique_ptr<io::IoService> io_;
   std::unique_ptr<io::Transport> transport_;

@@ -27,6 +27,14 @@ constexpr double kMaxAngularRate_rad_s = 100.0;
 constexpr double kMinGeocentric_m = 6.0e6;  // keeps the geodetic conversion well away from 0
 constexpr double kMaxGeocentric_m = 7.0e6;
 
+// Seconds from timestamp `a` to `b`, both past the hour, the shorter way round the hour.
+double stamp_order(std::uint32_t a, std::uint32_t b) {
+  double d = dis_timestamp_past_hour_s(b) - dis_timestamp_past_hour_s(a);
+  if (d >= 1800.0) d -= 3600.0;
+  if (d < -1800.0) d += 3600.0;
+  return d;
+}
+
 // A rate for a message: 2000, not 2000.000000.
 std::string rate_text(double per_s) {
   if (per_s == std::floor(per_s) && per_s < 1e15) return std::to_string(std::llround(per_s));
@@ -296,13 +304,15 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
   double valid_s = valid_time(es.header.timestamp, at, timestamped);
   auto slot = find(es.entity_id);
   if (slot && valid_s < slots_[*slot].state.sent.time_s) {
-    if (timestamped) {
+    const Slot& held = slots_[*slot];
+    if (timestamped &&
+        (!held.timestamped || stamp_order(held.timestamp, es.header.timestamp) < 0)) {
       ++counters_.out_of_order;  // an older state than the one held: a reordered datagram
       return true;
     }
-    // Dated by its receipt, it came after the state held: the receipt's simulation time went
-    // back because the frames fell further behind the wall clock (WallClockMap follows the
-    // lag). It is the newer state: keep the states in the order they came.
+    // It came after the state held, and is not stamped older: the simulation time it maps to
+    // went back because the frames fell further behind the wall clock (WallClockMap follows
+    // the lag). It is the newer state: keep the states in the order they came.
     valid_s = slots_[*slot].state.sent.time_s;
     undated = true;
   }
@@ -355,6 +365,8 @@ bool RemoteEntities::handle(std::span<const std::uint8_t> bytes, SenderStats& s,
   target.used = true;
   target.state = state;
   target.receipt_s = now_s;
+  target.timestamp = es.header.timestamp;
+  target.timestamped = timestamped;
   ++target.entity_states;
   if (kind == RemoteEvent::Kind::Arrive) ++target.arrivals;
   out.push_back({kind, *slot, std::move(state)});

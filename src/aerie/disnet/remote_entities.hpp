@@ -30,7 +30,9 @@
 //     and is counted; one older than the state already held is counted and ignored.
 // A state dated by its receipt is never older than the one held (datagrams are taken in the
 // order they came): if the receipt maps to an earlier time (the frames fell further behind
-// the wall clock), it takes the held state's time.
+// the wall clock), it takes the held state's time. So does a timestamped one whose timestamp
+// is not older than the held state's (the receiver's own map from UTC to simulation time
+// moved back): only an older timestamp is out of order.
 // The extrapolation runs from that time. Dead-reckoning error: when an entity's next Entity
 // State arrives, how far the extrapolation of the previous one to the new one's time was from
 // it (the staleness cost); per slot and over all.
@@ -207,6 +209,8 @@ class RemoteEntities {
     bool used = false;
     RemoteState state;
     double receipt_s = 0.0;
+    std::uint32_t timestamp = 0;  // of its state's PDU
+    bool timestamped = false;     // its state is dated by that (absolute) timestamp
     // Over the run.
     std::uint64_t arrivals = 0;
     std::uint64_t entity_states = 0;

@@ -196,6 +196,27 @@ TEST(RemoteEntities, AStateDatedByItsReceiptIsNeverTakenForAnOlderOne) {
   EXPECT_EQ(r.staleness().samples, 1U);
 }
 
+TEST(RemoteEntities, ANewerTimestampMappedEarlierIsNoReorder) {
+  // Absolute timestamps, the receiver's frames falling 1.1 s further behind between two PDUs:
+  // the second, stamped later, maps to an earlier simulation time than the first.
+  constexpr double kUtc = 1.7e9 + 1234.5;
+  ReceiveSettings absolute = settings();
+  absolute.absolute_timestamps = true;
+  RemoteEntities r(absolute);
+  std::vector<RemoteEvent> ev;
+  r.receive(stamped(kUtc - 0.1), "10.0.0.2:3000", Receipt{10.0, kUtc}, ev);
+  r.receive(stamped(kUtc + 0.05, 4), "10.0.0.2:3000", Receipt{9.0, kUtc + 0.1}, ev);
+  ASSERT_EQ(ev.size(), 2U);
+  EXPECT_EQ(ev[1].kind, RemoteEvent::Kind::Update);
+  EXPECT_EQ(r.counters().out_of_order, 0U);
+  EXPECT_NEAR(r.in_slot(0)->sent.time_s, 9.9, 1e-5);  // the held state's time
+  EXPECT_EQ(r.staleness().samples, 0U);
+  // One stamped before the held state is a reorder, wherever it maps.
+  r.receive(stamped(kUtc - 0.5, 2), "10.0.0.2:3000", Receipt{9.0, kUtc + 0.2}, ev);
+  EXPECT_EQ(ev.size(), 2U);
+  EXPECT_EQ(r.counters().out_of_order, 1U);
+}
+
 TEST(WallClockMap, TakesTheSmallestOffsetOfRecentSnapshotsAndFollowsALastingShift) {
   WallClockMap m;
   // Snapshots every 20 ms, seen 1 to 3 ms after the steady clock's 100 s + their time, one
