@@ -131,6 +131,31 @@ DisOutput parse_dis_input(std::string_view text) {
   return in;
 }
 
+std::string id_list_text(std::vector<std::uint32_t> ids, std::size_t max_items) {
+  std::sort(ids.begin(), ids.end());
+  std::string text;
+  std::size_t items = 0;
+  for (std::size_t i = 0; i < ids.size(); ++items) {
+    if (items == max_items) {
+      text += ", ...";
+      break;
+    }
+    if (items > 0) text += ", ";
+    const std::uint32_t step = i + 1 < ids.size() ? ids[i + 1] - ids[i] : 0;
+    std::size_t end = i + 1;  // one past the run of `step` from ids[i]
+    while (step > 0 && end < ids.size() && ids[end] - ids[end - 1] == step) ++end;
+    if (end - i < 3) {
+      text += std::to_string(ids[i]);
+      ++i;
+      continue;
+    }
+    text += std::to_string(ids[i]) + "-" + std::to_string(ids[end - 1]);
+    if (step > 1) text += " step " + std::to_string(step);
+    i = end;
+  }
+  return text;
+}
+
 std::string_view address_kind(const io::Endpoint& endpoint) {
   const auto v4 = ipv4(endpoint.host);
   if (!v4) return "unicast";
@@ -199,9 +224,15 @@ void DisNetIO::declare_slots(core::SlotTable<DisNetIO>& t) {
   t.time("remoteTimeout", &DisNetIO::remote_timeout_s_,
          "A remote entity silent this long leaves (12 s: the DIS heartbeat times 2.4)")
       .range(1e-3, 3600);
-  t.frequency("maxSenderRate", &DisNetIO::max_sender_rate_hz_,
-              "PDUs a second one sender (address:port) may send; beyond, they are dropped")
+  t.frequency("maxEntityRate", &DisNetIO::max_entity_rate_hz_,
+              "PDUs a second one remote entity may send; beyond, its PDUs are dropped as a "
+              "flood (100: twice the default checkRate)")
       .range(1, 1e7);
+  t.frequency("maxSenderRate", &DisNetIO::max_sender_rate_hz_,
+              "PDUs a second one sender (address:port) may send, all its entities together; "
+              "beyond, they are dropped as a flood (100000: several times what a node of "
+              "10,000 UAVs sends at the default thresholds)")
+      .range(1, 1e9);
   t.identifier("timestamps", &DisNetIO::absolute_timestamps_,
                {{"relative", false}, {"absolute", true}},
                "DIS timestamps: relative (clocks not synchronised: a received state is taken at "
@@ -319,6 +350,9 @@ void DisNetIO::open(const core::Simulation& sim) {
     io_->stop();
     throw core::BadInput("DIS output " + to_url(endpoint_) + ": " + why);
   }
+  // The port our PDUs leave from: what a receiver (and our own input, on a loopback or a
+  // multicast group) sees as this node's sender.
+  output_port_ = transport_->local_port();
   if (!input_.empty()) open_input(sim);
 }
 
@@ -331,6 +365,7 @@ void DisNetIO::open_input(const core::Simulation& sim) {
   rs.application_id = settings_.application_id;
   rs.timeout_s = remote_timeout_s_;
   rs.max_pdus_per_sender_per_s = max_sender_rate_hz_;
+  rs.max_pdus_per_entity_per_s = max_entity_rate_hz_;
   remote_slots_.clear();
   slot_player_ids_.clear();
   for (std::size_t i = 0; i < sim.players().size(); ++i) {
@@ -467,10 +502,17 @@ void DisNetIO::on_snapshot(const core::Snapshot& published, const core::FrameRec
 
 void DisNetIO::process(const core::Snapshot& snapshot) {
   last_time_s_ = snapshot.time_s();
+  // How long after its time this snapshot reached us (the frame's lateness and our queue,
+  // beyond the smallest of the last snapshots): what a receiver sees as the PDUs' age.
+  const double ago = steady_now_s() - clock_.steady_time(snapshot.time_s());
+  snapshot_delays_.add(std::max(0.0, ago));
   if (absolute_timestamps_) {
-    // The UTC time of this snapshot's states: now, less how long ago they were valid.
-    const double ago = steady_now_s() - clock_.steady_time(snapshot.time_s());
-    absolute_stamp_ = dis_absolute_timestamp(utc_now_s() - ago);
+    // The UTC time of this snapshot's states: now, less how long ago they were valid. Never
+    // before the last snapshot's: when the frames catch up, WallClockMap's offset drops at
+    // once, and a later state stamped earlier than the one before it would be refused as out
+    // of order by every receiver.
+    last_stamp_utc_s_ = std::max(last_stamp_utc_s_, utc_now_s() - ago);
+    absolute_stamp_ = dis_absolute_timestamp(last_stamp_utc_s_);
   }
   const std::size_t n = std::min(snapshot.size(), entities_.size());
   for (std::size_t i = 0; i < n; ++i) {
@@ -606,10 +648,13 @@ DisNetCounters DisNetIO::counters() const {
 std::string DisNetIO::console_report() const {
   const DisNetCounters c = counters();
   std::ostringstream s;
-  s << "DIS to " << endpoint_.host << ':' << endpoint_.port << ": " << c.pdus << " PDUs, "
-    << c.bytes << " bytes (entity state: " << c.first << " first, " << c.threshold << " threshold, "
-    << c.heartbeat << " heartbeat, " << c.change << " change; " << c.remove << " remove entity), "
-    << c.drops << " send drops\n";
+  s << "DIS to " << endpoint_.host << ':' << endpoint_.port << " from port " << output_port_ << ": "
+    << c.pdus << " PDUs, " << c.bytes << " bytes (entity state: " << c.first << " first, "
+    << c.threshold << " threshold, " << c.heartbeat << " heartbeat, " << c.change << " change; "
+    << c.remove << " remove entity), " << c.drops << " send drops\n";
+  s << "  snapshots taken after their time (frame lateness and this handler's queue): mean "
+    << snapshot_delays_.mean() << " s, p99 " << snapshot_delays_.p99() << " s, max "
+    << snapshot_delays_.max() << " s\n";
   if (remote_) {
     const ReceiveCounters& r = remote_->counters();
     s << "DIS input " << input_ << ": " << r.datagrams << " datagrams, " << r.entity_states
@@ -633,21 +678,22 @@ std::string DisNetIO::console_report() const {
       s << "  " << inbox_drops_.load() << " datagrams dropped: more than " << kMaxInbox
         << " between two checks\n";
     }
-    // Which players came from the network, and how old their last PDU was at the end.
-    std::ostringstream ids;
+    // Which players came from the network (abbreviated: the summary JSON has each), and how
+    // old their last PDU was at the end.
+    std::vector<std::uint32_t> ids;
     std::size_t n = 0;
     double age_sum = 0.0;
     double age_max = 0.0;
     for (std::size_t slot = 0; slot < slot_player_ids_.size(); ++slot) {
       if (remote_->in_slot(slot) == nullptr) continue;
       const double age = last_time_s_ - remote_->last_receipt_s(slot);
-      ids << (n == 0 ? "" : " ") << slot_player_ids_[slot];
+      ids.push_back(slot_player_ids_[slot]);
       ++n;
       age_sum += age;
       age_max = std::max(age_max, age);
     }
     if (n > 0) {
-      s << "  networked players at the end (" << n << "): " << ids.str()
+      s << "  networked players at the end (" << n << "): " << id_list_text(std::move(ids))
         << "; age of their last PDU: mean " << age_sum / static_cast<double>(n) << " s, max "
         << age_max << " s\n";
     }
@@ -705,20 +751,20 @@ namespace {
 nlohmann::json error_json(std::uint64_t samples, double mean, double p99, double max) {
   return {{"samples", samples}, {"mean", mean}, {"p99", p99}, {"max", max}};
 }
-std::string entity_text(const dis::EntityId& id) {
-  return std::to_string(id.site) + ":" + std::to_string(id.application) + ":" +
-         std::to_string(id.entity);
-}
 }  // namespace
 
 std::string DisNetIO::summary_json() const {
   const DisNetCounters c = counters();
   nlohmann::json j;
   j["output"] = output_;
+  j["output_port"] = output_port_;
   j["input"] = input_;
   j["node"] = node_;
   j["nodes"] = nodes_;
   j["timestamps"] = absolute_timestamps_ ? "absolute" : "relative";
+  j["snapshot_delay_s"] = {{"mean", snapshot_delays_.mean()},
+                           {"p99", snapshot_delays_.p99()},
+                           {"max", snapshot_delays_.max()}};
   j["sent"] = {{"pdus", c.pdus},           {"bytes", c.bytes},         {"first", c.first},
                {"threshold", c.threshold}, {"heartbeat", c.heartbeat}, {"change", c.change},
                {"remove", c.remove},       {"drops", c.drops}};

@@ -92,6 +92,9 @@ DisOutput parse_dis_output(std::string_view text);
 // The udpin endpoint of a DIS input text (udp://HOST:PORT, udpin://HOST:PORT or HOST:PORT;
 // HOST a multicast group to join, or a local address, 0.0.0.0 for all), or an error.
 DisOutput parse_dis_input(std::string_view text);
+// Player ids for one line of a log: sorted, arithmetic runs of three or more as ranges
+// ("2, 100-104 step 2"), at most `max_items` items, then "...".
+std::string id_list_text(std::vector<std::uint32_t> ids, std::size_t max_items = 20);
 // "unicast", "broadcast" or "multicast" (IPv4 address classes; names count as unicast).
 std::string_view address_kind(const io::Endpoint& endpoint);
 
@@ -171,6 +174,9 @@ class DisNetIO final : public core::IoHandler {
   std::string summary_json() const;
   // The input's local port once bound (0 without input): for tests that bind port 0.
   std::uint16_t input_port() const;
+  // The local port the PDUs leave from, once open: the sender others (and our own input, when
+  // the PDUs loop back) see.
+  std::uint16_t output_port() const { return output_port_; }
   // After the run (main thread): what the input saw. Null without input.
   const RemoteEntities* remote_entities() const { return remote_.get(); }
 
@@ -223,7 +229,8 @@ class DisNetIO final : public core::IoHandler {
   int node_ = 1;
   int nodes_ = 1;
   double remote_timeout_s_ = 12.0;
-  double max_sender_rate_hz_ = 2000.0;
+  double max_entity_rate_hz_ = 100.0;
+  double max_sender_rate_hz_ = 100000.0;
   bool absolute_timestamps_ = false;
   edl::Location input_location_{};
 
@@ -232,10 +239,12 @@ class DisNetIO final : public core::IoHandler {
   EntitySettings settings_;
   SendThresholds thresholds_;
   io::Endpoint endpoint_;
+  std::uint16_t output_port_ = 0;
   std::vector<Entity> entities_;  // by snapshot index
   std::vector<std::uint32_t> ids_;
   double last_time_s_ = 0.0;
   std::uint32_t absolute_stamp_ = 1;  // of the snapshot being processed (absolute timestamps)
+  double last_stamp_utc_s_ = 0.0;     // its UTC time
   std::uint32_t request_id_ = 0;
   std::unique_ptr<io::IoService> io_;
   std::unique_ptr<io::Transport> transport_;
@@ -247,6 +256,7 @@ class DisNetIO final : public core::IoHandler {
   std::vector<std::uint32_t> slot_player_ids_;  // by slot: the player it fills
   std::vector<RemoteEvent> events_;
   WallClockMap clock_;
+  SeriesStats snapshot_delays_{1U << 16U};  // p99 from the first 65,536 (22 min at 50 Hz)
   std::mutex inbox_mutex_;
   std::vector<Arrived> inbox_;  // the I/O thread's, under inbox_mutex_
   std::vector<Arrived> taken_;  // the handler's

@@ -60,6 +60,20 @@ TEST(Output, RefusesWhatIsNoDestinationWithTheReason) {
   EXPECT_FALSE(parse_dis_output(""));
 }
 
+TEST(Output, PlayerIdListsAreAbbreviatedAsRanges) {
+  EXPECT_EQ(id_list_text({}), "");
+  EXPECT_EQ(id_list_text({7}), "7");
+  EXPECT_EQ(id_list_text({9, 7}), "7, 9");
+  EXPECT_EQ(id_list_text({4, 3, 5, 6, 10}), "3-6, 10");
+  // Node 1 of 2 sees a navigator and every other UAV of 4,000.
+  std::vector<std::uint32_t> federation{2};
+  for (std::uint32_t id = 100; id <= 4098; id += 2) federation.push_back(id);
+  EXPECT_EQ(id_list_text(federation), "2, 100-4098 step 2");
+  // No runs: the first items, then "...".
+  EXPECT_EQ(id_list_text({1, 2, 4, 8, 16, 32, 64}, 4), "1, 2, 4, 8, ...");
+  EXPECT_EQ(id_list_text({1, 2, 4, 8}, 4), "1, 2, 4, 8");
+}
+
 TEST(Scenario, ABadOutputIsAnErrorAtItsPlace) {
   const auto l = core::load_scenario_text(
       "( Station simulation: ( Simulation players: { } )\n"
@@ -203,11 +217,16 @@ TEST(Network, PlayersArriveOverLoopbackAndLeaveAtTheEnd) {
   ASSERT_EQ(removes.size(), 2U);
   EXPECT_EQ(removes[0].receiving_id.entity + removes[1].receiving_id.entity, 3);
   EXPECT_EQ(removes[0].originating_id, (dis::EntityId{5, 6, 0}));
-  EXPECT_EQ(d->console_report(),
-            "DIS to 127.0.0.1:" + std::to_string(rx.port()) + ": 8 PDUs, " +
-                std::to_string(c.bytes) +
+  EXPECT_NE(d->output_port(), 0);
+  const std::string report = d->console_report();
+  const std::size_t first_line = report.find('\n') + 1;
+  EXPECT_EQ(report.substr(0, first_line),
+            "DIS to 127.0.0.1:" + std::to_string(rx.port()) + " from port " +
+                std::to_string(d->output_port()) + ": 8 PDUs, " + std::to_string(c.bytes) +
                 " bytes (entity state: 2 first, 0 threshold, 4 heartbeat, 0 change; 2 remove "
                 "entity), 0 send drops\n");
+  EXPECT_TRUE(report.substr(first_line).starts_with("  snapshots taken after their time"))
+      << report;
 }
 
 // One DisNetIO fed snapshots by hand (as the handler thread would), sending to `output`.
