@@ -29,7 +29,10 @@ if(AERIE_BUILD_TESTS)
   add_test(NAME view.e2e.browser
            COMMAND ${AERIE_NODE_FOR_WEB} ${web}/test/e2e.mjs $<TARGET_FILE:aerie>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # One browser at a time: two software-WebGL chromiums on 2 cores slow each page enough to
+  # fail the replay's 4x check (2.92x seen in CI when they overlapped).
   set_tests_properties(view.e2e.browser PROPERTIES TIMEOUT 300 LABELS realtime
+                       RESOURCE_LOCK chromium
                        PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
   # A recording in the viewer needs `aerie replay` (the record module's command).
   if(EXISTS ${CMAKE_SOURCE_DIR}/apps/aerie/cmd_replay.cpp)
@@ -37,6 +40,7 @@ if(AERIE_BUILD_TESTS)
              COMMAND ${AERIE_NODE_FOR_WEB} ${web}/test/e2e-replay.mjs $<TARGET_FILE:aerie>
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(view.e2e.replay PROPERTIES TIMEOUT 300 LABELS realtime
+                         RESOURCE_LOCK chromium
                          PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
   endif()
 endif()
