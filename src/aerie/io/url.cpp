@@ -93,15 +93,16 @@ Digits leading_digits(std::string_view s, std::uint64_t cap) {
   return d;
 }
 
+// inet_pton reads a C string: a NUL inside would end the address early ("::\0..." is "::").
 bool is_ipv6(std::string_view s) {
-  if (s.size() >= INET6_ADDRSTRLEN) return false;
+  if (s.size() >= INET6_ADDRSTRLEN || s.find('\0') != std::string_view::npos) return false;
   const std::string z(s);
   std::array<unsigned char, 16> buf{};
   return inet_pton(AF_INET6, z.c_str(), buf.data()) == 1;
 }
 
 bool is_ipv4(std::string_view s) {
-  if (s.size() >= INET_ADDRSTRLEN) return false;
+  if (s.size() >= INET_ADDRSTRLEN || s.find('\0') != std::string_view::npos) return false;
   const std::string z(s);
   std::array<unsigned char, 4> buf{};
   return inet_pton(AF_INET, z.c_str(), buf.data()) == 1;

@@ -198,6 +198,19 @@ TEST(ParseUrl, BadHost) {
             "host name too long (300 characters, at most 253)");
 }
 
+// inet_pton stops at a NUL: "::" followed by NULs was taken for the address "::" (fuzz_io_url,
+// CI), which quoted the NULs twice into a message over the fuzzer's 400-character bound.
+TEST(ParseUrl, ANulInsideAnAddressIsNoAddress) {
+  const std::string nuls(43, '\0');
+  const std::string bare = "tcpin://::" + nuls + ":23";
+  const io::ParsedUrl p = io::parse_url(bare);
+  ASSERT_FALSE(p);
+  EXPECT_LE(p.error.size(), 400U) << p.error;
+  EXPECT_EQ(p.error.find("needs brackets"), std::string::npos) << p.error;
+  EXPECT_FALSE(io::parse_url("udpin://[::" + nuls + "]:14540"));
+  EXPECT_FALSE(io::parse_url(std::string("udpout://127.0.0.1\0:3000", 24)));
+}
+
 TEST(ParseUrl, TrailingGarbage) {
   EXPECT_EQ(error_of("udpin://0.0.0.0:14540/extra"),
             "trailing characters '/extra' after port 14540");
