@@ -13,6 +13,10 @@ endforeach()
 set_target_properties(aerie PROPERTIES ENABLE_EXPORTS ON)
 target_link_libraries(aerie PRIVATE ${CMAKE_DL_LIBS})
 install(TARGETS aerie RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Where the plot tools are when the executable is neither in its build tree nor installed
+# (tool_path.hpp): the install prefix's data folder, then this source tree.
+target_compile_definitions(aerie PRIVATE AERIE_APP_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aerie"
+  AERIE_APP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The command line as a user types it: each test runs the real binary through exit_code.sh,
 # which prints "exit code N" after the output, and matches the messages and the code.

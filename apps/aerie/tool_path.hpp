@@ -1,13 +1,22 @@
 #pragma once
 // Where the Python plot tools are: beside the source tree the executable was built in
-// (build/bin/aerie -> tools/), or installed (bin/aerie -> share/aerie/tools/). Header-only,
-// as the other helpers of the command line.
+// (build/bin/aerie -> tools/), or installed (bin/aerie -> share/aerie/tools/); failing both
+// (an executable copied elsewhere), in the data folders the aircraft are looked up in:
+// $AERIE_DATA_DIR, the install prefix's share/aerie, the source tree it was built from.
+// Header-only, as the other helpers of the command line.
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include <unistd.h>
+
+#ifndef AERIE_APP_INSTALL_DATA_DIR
+#define AERIE_APP_INSTALL_DATA_DIR ""
+#endif
+#ifndef AERIE_APP_SOURCE_DIR
+#define AERIE_APP_SOURCE_DIR ""
+#endif
 
 namespace aerie::app {
 
@@ -17,12 +26,19 @@ inline std::filesystem::path find_tool(const std::string& script, const char* en
   if (const char* given = std::getenv(env)) return given;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return {};
-  for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path();
-       dir = dir.parent_path()) {
-    for (const fs::path& c : {dir / "tools" / script, dir / "share/aerie/tools" / script}) {
-      if (fs::exists(c, ec)) return c;
+  if (!ec) {
+    for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path();
+         dir = dir.parent_path()) {
+      for (const fs::path& c : {dir / "tools" / script, dir / "share/aerie/tools" / script}) {
+        if (fs::exists(c, ec)) return c;
+      }
     }
+  }
+  const char* data_env = std::getenv("AERIE_DATA_DIR");
+  for (const char* dir : {data_env, AERIE_APP_INSTALL_DATA_DIR, AERIE_APP_SOURCE_DIR}) {
+    if (dir == nullptr || *dir == '\0') continue;
+    const fs::path c = fs::path(dir) / "tools" / script;
+    if (fs::exists(c, ec)) return c;
   }
   return {};
 }
