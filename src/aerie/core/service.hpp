@@ -10,6 +10,8 @@
 // background pass does it in before_background(), an explicit stage of the frame.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "aerie/core/snapshot.hpp"
 
@@ -31,6 +33,11 @@ class Service {
   // loop reports its links and counters here.
   virtual std::string summary_key() const { return {}; }
   virtual std::string summary_json() const { return {}; }
+  // What the service adds to the run's metrics (--metrics, an experiment's runs.csv): names
+  // (letters, digits, '_') and numbers, read after the last frame; none by default. Hardware
+  // in the loop reports its link losses here.
+  using Metric = std::pair<std::string, double>;
+  virtual std::vector<Metric> run_metrics() const { return {}; }
 };
 
 }  // namespace aerie::core

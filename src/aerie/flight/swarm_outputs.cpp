@@ -127,21 +127,31 @@ std::string SummaryWriter::write_metrics() const {
     values[name] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
   };
   for (const auto& [name, v] : summary_.metrics()) put(name, v);
-  for (const RunMetric* m : metrics_) {
-    for (const auto& [name, v] : m->values()) {
+  // A user's metrics and the services' (hardware in the loop): checked names, no clashes.
+  auto put_checked = [&values, &put](const std::string& source,
+                                     const std::vector<RunMetric::Value>& named) -> std::string {
+    for (const auto& [name, v] : named) {
       const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
       });
-      if (!word) {
-        return "metric " + std::string(m->type_name()) + ": '" + name +
-               "' is not a metric name (letters, digits and '_' only)";
-      }
-      if (values.contains(name)) {
-        return "metric " + std::string(m->type_name()) + ": '" + name +
-               "' is already a metric of this run";
+      if (!word || values.contains(name)) {
+        std::string why = "metric ";
+        why.append(source).append(": '").append(name);
+        return why.append(!word ? "' is not a metric name (letters, digits and '_' only)"
+                                : "' is already a metric of this run");
       }
       put(name, v);
     }
+    return {};
+  };
+  for (const RunMetric* m : metrics_) {
+    std::string e = put_checked(std::string(m->type_name()), m->values());
+    if (!e.empty()) return e;
+  }
+  for (const core::Service* service : services_) {
+    std::string e =
+        put_checked("of service '" + service->summary_key() + "'", service->run_metrics());
+    if (!e.empty()) return e;
   }
   const std::filesystem::path final_path(metrics_file_);
   std::filesystem::path part = final_path;

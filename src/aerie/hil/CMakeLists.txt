@@ -119,8 +119,8 @@ if(AERIE_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/apps/autopilot/CMakeLists.tx
     $<TARGET_FILE:aerie> $<TARGET_FILE:aerie-autopilot> ${out}_lockstep8 35582
     ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo4.epp -D HIL_COUNT=8)
   aerie_expect(hil.e2e_standin_killed_and_restarted 0
-    "link lost.*failsafe loiter.*link back.*flying, link connected.*1 link losses, 1 recoveries.*UAVs lost: 0"
-    env KILL_AFTER=5 RESTART_AFTER=1 ${e2e} ${out}_killed
+    "link lost.*failsafe loiter.*link back.*flying, link connected.*1 link losses, 1 recoveries.*UAVs lost: 0.*\"hil_link_losses\": ?1(\\.0)?[,}\n ].*\"hil_recoveries\": ?1(\\.0)?[,}\n ].*\"hil_uavs\": ?1(\\.0)?[,}\n ]"
+    env KILL_AFTER=5 RESTART_AFTER=1 METRICS=1 ${e2e} ${out}_killed
     "--link tcpout://127.0.0.1:35581 --command-link udpout://127.0.0.1:35681"
     --duration 14 -D HIL_LINK="tcpin://127.0.0.1:35581" -D HIL_COMMAND_LINK="udpin://127.0.0.1:35681"
     ${demo3})

@@ -88,6 +88,26 @@ std::string HilService::summary_json() const {
   return uavs.dump();
 }
 
+std::vector<core::Service::Metric> HilService::run_metrics() const {
+  if (enrolled_.empty()) return {};
+  std::uint64_t losses = 0;
+  std::uint64_t recoveries = 0;
+  std::uint64_t timeouts = 0;
+  double latency_max_ms = 0.0;
+  for (const PixhawkAP* ap : enrolled_) {
+    const HilCounters& c = ap->counters();
+    losses += c.link_losses;
+    recoveries += c.recoveries;
+    timeouts += c.lockstep_timeouts;
+    latency_max_ms = std::max(latency_max_ms, c.waypoint_latency_max_ms);
+  }
+  return {{"hil_uavs", static_cast<double>(enrolled_.size())},
+          {"hil_link_losses", static_cast<double>(losses)},
+          {"hil_recoveries", static_cast<double>(recoveries)},
+          {"hil_lockstep_timeouts", static_cast<double>(timeouts)},
+          {"hil_waypoint_latency_max_ms", latency_max_ms}};
+}
+
 std::string HilService::report() const {
   std::string out;
   for (const PixhawkAP* ap : enrolled_) out += ap->name() + ": " + ap->report_line() + "\n";

@@ -49,6 +49,9 @@ class HilService final : public core::Service {
   // The run summary's "hil" section: one object per HIL UAV.
   std::string summary_key() const override { return "hil"; }
   std::string summary_json() const override;
+  // hil_uavs, hil_link_losses, hil_recoveries, hil_lockstep_timeouts and
+  // hil_waypoint_latency_max_ms over every enrolled PixhawkAP; none without one.
+  std::vector<Metric> run_metrics() const override;
 
   // Any thread, no system call: the pump thread prints `line` (time-critical threads must not
   // write to the console themselves).

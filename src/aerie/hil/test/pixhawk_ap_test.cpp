@@ -305,6 +305,17 @@ TEST(PixhawkAP, LostPeerFailsOverAndRecovers) {
       << ap.report_line();
   EXPECT_EQ(ap.counters().recoveries, 1U);
   EXPECT_EQ(ap.counters().handovers, 2U);
+  // The run's metrics (an experiment's runs.csv) count the loss and the recovery.
+  const std::vector<core::Service::Metric> metrics = run->sim().service<HilService>().run_metrics();
+  const auto value = [&metrics](const std::string& name) {
+    for (const auto& [n, v] : metrics) {
+      if (n == name) return v;
+    }
+    return -1.0;
+  };
+  EXPECT_EQ(value("hil_uavs"), 1.0);
+  EXPECT_EQ(value("hil_link_losses"), 1.0);
+  EXPECT_EQ(value("hil_recoveries"), 1.0);
 }
 
 // A pseudo-terminal stands for a USB Pixhawk: the master side is the autopilot, the transport
