@@ -199,7 +199,8 @@ class AircraftModel final {
     double cg_agl_ft = 0.0;  // CG height above the terrain (h-sl when far above any terrain)
     double sink_fps = 0.0;   // fastest sink of a contact point touching the ground
   };
-  GroundCheck run_forces(AircraftState& s, const Kinematics& k, double dt) const;
+  // k from compute_inertial_kinematics(): the pass adds the local frame if it needs it.
+  GroundCheck run_forces(AircraftState& s, Kinematics& k, double dt) const;
 
   std::string name_;
   PropertyCatalog catalog_;

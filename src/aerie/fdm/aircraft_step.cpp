@@ -154,7 +154,7 @@ double AircraftModel::excess_power(const AircraftState& s, std::size_t i) const 
   return s.props[e.power_hp] * jsbsim::kHpToFtLbfPerSec - s.props[e.power_required];
 }
 
-AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kinematics& k,
+AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, Kinematics& k,
                                                      double dt) const {
   double* p = s.props.data();
   // The slots are the same constants for every model (model_slots.hpp): fixed offsets. The
@@ -169,6 +169,16 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
   const bool store_air_data = derived_stored_[static_cast<int>(DerivedGroup::kAirData)];
   const bool store_aero = derived_stored_[static_cast<int>(DerivedGroup::kAero)];
   const bool store_totals = derived_stored_[static_cast<int>(DerivedGroup::kTotals)];
+  // k comes without its local frame (Tl2b, vned: an Earth-model evaluation and a matrix product
+  // that most steps need not): it is added on the first use, the same bits as computed upfront.
+  bool has_local_frame = false;
+  auto local_frame = [&k, &has_local_frame]() -> const Kinematics& {
+    if (!has_local_frame) {
+      add_local_frame(k);
+      has_local_frame = true;
+    }
+    return k;
+  };
 
   // Inertial: J2 gravitation at the new position.
   const Vec3& gravity = k.gravity_ecef;
@@ -181,18 +191,22 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
   p[sl.sim_dt] = dt;
   // sqrt of the sum of squares rather than std::hypot: no overflow is possible here and it is
   // several times cheaper.
-  const double vg = std::sqrt(k.vned_fps.x * k.vned_fps.x + k.vned_fps.y * k.vned_fps.y);
+  auto ground_speed = [&local_frame] {
+    const Vec3& vned = local_frame().vned_fps;
+    return std::sqrt(vned.x * vned.x + vned.y * vned.y);
+  };
   if (store_kinematics) {
+    local_frame();
     p[late.sim_time] = eom.time_s;
     store(p, late.u, late.v, late.w, k.uvw_fps);
     store(p, late.p, late.q, late.r, k.pqr_rad_s);
     store(p, late.v_north, late.v_east, late.v_down, k.vned_fps);
     p[late.h_dot] = -k.vned_fps.z;
-    p[late.vg_fps] = vg;
+    p[late.vg_fps] = ground_speed();
     p[late.h_agl] = h_sl;
   }
   if (euler_read_) {
-    const Vec3 euler = euler_angles(k.tl2b);
+    const Vec3 euler = euler_angles(local_frame().tl2b);
     p[late.phi] = euler.x;
     p[late.theta] = euler.y;
     p[late.psi] = euler.z;
@@ -223,7 +237,13 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
   // Auxiliary: air-relative velocity, alpha, beta and their rates (with the previous step's
   // udot/wdot, as JSBSim), qbar, Mach.
   const Vec3 wind_ned{p[sl.wind_north], p[sl.wind_east], p[sl.wind_down]};
-  const Vec3 aero_uvw = k.uvw_fps - k.tl2b * wind_ned;
+  // Without wind, Tl2b * wind is a vector of (signed) zeros and x - 0 is x exactly for every x
+  // but a zero: then the air velocity is the velocity, without the local frame. (Tl2b is finite
+  // at every finite position but the Earth's centre; a step from any other fails as non-finite
+  // either way.)
+  const bool calm = wind_ned.x == 0.0 && wind_ned.y == 0.0 && wind_ned.z == 0.0 &&
+                    k.uvw_fps.x != 0.0 && k.uvw_fps.y != 0.0 && k.uvw_fps.z != 0.0;
+  const Vec3 aero_uvw = calm ? k.uvw_fps : k.uvw_fps - local_frame().tl2b * wind_ned;
   const Vec3 aero_pqr = k.pqr_rad_s;
   const Vec3& uvwdot = eom.uvw_dot;
   const double u2 = aero_uvw.x * aero_uvw.x, v2 = aero_uvw.y * aero_uvw.y,
@@ -285,7 +305,7 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
     p[late.mach_u] = aero_uvw.x / atm.sound_speed_fps;
     p[late.ve_kts] = std::sqrt(2.0 * qbar / atmosphere_.sea_level_density()) * kFpsToKts;
   }
-  if (gamma_read_) p[late.gamma] = std::atan2(-k.vned_fps.z, vg);
+  if (gamma_read_) p[late.gamma] = std::atan2(-local_frame().vned_fps.z, ground_speed());
   p[sl.p_aero] = aero_pqr.x;
   p[sl.q_aero] = aero_pqr.y;
   p[sl.r_aero] = aero_pqr.z;
@@ -396,7 +416,7 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
       GroundInputs gi;
       gi.uvw_fps = k.uvw_fps;
       gi.pqr_rad_s = k.pqr_rad_s;
-      gi.tl2b = k.tl2b;
+      gi.tl2b = local_frame().tl2b;
       gi.tb2l = k.tl2b.transposed();
       gi.alt_geod_ft = check.cg_agl_ft;
       gi.dt = dt;
@@ -430,7 +450,7 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, const Kin
 }
 
 void AircraftModel::evaluate(AircraftState& s) const {
-  const Kinematics k = compute_kinematics(s.eom);
+  Kinematics k = compute_inertial_kinematics(s.eom);
   run_forces(s, k, 0.0);
 }
 
@@ -455,7 +475,7 @@ void AircraftModel::initialize(AircraftState& s, const InitialState& ic) const {
 void AircraftModel::step(AircraftState& s, double dt) const {
   if (s.failed) return;
   propagate(s.eom, dt);
-  const Kinematics k = compute_kinematics(s.eom);
+  Kinematics k = compute_inertial_kinematics(s.eom);
   const GroundCheck ground = run_forces(s, k, dt);
   const EomState& e = s.eom;
   const double* p = s.props.data();

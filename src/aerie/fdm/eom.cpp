@@ -88,6 +88,19 @@ Mat3 times_z_rotation(const Mat3& a, double c, double s) {
 }  // namespace
 
 Kinematics compute_kinematics(const EomState& s) {
+  Kinematics k = compute_inertial_kinematics(s);
+  add_local_frame(k);
+  return k;
+}
+
+void add_local_frame(Kinematics& k) {
+  k.tl2ec = earth::local_to_ecef(k.ecef_ft, k.gravity_ecef);
+  // Tl2b = Tec2b * Tl2ec (= Ti2b * Tl2i).
+  k.tl2b = k.tec2b * k.tl2ec;
+  k.vned_fps = transposed_times(k.tl2b, k.uvw_fps);
+}
+
+Kinematics compute_inertial_kinematics(const EomState& s) {
   Kinematics k;
   const double c = std::cos(s.epa_rad);
   const double sn = std::sin(s.epa_rad);
@@ -99,16 +112,13 @@ Kinematics compute_kinematics(const EomState& s) {
   k.ecef_ft = {c * s.pos_eci_ft.x + sn * s.pos_eci_ft.y, -sn * s.pos_eci_ft.x + c * s.pos_eci_ft.y,
                s.pos_eci_ft.z};
   k.gravity_ecef = earth::gravity_j2(k.ecef_ft);
-  k.tl2ec = earth::local_to_ecef(k.ecef_ft, k.gravity_ecef);
   k.ti2b = s.q_eci_to_body.to_matrix();
-  // Tec2b = Ti2b * Tec2i; Tl2b = Tec2b * Tl2ec (= Ti2b * Tl2i).
+  // Tec2b = Ti2b * Tec2i.
   k.tec2b = times_z_rotation(k.ti2b, c, sn);
-  k.tl2b = k.tec2b * k.tl2ec;
   const double w = kEarthOmega.z;
   k.omega_body = {w * k.ti2b.m[0][2], w * k.ti2b.m[1][2], w * k.ti2b.m[2][2]};
   k.uvw_fps = k.ti2b * (s.vel_eci_fps - cross(kEarthOmega, s.pos_eci_ft));
   k.pqr_rad_s = s.pqr_eci_rad_s - k.omega_body;
-  k.vned_fps = transposed_times(k.tl2b, k.uvw_fps);
   return k;
 }
 

@@ -61,6 +61,12 @@ inline Vec3 transposed_times(const Mat3& a, const Vec3& v) {
 }
 
 Kinematics compute_kinematics(const EomState& s);
+// compute_kinematics() without the local frame (tl2ec, tl2b and vned_fps are left zero): what
+// every step needs. A step adds the local frame only when something reads it (add_local_frame).
+Kinematics compute_inertial_kinematics(const EomState& s);
+// The local frame of k from its position, gravity and Tec2b: the same bits as
+// compute_kinematics() gives.
+void add_local_frame(Kinematics& k);
 
 // Sets position, attitude and velocities from Earth-relative values (as FGPropagate::
 // SetInitialState), epa = 0. Derivatives and history are left zero.
