@@ -6,6 +6,10 @@ aerie_add_library(fdm
     atmosphere.cpp earth.cpp eom.cpp propulsion.cpp ground.cpp
     aircraft_load.cpp aircraft_step.cpp trim.cpp flight.cpp
   DEPS aerie_base pugixml::pugixml nlohmann_json::nlohmann_json)
+# -O3 for the flight model only (Release): 2.6 % fewer instructions a step under callgrind and
+# ~4 % less time in bench_fdm, the same bits (no FMA on x86-64 baseline, no fast-math). Not for
+# the whole tree: there -O3 raises false -Wrestrict/-Wstringop-overflow warnings in io/url.cpp.
+target_compile_options(aerie_fdm PRIVATE $<$<CONFIG:Release>:-O3>)
 
 # XML, properties, tables, functions and flight control
 aerie_add_test(aerie_fdm_fcs_tests
