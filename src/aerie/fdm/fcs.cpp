@@ -328,6 +328,90 @@ void FcsFunction::pass(double* p, double /*dt*/, bool /*trimming*/) const {
   finish(p, out);
 }
 
+namespace {
+
+// A flattened step's pass with the operations of its component's pass() (inputs as
+// Param::get, the gain and clip limits as the constants they are), for one shape of step.
+template <Step::Op kOp, std::size_t kInputs, bool kClip, std::size_t kOutputs>
+void flat_pass(const Step& s, double* p) {
+  using Op = Step::Op;
+  double out = 0.0;
+  if constexpr (kOp == Op::kSummer) {
+    for (std::size_t i = 0; i < kInputs; ++i) out += s.input_sign[i] * p[s.input[i]];
+    out += s.bias;
+  } else if constexpr (kOp == Op::kPureGain) {
+    out = s.gain * (s.input_sign[0] * p[s.input[0]]);
+  } else if constexpr (kOp == Op::kAeroScaleCentered) {
+    const double in = s.input_sign[0] * p[s.input[0]];
+    if (in == 0.0) {
+      out = 0.0;
+    } else if (in > 0) {
+      out = (in / s.in_max) * s.out_max;
+    } else {
+      out = (in / s.in_min) * s.out_min;
+    }
+    out *= s.gain;
+  } else {
+    static_assert(kOp == Op::kAeroScale);
+    const double in = s.input_sign[0] * p[s.input[0]];
+    out = s.out_min + ((in - s.in_min) / (s.in_max - s.in_min)) * (s.out_max - s.out_min);
+    out *= s.gain;
+  }
+  if constexpr (kClip) out = s.clip_to_min ? s.clip_min : constrain(s.clip_min, out, s.clip_max);
+  for (std::size_t i = 0; i < kOutputs; ++i) write_output(s.outputs[i], p, out);
+}
+
+template <Step::Op kOp, std::size_t kInputs, bool kClip>
+Step::Pass pass_for_outputs(std::size_t outputs) {
+  static_assert(Step::kMaxOutputs == 2);
+  if (outputs == 0) return &flat_pass<kOp, kInputs, kClip, 0>;
+  if (outputs == 1) return &flat_pass<kOp, kInputs, kClip, 1>;
+  return &flat_pass<kOp, kInputs, kClip, 2>;
+}
+
+template <Step::Op kOp, std::size_t kInputs>
+Step::Pass pass_for_clip(bool clip, std::size_t outputs) {
+  return clip ? pass_for_outputs<kOp, kInputs, true>(outputs)
+              : pass_for_outputs<kOp, kInputs, false>(outputs);
+}
+
+template <Step::Op kOp>
+Step::Pass pass_for_inputs(std::size_t inputs, bool clip, std::size_t outputs) {
+  static_assert(Step::kMaxInputs == 4);
+  if constexpr (kOp != Step::Op::kSummer) return pass_for_clip<kOp, 1>(clip, outputs);
+  switch (inputs) {
+    case 0:
+      return pass_for_clip<kOp, 0>(clip, outputs);
+    case 1:
+      return pass_for_clip<kOp, 1>(clip, outputs);
+    case 2:
+      return pass_for_clip<kOp, 2>(clip, outputs);
+    case 3:
+      return pass_for_clip<kOp, 3>(clip, outputs);
+    default:
+      return pass_for_clip<kOp, 4>(clip, outputs);
+  }
+}
+
+Step::Pass flat_pass_of(const Step& s) {
+  using Op = Step::Op;
+  switch (s.op) {
+    case Op::kGeneric:
+      return nullptr;
+    case Op::kSummer:
+      return pass_for_inputs<Op::kSummer>(s.input_count, s.clip, s.output_count);
+    case Op::kPureGain:
+      return pass_for_inputs<Op::kPureGain>(s.input_count, s.clip, s.output_count);
+    case Op::kAeroScaleCentered:
+      return pass_for_inputs<Op::kAeroScaleCentered>(s.input_count, s.clip, s.output_count);
+    case Op::kAeroScale:
+      return pass_for_inputs<Op::kAeroScale>(s.input_count, s.clip, s.output_count);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 Step flatten(const FcsComponent& c) {
   Step s;
   s.generic = &c;
@@ -380,6 +464,7 @@ Step flatten(const FcsComponent& c) {
     s.clip_max = basic->clip_max.value;
     s.clip_to_min = s.clip_max - s.clip_min < 0.0;
   }
+  s.pass = flat_pass_of(s);
   return s;
 }
 
@@ -423,44 +508,14 @@ namespace {
   }
 }
 
-// One step: the flattened families with the operations of their pass() (inputs as
-// Param::get, the gain and clip limits as the constants they are), the others by their pass().
+// One step: a flattened one by its compiled pass, the others by their component's pass().
 [[gnu::always_inline]] inline void run_step(const fcs::Step& s, double* p, double dt,
                                             bool trimming) {
-  using Op = fcs::Step::Op;
-  double out = 0.0;
-  switch (s.op) {
-    case Op::kGeneric:
-      run_component(*s.generic, p, dt, trimming);
-      return;
-    case Op::kSummer:
-      for (std::size_t i = 0; i < s.input_count; ++i) out += s.input_sign[i] * p[s.input[i]];
-      out += s.bias;
-      break;
-    case Op::kPureGain:
-      out = s.gain * (s.input_sign[0] * p[s.input[0]]);
-      break;
-    case Op::kAeroScaleCentered: {
-      const double in = s.input_sign[0] * p[s.input[0]];
-      if (in == 0.0) {
-        out = 0.0;
-      } else if (in > 0) {
-        out = (in / s.in_max) * s.out_max;
-      } else {
-        out = (in / s.in_min) * s.out_min;
-      }
-      out *= s.gain;
-      break;
-    }
-    case Op::kAeroScale: {
-      const double in = s.input_sign[0] * p[s.input[0]];
-      out = s.out_min + ((in - s.in_min) / (s.in_max - s.in_min)) * (s.out_max - s.out_min);
-      out *= s.gain;
-      break;
-    }
+  if (s.pass != nullptr) {
+    s.pass(s, p);
+    return;
   }
-  if (s.clip) out = s.clip_to_min ? s.clip_min : fcs::constrain(s.clip_min, out, s.clip_max);
-  for (std::size_t i = 0; i < s.output_count; ++i) fcs::write_output(s.outputs[i], p, out);
+  run_component(*s.generic, p, dt, trimming);
 }
 
 }  // namespace

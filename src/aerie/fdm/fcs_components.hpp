@@ -267,6 +267,10 @@ struct Step {
   double clip_min = 0.0, clip_max = 0.0;
   std::array<OutputSlot, kMaxOutputs> outputs{};
   const FcsComponent* generic = nullptr;
+  // The pass of a flattened step, compiled for its op, input and output counts and clip (no
+  // loops or tests on them at run time); null for kGeneric.
+  using Pass = void (*)(const Step&, double*);
+  Pass pass = nullptr;
 };
 
 // The step of a loaded component (defined in fcs.cpp).
