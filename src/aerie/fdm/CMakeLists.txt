@@ -9,7 +9,10 @@ aerie_add_library(fdm
 # -O3 for the flight model only (Release): 2.6 % fewer instructions a step under callgrind and
 # ~4 % less time in bench_fdm, the same bits (no FMA on x86-64 baseline, no fast-math). Not for
 # the whole tree: there -O3 raises false -Wrestrict/-Wstringop-overflow warnings in io/url.cpp.
-target_compile_options(aerie_fdm PRIVATE $<$<CONFIG:Release>:-O3>)
+# -fno-math-errno: nothing here reads errno after a math function, so a square root need not
+# test its argument and call libm to set it (54 instructions fewer a Rascal step); every result
+# is the same (sqrtsd either way, the same libm calls with the same arguments).
+target_compile_options(aerie_fdm PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno)
 
 # XML, properties, tables, functions and flight control
 aerie_add_test(aerie_fdm_fcs_tests
