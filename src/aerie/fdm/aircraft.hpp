@@ -201,6 +201,8 @@ class AircraftModel final {
   };
   // k from compute_inertial_kinematics(): the pass adds the local frame if it needs it.
   GroundCheck run_forces(AircraftState& s, Kinematics& k, double dt) const;
+  // step() with the caller's scratch kinematics (compute_inertial_kinematics).
+  void step(AircraftState& s, double dt, Kinematics& k) const;
 
   std::string name_;
   PropertyCatalog catalog_;

@@ -450,7 +450,8 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, Kinematic
 }
 
 void AircraftModel::evaluate(AircraftState& s) const {
-  Kinematics k = compute_inertial_kinematics(s.eom);
+  Kinematics k;
+  compute_inertial_kinematics(s.eom, k);
   run_forces(s, k, 0.0);
 }
 
@@ -473,9 +474,14 @@ void AircraftModel::initialize(AircraftState& s, const InitialState& ic) const {
 }
 
 void AircraftModel::step(AircraftState& s, double dt) const {
+  Kinematics k;
+  step(s, dt, k);
+}
+
+void AircraftModel::step(AircraftState& s, double dt, Kinematics& k) const {
   if (s.failed) return;
   propagate(s.eom, dt);
-  Kinematics k = compute_inertial_kinematics(s.eom);
+  compute_inertial_kinematics(s.eom, k);
   const GroundCheck ground = run_forces(s, k, dt);
   const EomState& e = s.eom;
   const double* p = s.props.data();
@@ -528,7 +534,8 @@ std::string_view describe(Failure f) {
 }
 
 void AircraftModel::step_all(std::span<AircraftState> aircraft, double dt) const {
-  for (AircraftState& s : aircraft) step(s, dt);
+  Kinematics k;  // one for the fleet: a step overwrites what it reads (no zeroing per aircraft)
+  for (AircraftState& s : aircraft) step(s, dt, k);
 }
 
 FlightData AircraftModel::data(const AircraftState& s) const {

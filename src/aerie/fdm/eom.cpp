@@ -88,7 +88,8 @@ Mat3 times_z_rotation(const Mat3& a, double c, double s) {
 }  // namespace
 
 Kinematics compute_kinematics(const EomState& s) {
-  Kinematics k = compute_inertial_kinematics(s);
+  Kinematics k;
+  compute_inertial_kinematics(s, k);
   add_local_frame(k);
   return k;
 }
@@ -100,8 +101,7 @@ void add_local_frame(Kinematics& k) {
   k.vned_fps = transposed_times(k.tl2b, k.uvw_fps);
 }
 
-Kinematics compute_inertial_kinematics(const EomState& s) {
-  Kinematics k;
+void compute_inertial_kinematics(const EomState& s, Kinematics& k) {
   const double c = std::cos(s.epa_rad);
   const double sn = std::sin(s.epa_rad);
   k.ti2ec.m[0][0] = c;
@@ -119,7 +119,6 @@ Kinematics compute_inertial_kinematics(const EomState& s) {
   k.omega_body = {w * k.ti2b.m[0][2], w * k.ti2b.m[1][2], w * k.ti2b.m[2][2]};
   k.uvw_fps = k.ti2b * (s.vel_eci_fps - cross(kEarthOmega, s.pos_eci_ft));
   k.pqr_rad_s = s.pqr_eci_rad_s - k.omega_body;
-  return k;
 }
 
 void set_initial_state(EomState& s, const Vec3& ecef_ft, double phi, double theta, double psi,

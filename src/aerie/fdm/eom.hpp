@@ -61,9 +61,12 @@ inline Vec3 transposed_times(const Mat3& a, const Vec3& v) {
 }
 
 Kinematics compute_kinematics(const EomState& s);
-// compute_kinematics() without the local frame (tl2ec, tl2b and vned_fps are left zero): what
-// every step needs. A step adds the local frame only when something reads it (add_local_frame).
-Kinematics compute_inertial_kinematics(const EomState& s);
+// compute_kinematics() without the local frame, into k: what every step needs. A step adds the
+// local frame only when something reads it (add_local_frame); until then tl2ec, tl2b and
+// vned_fps keep what they held. The zeros of ti2ec are not written: k is a Kinematics only this
+// function and add_local_frame() have written to (a step_all() reuses one for the whole fleet
+// rather than zeroing a new one for each aircraft).
+void compute_inertial_kinematics(const EomState& s, Kinematics& k);
 // The local frame of k from its position, gravity and Tec2b: the same bits as
 // compute_kinematics() gives.
 void add_local_frame(Kinematics& k);
