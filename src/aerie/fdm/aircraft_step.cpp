@@ -182,8 +182,8 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, Kinematic
 
   // Inertial: J2 gravitation at the new position.
   const Vec3& gravity = k.gravity_ecef;
-  const double radius = norm(k.ecef_ft);
-  const double sin_lat_gc = k.ecef_ft.z / radius;
+  const double radius = k.radius_ft;
+  const double sin_lat_gc = k.sin_lat_gc;
   const double sea_level_radius =
       earth::kSemiMajor_ft / std::sqrt(1.0 + earth::kE2 * sin_lat_gc * sin_lat_gc / earth::kEc2);
   const double h_sl = radius - sea_level_radius;

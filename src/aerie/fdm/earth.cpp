@@ -36,7 +36,10 @@ Fukushima fukushima(const Vec3& p) {
 
 Vec3 gravity_j2(const Vec3& p) {
   const double r = norm(p);
-  const double sin_lat = p.z / r;
+  return gravity_j2(p, r, p.z / r);
+}
+
+Vec3 gravity_j2(const Vec3& p, double r, double sin_lat) {
   const double adivr = kSemiMajor_ft / r;
   const double pre_common = 1.5 * kJ2 * adivr * adivr;
   const double xy = 1.0 - 5.0 * sin_lat * sin_lat;

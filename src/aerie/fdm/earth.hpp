@@ -21,6 +21,9 @@ inline constexpr double kC = kSemiMajor_ft * kE2;
 
 // J2 gravitational acceleration (ft/s^2) in ECEF at an ECEF position (ft).
 Vec3 gravity_j2(const Vec3& ecef_ft);
+// The same with the position's radius norm(ecef_ft) and sine of the geocentric latitude
+// ecef_ft.z / radius already computed (a step needs both for h-sl too).
+Vec3 gravity_j2(const Vec3& ecef_ft, double radius_ft, double sin_lat_gc);
 
 // Geodetic latitude (rad) and height above the ellipsoid (ft) of an ECEF point.
 struct GeodeticPoint {

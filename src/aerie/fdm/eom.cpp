@@ -111,7 +111,9 @@ void compute_inertial_kinematics(const EomState& s, Kinematics& k) {
   k.ti2ec.m[2][2] = 1.0;
   k.ecef_ft = {c * s.pos_eci_ft.x + sn * s.pos_eci_ft.y, -sn * s.pos_eci_ft.x + c * s.pos_eci_ft.y,
                s.pos_eci_ft.z};
-  k.gravity_ecef = earth::gravity_j2(k.ecef_ft);
+  k.radius_ft = norm(k.ecef_ft);
+  k.sin_lat_gc = k.ecef_ft.z / k.radius_ft;
+  k.gravity_ecef = earth::gravity_j2(k.ecef_ft, k.radius_ft, k.sin_lat_gc);
   k.ti2b = s.q_eci_to_body.to_matrix();
   // Tec2b = Ti2b * Tec2i.
   k.tec2b = times_z_rotation(k.ti2b, c, sn);

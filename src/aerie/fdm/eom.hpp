@@ -42,12 +42,14 @@ struct Kinematics {
   Mat3 tl2ec;  // local NED -> ECEF
   Mat3 ti2b;
   Mat3 tl2b;
-  Mat3 tec2b;         // (ECEF->local and body->ECEF are not needed by a step: not computed)
-  Vec3 uvw_fps;       // velocity relative to ECEF, body axes
-  Vec3 pqr_rad_s;     // body rates relative to ECEF
-  Vec3 vned_fps;      // velocity relative to ECEF in the local frame
-  Vec3 omega_body;    // Earth rate in body axes
-  Vec3 gravity_ecef;  // J2 gravitation at the position (ft/s^2)
+  Mat3 tec2b;               // (ECEF->local and body->ECEF are not needed by a step: not computed)
+  Vec3 uvw_fps;             // velocity relative to ECEF, body axes
+  Vec3 pqr_rad_s;           // body rates relative to ECEF
+  Vec3 vned_fps;            // velocity relative to ECEF in the local frame
+  Vec3 omega_body;          // Earth rate in body axes
+  Vec3 gravity_ecef;        // J2 gravitation at the position (ft/s^2)
+  double radius_ft = 0.0;   // norm(ecef_ft)
+  double sin_lat_gc = 0.0;  // ecef_ft.z / radius_ft: sine of the geocentric latitude
 };
 
 inline constexpr Vec3 kEarthOmega{0.0, 0.0, earth::kRotationRate_rad_s};
