@@ -103,6 +103,34 @@ TEST(Eom, InitialStateRoundTrip) {
   EXPECT_NEAR(k.pqr_rad_s.z, 0.03, 1e-15);
 }
 
+// A step fills a Kinematics that the fleet's previous aircraft used (step_all) and adds the
+// local frame only on demand: that must be every bit of compute_kinematics() of the state.
+TEST(Eom, ReusedInertialKinematicsWithTheLocalFrameAreComputeKinematicsBitForBit) {
+  EomState previous, s;
+  set_initial_state(previous, earth::from_geodetic_msl(-20.0 * kD2R, 140.0 * kD2R, 300.0), -0.5,
+                    0.3, 4.0, {30.0, -1.0, 7.0}, {-0.2, 0.1, 0.05});
+  previous.epa_rad = 2.0;
+  set_initial_state(s, earth::from_geodetic_msl(39.0 * kD2R, -105.0 * kD2R, 5000.0), 0.1, -0.2, 1.0,
+                    {80.0, 2.0, -3.0}, {0.01, -0.02, 0.03});
+  s.epa_rad = 0.7;
+  const Kinematics expected = compute_kinematics(s);
+  Kinematics reused = compute_kinematics(previous);
+  compute_inertial_kinematics(s, reused);
+  add_local_frame(reused);
+  static_assert(sizeof(Kinematics) % sizeof(double) == 0);
+  const auto* a = reinterpret_cast<const double*>(&expected);
+  const auto* b = reinterpret_cast<const double*>(&reused);
+  for (std::size_t i = 0; i < sizeof(Kinematics) / sizeof(double); ++i) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a[i]), std::bit_cast<std::uint64_t>(b[i]))
+        << "double " << i << " of Kinematics";
+  }
+  const Vec3 g = earth::gravity_j2(expected.ecef_ft);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(g.x),
+            std::bit_cast<std::uint64_t>(expected.gravity_ecef.x));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(g.z),
+            std::bit_cast<std::uint64_t>(expected.gravity_ecef.z));
+}
+
 TEST(Eom, AdamsBashforthIntegratesPolynomialsExactly) {
   // With a constant inertial acceleration a, AB2 gives v exactly and AB3 the position exactly
   // once the history holds the true past values.
