@@ -6,9 +6,9 @@ aerie_add_library(fdm
     atmosphere.cpp earth.cpp eom.cpp propulsion.cpp ground.cpp
     aircraft_load.cpp aircraft_step.cpp trim.cpp flight.cpp
   DEPS aerie_base pugixml::pugixml nlohmann_json::nlohmann_json)
-# -O3 for the flight model only (Release): 2.6 % fewer instructions a step under callgrind and
-# ~4 % less time in bench_fdm, the same bits (no FMA on x86-64 baseline, no fast-math). Not for
-# the whole tree: there -O3 raises false -Wrestrict/-Wstringop-overflow warnings in io/url.cpp.
+# -O3 for the flight model only (Release): 2.6 % fewer instructions a Rascal step under
+# callgrind (docs/fdm.md), the same bits (no FMA on x86-64 baseline, no fast-math). Not for the
+# whole tree: there -O3 raises false -Wrestrict/-Wstringop-overflow warnings in io/url.cpp.
 # -fno-math-errno: nothing here reads errno after a math function, so a square root need not
 # test its argument and call libm to set it (54 instructions fewer a Rascal step); every result
 # is the same (sqrtsd either way, the same libm calls with the same arguments).
