@@ -42,12 +42,14 @@ struct Kinematics {
   Mat3 tl2ec;  // local NED -> ECEF
   Mat3 ti2b;
   Mat3 tl2b;
-  Mat3 tec2b;         // (ECEF->local and body->ECEF are not needed by a step: not computed)
-  Vec3 uvw_fps;       // velocity relative to ECEF, body axes
-  Vec3 pqr_rad_s;     // body rates relative to ECEF
-  Vec3 vned_fps;      // velocity relative to ECEF in the local frame
-  Vec3 omega_body;    // Earth rate in body axes
-  Vec3 gravity_ecef;  // J2 gravitation at the position (ft/s^2)
+  Mat3 tec2b;               // (ECEF->local and body->ECEF are not needed by a step: not computed)
+  Vec3 uvw_fps;             // velocity relative to ECEF, body axes
+  Vec3 pqr_rad_s;           // body rates relative to ECEF
+  Vec3 vned_fps;            // velocity relative to ECEF in the local frame
+  Vec3 omega_body;          // Earth rate in body axes
+  Vec3 gravity_ecef;        // J2 gravitation at the position (ft/s^2)
+  double radius_ft = 0.0;   // norm(ecef_ft)
+  double sin_lat_gc = 0.0;  // ecef_ft.z / radius_ft: sine of the geocentric latitude
 };
 
 inline constexpr Vec3 kEarthOmega{0.0, 0.0, earth::kRotationRate_rad_s};
@@ -61,6 +63,15 @@ inline Vec3 transposed_times(const Mat3& a, const Vec3& v) {
 }
 
 Kinematics compute_kinematics(const EomState& s);
+// compute_kinematics() without the local frame, into k: what every step needs. A step adds the
+// local frame only when something reads it (add_local_frame); until then tl2ec, tl2b and
+// vned_fps keep what they held. The zeros of ti2ec are not written: k is a Kinematics only this
+// function and add_local_frame() have written to (a step_all() reuses one for the whole fleet
+// rather than zeroing a new one for each aircraft).
+void compute_inertial_kinematics(const EomState& s, Kinematics& k);
+// The local frame of k from its position, gravity and Tec2b: the same bits as
+// compute_kinematics() gives.
+void add_local_frame(Kinematics& k);
 
 // Sets position, attitude and velocities from Earth-relative values (as FGPropagate::
 // SetInitialState), epa = 0. Derivatives and history are left zero.
