@@ -5,10 +5,11 @@
 // the simulation's reference point) or initLatitude / initLongitude, initAlt, initHeading,
 // initVelocity, and `systems`, the list of systems it owns.
 //
-// Every frame the scheduler calls step_tc(ctx), which applies nothing itself and calls the
-// virtual update_tc(ctx). The base update_tc runs the player's systems in order and then moves
-// the player at constant velocity along its heading in the reference point's tangent plane.
-// Derived players (e.g. a UAV whose flight model system writes the state) override update_tc.
+// Every frame the scheduler runs the player's time-critical step (step_tc, in stages: see
+// tc_stages), which applies nothing itself and calls the virtual update_tc(ctx). The base
+// update_tc runs the player's systems in order and then moves the player at constant velocity
+// along its heading in the reference point's tangent plane. Derived players (e.g. a UAV whose
+// flight model system writes the state) override update_tc, or split it in stages.
 // A player writes only its own state(); other players are seen through ctx.previous.
 
 #include <cstddef>
@@ -96,14 +97,26 @@ class Player : public Component {
   // How the views name it: its label in the scenario (`uav7:`), else its type and id.
   std::string callsign() const;
 
-  // The scheduler's entry point for frame k.
+  // Frame k's time-critical step: every stage (below) in order.
   void step_tc(const FrameContext& ctx) {
+    const unsigned stages = tc_stages();
+    for (unsigned stage = 0; stage < stages; ++stage) step_tc_stage(ctx, stage, stages);
+  }
+  // The step in stages, for the scheduler: it runs stage s of every player of a claimed chunk
+  // before stage s + 1 of any (scheduler.hpp), so that each stage's code and the data its
+  // players share (a flight model's tables) stay in the caches from one player to the next,
+  // instead of being evicted by the other stages' at every player. Results do not change:
+  // a player's stages still run in order, and it reads other players only in ctx.previous.
+  // 1 for a player fed from elsewhere, else update_tc_stages(); fixed after reset.
+  unsigned tc_stages() const { return state_source_ != nullptr ? 1U : update_tc_stages(); }
+  // Stage `stage` of `stages` (== tc_stages()); the last one stamps the state's time.
+  void step_tc_stage(const FrameContext& ctx, unsigned stage, unsigned stages) {
     if (state_source_ != nullptr) {
       state_source_->update_state(ctx, state_);
     } else {
-      update_tc(ctx);
+      update_tc_stage(ctx, stage);
     }
-    state_.time_s = ctx.time_s;
+    if (stage + 1 == stages) state_.time_s = ctx.time_s;
   }
   // Adds the memory step_tc touches every frame (hot_memory.hpp), after reset: the scheduler
   // prefetches the next player's while one runs. The default: the Player part of the object
@@ -124,6 +137,11 @@ class Player : public Component {
  protected:
   // One frame of time-critical work; see the file comment.
   virtual void update_tc(const FrameContext& ctx);
+  // The same work in stages (see tc_stages): a player that splits it returns how many
+  // stages (1 to 255) and runs stage s in update_tc_stage(ctx, s). The default: one stage,
+  // update_tc.
+  virtual unsigned update_tc_stages() const { return 1; }
+  virtual void update_tc_stage(const FrameContext& ctx, unsigned /*stage*/) { update_tc(ctx); }
   void update_systems_tc(const FrameContext& ctx) {
     for (System* s : tc_systems_) s->update_tc(ctx);
   }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -74,6 +75,9 @@ FrameScheduler::FrameScheduler(Simulation& sim, std::vector<Player*> players, un
   if (const char* chunk = std::getenv("AERIE_CLAIM_CHUNK")) {
     claim_chunk_ = std::strtoull(chunk, nullptr, 10);
   }
+  if (const char* staged = std::getenv("AERIE_TC_STAGED")) {
+    staged_ = std::strtoull(staged, nullptr, 10) != 0;
+  }
   if (const char* every = std::getenv("AERIE_PHASE_SAMPLE_EVERY")) {
     phase_every_ = std::strtoull(every, nullptr, 10);
   }
@@ -105,6 +109,20 @@ void FrameScheduler::collect_hot_memory() {
     hot_regions_.insert(hot_regions_.end(), hot.regions().begin(), hot.regions().end());
   }
   hot_begin_.push_back(static_cast<std::uint32_t>(hot_regions_.size()));
+}
+
+void FrameScheduler::collect_stages() {
+  stages_.resize(players_.size());
+  max_stages_ = 1;
+  for (std::size_t i = 0; i < players_.size(); ++i) {
+    const unsigned n = players_[i]->tc_stages();
+    if (n < 1 || n > std::numeric_limits<std::uint8_t>::max()) {
+      throw std::logic_error("player " + std::to_string(players_[i]->id()) + ": " +
+                             std::to_string(n) + " time-critical stages (1 to 255)");
+    }
+    stages_[i] = static_cast<std::uint8_t>(n);
+    max_stages_ = std::max(max_stages_, n);
+  }
 }
 
 void FrameScheduler::drop_details() {
@@ -204,6 +222,7 @@ FrameScheduler::Timing FrameScheduler::run_frame(Clock& clock) {
         std::count_if(players_.begin(), players_.end(),
                       [](const Player* p) { return p->needs_fixed_tc_worker(); }));
     collect_hot_memory();
+    collect_stages();
     first_frame_prepared_ = true;
   }
   buffers_[1 - published_].stamp(frame_, time_s_);
@@ -276,22 +295,40 @@ void FrameScheduler::run_players(const FrameContext& ctx, std::size_t begin, std
   PlayerState* out = write.data();
   const bool details = write.detail_size() > 0;
   const auto w16 = static_cast<std::uint16_t>(ctx.worker);
-  for (std::size_t i = begin; i < end; ++i) {
-    // The player prefetch_ahead_ places on (within this range: the players past it may be
-    // another worker's) comes from memory while this one runs.
-    if (prefetch_ahead_ > 0 && prefetch_ahead_ < end - i) {
-      const std::size_t next = i + prefetch_ahead_;
-      for (std::uint32_t r = hot_begin_[next]; r < hot_begin_[next + 1]; ++r) {
-        prefetch_region(hot_regions_[r]);
+  const unsigned passes = staged_ ? max_stages_ : 1;
+  // Stage by stage over blocks of a claim chunk's size: a whole range (one worker, the fixed
+  // split) would have its first stage's data evicted before its second stage came back to it.
+  const std::size_t block =
+      passes > 1 ? (claim_chunk_ > 0 ? claim_chunk_ : kClaimChunk) : end - begin;
+  for (std::size_t block_begin = begin; block_begin < end; block_begin += block) {
+    const std::size_t block_end = std::min(end, block_begin + block);
+    for (unsigned pass = 0; pass < passes; ++pass) {
+      const bool last_pass = pass + 1 == passes;
+      for (std::size_t i = block_begin; i < block_end; ++i) {
+        // The player prefetch_ahead_ places on (within this range: the players past it may be
+        // another worker's) comes from memory while this one runs. In the first pass only:
+        // the later ones find a block's data in the outer caches, where the first left it,
+        // and prefetching it again cost more than it saved (docs/swarm.md).
+        if (pass == 0 && prefetch_ahead_ > 0 && prefetch_ahead_ < end - i) {
+          const std::size_t next = i + prefetch_ahead_;
+          for (std::uint32_t r = hot_begin_[next]; r < hot_begin_[next + 1]; ++r) {
+            prefetch_region(hot_regions_[r]);
+          }
+        }
+        Player* p = players_[i];
+        if (!staged_) {
+          p->step_tc(ctx);
+        } else if (pass < stages_[i]) {
+          p->step_tc_stage(ctx, pass, stages_[i]);
+        }
+        if (!last_pass) continue;
+        if (laps != nullptr) laps->lap(phases::kPublish);
+        out[i] = p->state();
+        if (details) p->write_detail(write.detail_data(i));
+        worker_of_player_[i] = w16;
+        if (laps != nullptr) laps->lap(phases::kOther);
       }
     }
-    Player* p = players_[i];
-    p->step_tc(ctx);
-    if (laps != nullptr) laps->lap(phases::kPublish);
-    out[i] = p->state();
-    if (details) p->write_detail(write.detail_data(i));
-    worker_of_player_[i] = w16;
-    if (laps != nullptr) laps->lap(phases::kOther);
   }
 }
 

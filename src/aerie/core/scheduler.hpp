@@ -15,7 +15,11 @@
 //      (its thread woken late, its core busy) simply claims fewer: nobody waits for it.
 //      The fixed split instead (worker w runs the w-th of N contiguous shares, by index) when
 //      some player needs_fixed_tc_worker() (player.hpp; asked once, at the first frame), or
-//      with claim chunk 0;
+//      with claim chunk 0. A worker runs its players stage by stage (Player::tc_stages):
+//      stage 0 of every player of the chunk (or range), then stage 1, ..., and copies each
+//      player's state after its last stage, so that a stage's code and shared data stay in
+//      the caches across the chunk (a UAV: its autopilot, then its flight model); with
+//      set_staged(false) (AERIE_TC_STAGED=0) it runs every stage of a player before the next;
 //   4. without background threads: the background work of frame k runs on the TC workers.
 // While a worker runs a player it prefetches the hot memory (hot_memory.hpp) of the player
 // AERIE_PREFETCH_AHEAD (default 1; 0: off) places on in its chunk, listed once at the first
@@ -94,6 +98,10 @@ class FrameScheduler final {
   static constexpr std::size_t kClaimChunk = 32;
   std::size_t claim_chunk() const { return claim_chunk_; }
   void set_claim_chunk(std::size_t players) { claim_chunk_ = players; }
+  // Whether workers run their players stage by stage (the default; see the file comment:
+  // the results are the same either way); between frames, main thread.
+  bool staged() const { return staged_; }
+  void set_staged(bool staged) { staged_ = staged; }
   // Whether the TC pass runs the fixed split (from the first frame on; see the file comment).
   bool fixed_split() const { return claim_chunk_ == 0 || fixed_players_ > 0; }
   // Players that asked for a fixed worker (counted at the first frame).
@@ -114,8 +122,10 @@ class FrameScheduler final {
   PhaseSummary phase_summary() const { return phase_samples_.summarize(phase_every_); }
 
  private:
-  // Lists every player's hot memory (hot_regions_), at the first frame.
+  // Lists every player's hot memory (hot_regions_) and stage count (stages_), at the first
+  // frame.
   void collect_hot_memory();
+  void collect_stages();
   struct BgItem {
     System* system;
   };
@@ -128,7 +138,8 @@ class FrameScheduler final {
   static void tc_job(void* self, unsigned worker);
   static void bg_job(void* self, unsigned worker);
   void run_tc(unsigned worker);
-  // Runs players [begin, end) on `worker`: step, publish, record; prefetches within the range.
+  // Runs players [begin, end) on `worker` stage by stage: step, publish, record; prefetches
+  // within the range.
   void run_players(const FrameContext& ctx, std::size_t begin, std::size_t end, PhaseLaps* laps);
   void run_bg(unsigned worker, unsigned workers);
   bool any_background_due(std::uint64_t k) const;
@@ -140,6 +151,9 @@ class FrameScheduler final {
   std::vector<MemoryRegion> hot_regions_;
   std::vector<std::uint32_t> hot_begin_;
   std::size_t prefetch_ahead_ = 1;
+  std::vector<std::uint8_t> stages_;  // by player: tc_stages()
+  unsigned max_stages_ = 1;
+  bool staged_ = true;
   std::size_t claim_chunk_ = kClaimChunk;
   std::size_t fixed_players_ = 0;
   bool first_frame_prepared_ = false;

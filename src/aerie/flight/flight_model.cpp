@@ -136,12 +136,26 @@ void FlightModel::command(const ActuatorCommands& c) {
 }
 
 void FlightModel::update_tc(const core::FrameContext& ctx) {
+  start_frame(ctx, true);
+}
+
+void FlightModel::advance_tc(const core::FrameContext& ctx) {
+  start_frame(ctx, step_observer_ != nullptr);
+}
+
+void FlightModel::start_frame(const core::FrameContext& ctx, bool publish_at_end) {
   step_held_ = false;
   if (!model_ || state_.failed) return;
   // Frame k ends at t_k = k / frameRate; step until the engine's time reaches it.
   frame_end_s_ = ctx.time_s;
   fresh_ = true;  // vehicle_ holds the state the first step starts from
-  (void)run_steps();
+  (void)run_steps(publish_at_end);
+}
+
+void FlightModel::publish_tc() {
+  if (!publish_pending_) return;
+  publish_pending_ = false;
+  publish();
 }
 
 bool FlightModel::continue_steps() {
@@ -156,7 +170,7 @@ bool FlightModel::continue_steps() {
   return run_steps();
 }
 
-bool FlightModel::run_steps() {
+bool FlightModel::run_steps(bool publish_at_end) {
   const double dt = 1.0 / rate_hz_;
   while (static_cast<double>(steps_) * dt + step_lag_s_ < frame_end_s_ - 1e-9) {
     if (step_observer_ != nullptr) {
@@ -171,7 +185,11 @@ bool FlightModel::run_steps() {
     ++steps_;
     if (state_.failed) break;
   }
-  publish();
+  if (publish_at_end) {
+    publish();
+  } else {
+    publish_pending_ = true;
+  }
   return true;
 }
 

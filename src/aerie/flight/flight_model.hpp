@@ -43,6 +43,10 @@ class FlightModel final : public VehicleDynamics {
   void reset(core::Simulation& sim) override;
   void update_tc(const core::FrameContext& ctx) override;
   bool continue_steps() override;
+  // With a step observer, advance_tc is update_tc (each step is published for the observer)
+  // and publish_tc does nothing.
+  void advance_tc(const core::FrameContext& ctx) override;
+  void publish_tc() override;
   // This object and the engine's property array (its per-aircraft state beside the EOM).
   void hot_memory(core::HotMemory& out) const override;
 
@@ -68,8 +72,11 @@ class FlightModel final : public VehicleDynamics {
 
  private:
   void publish();
-  // Steps until frame_end_s_ or until the observer holds a step; true when done.
-  bool run_steps();
+  // Frame k's steps (update_tc, advance_tc).
+  void start_frame(const core::FrameContext& ctx, bool publish_at_end);
+  // Steps until frame_end_s_ or until the observer holds a step; true when done. Publishes
+  // at the end unless `publish_at_end` is false (then publish_pending_ says it is due).
+  bool run_steps(bool publish_at_end = true);
 
   enum class StepPhase : std::uint8_t { Auto, Aligned, Spread };
 
@@ -87,8 +94,9 @@ class FlightModel final : public VehicleDynamics {
   ActuatorCommands trim_commands_;
   double trim_pitch_rad_ = 0.0;
   std::uint64_t steps_ = 0;
-  double frame_end_s_ = 0.0;  // the frame being stepped ends here
-  bool fresh_ = true;         // vehicle_ holds the state the next step starts from
+  double frame_end_s_ = 0.0;      // the frame being stepped ends here
+  bool fresh_ = true;             // vehicle_ holds the state the next step starts from
+  bool publish_pending_ = false;  // advance_tc stepped: publish_tc publishes
 };
 
 }  // namespace aerie::flight

@@ -95,6 +95,22 @@ void UAV::hot_memory(core::HotMemory& out) const {
 }
 
 bool UAV::begin_tc(const core::FrameContext& ctx) {
+  run_before_dynamics(ctx);
+  advance_dynamics(ctx);
+  return finish_dynamics(ctx);
+}
+
+void UAV::update_tc_stage(const core::FrameContext& ctx, unsigned stage) {
+  if (stage == 0) {
+    run_before_dynamics(ctx);
+  } else if (stage == 1) {
+    advance_dynamics(ctx);
+  } else {
+    (void)finish_dynamics(ctx);
+  }
+}
+
+void UAV::run_before_dynamics(const core::FrameContext& ctx) {
   if (nav_ != nullptr && pilot_ != nullptr && (oca_ == nullptr || !oca_->has_waypoint())) {
     nav_->steer(state(), *pilot_);
   }
@@ -105,13 +121,24 @@ bool UAV::begin_tc(const core::FrameContext& ctx) {
     core::lap(core::phases::kOther);
   }
   if (oca_ != nullptr) oca_->update_tc(ctx);
+}
+
+void UAV::advance_dynamics(const core::FrameContext& ctx) {
   if (dynamics_ != nullptr) {
     core::lap(kDynamicsPhase);
-    dynamics_->update_tc(ctx);
+    dynamics_->advance_tc(ctx);
     core::lap(core::phases::kOther);
-    if (dynamics_->step_held()) return false;
   } else {
     integrate_constant_velocity(ctx.dt_s);
+  }
+}
+
+bool UAV::finish_dynamics(const core::FrameContext& ctx) {
+  if (dynamics_ != nullptr) {
+    core::lap(kDynamicsPhase);
+    dynamics_->publish_tc();
+    core::lap(core::phases::kOther);
+    if (dynamics_->step_held()) return false;
   }
   for (core::System* s : after_dynamics_) s->update_tc(ctx);
   return true;

@@ -54,8 +54,20 @@ class UAV final : public core::Player {
 
  protected:
   void update_tc(const core::FrameContext& ctx) override { (void)begin_tc(ctx); }
+  // Three stages (core/player.hpp, tc_stages): the route, the systems before the dynamics,
+  // the autopilot and the agent; the dynamics' steps (VehicleDynamics::advance_tc); their
+  // publication and the systems after them. The scheduler runs a claimed chunk's autopilots,
+  // then its flight models' steps, then their publications, which keeps each one's code
+  // (the flight model's alone is larger than the instruction cache) and tables hot.
+  unsigned update_tc_stages() const override { return 3; }
+  void update_tc_stage(const core::FrameContext& ctx, unsigned stage) override;
 
  private:
+  // begin_tc's three stages; the last is false when the dynamics held a step.
+  void run_before_dynamics(const core::FrameContext& ctx);
+  void advance_dynamics(const core::FrameContext& ctx);
+  bool finish_dynamics(const core::FrameContext& ctx);
+
   VehicleDynamics* dynamics_ = nullptr;
   SwarmAutopilot* pilot_ = nullptr;
   OnboardControlAgent* oca_ = nullptr;

@@ -85,6 +85,14 @@ class VehicleDynamics : public core::System {
   virtual bool continue_steps() { return true; }
   bool step_held() const { return step_held_; }
 
+  // update_tc in two halves, for a player that runs its players' dynamics stage by stage
+  // (UAV, core/player.hpp tc_stages): advance_tc takes the frame's steps, publish_tc then
+  // fills the vehicle state and the owner's state, so that the steps of a chunk of players
+  // run back to back, then their publications. Nothing may read the vehicle state between
+  // the two. The default: advance_tc is update_tc and publish_tc does nothing.
+  virtual void advance_tc(const core::FrameContext& ctx) { update_tc(ctx); }
+  virtual void publish_tc() {}
+
  protected:
   StepObserver* step_observer_ = nullptr;
   bool step_held_ = false;

@@ -457,6 +457,118 @@ TEST(Scheduler, BackgroundFasterThanTheFrameRateRunsEveryFrame) {
   EXPECT_EQ(n->ran_frames, (std::vector<std::uint64_t>{1, 2, 3, 4}));
 }
 
+// A player whose step has three stages that depend on one another (a velocity from the
+// previous snapshot, the move, a heading from the new velocity and position): run out of
+// order, or a stage skipped or run twice, the state would differ. It logs (index, stage) of
+// every stage it runs in g_stage_log, when set (one worker only).
+using StageLog = std::vector<std::pair<std::size_t, unsigned>>;
+StageLog* g_stage_log = nullptr;
+class Staged final : public Player {
+ protected:
+  unsigned update_tc_stages() const override { return 3; }
+  void update_tc(const FrameContext& ctx) override {
+    for (unsigned stage = 0; stage < 3; ++stage) update_tc_stage(ctx, stage);
+  }
+  void update_tc_stage(const FrameContext& ctx, unsigned stage) override {
+    if (g_stage_log != nullptr) g_stage_log->emplace_back(index(), stage);
+    PlayerState& s = state();
+    if (stage == 0) {
+      const PlayerState& before = ctx.previous[(index() + 1) % ctx.previous.size()];
+      s.vel_ned_mps += (before.pos_ned_m - s.pos_ned_m) * (0.02 * ctx.dt_s);
+    } else if (stage == 1) {
+      integrate_constant_velocity(ctx.dt_s);
+    } else {
+      s.psi_rad = std::atan2(s.vel_ned_mps.y, s.vel_ned_mps.x) + 1e-6 * s.pos_ned_m.x;
+    }
+  }
+};
+const Registration<Staged, Player> kStagedType{"TestStaged", "test player"};
+
+// 10 players, TestStaged and TestFlocker (one stage) in turn; `staged` as set_staged.
+std::vector<std::string> run_staged(unsigned tc, std::size_t claim_chunk, bool staged, int frames) {
+  std::ostringstream text;
+  text << "( Simulation latitude: 39 longitude: -105 players: {\n";
+  for (int i = 1; i <= 10; ++i) {
+    text << "  ( " << (i % 2 == 1 ? "TestStaged" : "TestFlocker") << " id: " << i
+         << " initXPos: " << (i * 37) % 300 << " initYPos: " << (i * 53) % 200
+         << " initAlt: " << 1000 + i << " initHeading: " << i * 29 << " initVelocity: 20 )\n";
+  }
+  text << "} )\n";
+  auto l = testing::load_text(text.str());
+  EXPECT_TRUE(l->station) << l->messages();
+  if (!l->station) return {};
+  Simulation& sim = l->sim();
+  sim.set_threads(tc, 0);
+  sim.initialize(99);
+  sim.scheduler().set_claim_chunk(claim_chunk);
+  sim.scheduler().set_staged(staged);
+  EXPECT_EQ(sim.players()[0]->tc_stages(), 3U);
+  EXPECT_EQ(sim.players()[1]->tc_stages(), 1U);
+  ManualClock clock;
+  std::vector<std::string> out;
+  for (int k = 0; k < frames; ++k) {
+    sim.step(clock);
+    const auto players = sim.snapshot().players();
+    for (const PlayerState& p : players) EXPECT_EQ(p.time_s, sim.snapshot().time_s());
+    out.emplace_back(reinterpret_cast<const char*>(players.data()),
+                     players.size() * sizeof(PlayerState));
+  }
+  return out;
+}
+
+// One worker with chunks of 4 runs players 0-3 stage by stage (stage 0 of the three staged
+// players among them, then stage 1, then stage 2), then 4-7, then 8-9; unstaged, each player's
+// stages follow one another. The snapshots are the same both ways and with 2 or 3 workers
+// claiming 3 at a time or splitting the players (claim chunk 0: blocks of kClaimChunk).
+TEST(Scheduler, StagesRunChunkByChunkAndGiveTheSameSnapshots) {
+  StageLog log;
+  g_stage_log = &log;
+  const auto reference = run_staged(1, 4, false, 1);
+  EXPECT_EQ(log, (StageLog{{0, 0},
+                           {0, 1},
+                           {0, 2},
+                           {2, 0},
+                           {2, 1},
+                           {2, 2},
+                           {4, 0},
+                           {4, 1},
+                           {4, 2},
+                           {6, 0},
+                           {6, 1},
+                           {6, 2},
+                           {8, 0},
+                           {8, 1},
+                           {8, 2}}));
+  log.clear();
+  expect_same_snapshots(reference, run_staged(1, 4, true, 1), "staged, 1 worker");
+  EXPECT_EQ(log, (StageLog{{0, 0},
+                           {2, 0},
+                           {0, 1},
+                           {2, 1},
+                           {0, 2},
+                           {2, 2},
+                           {4, 0},
+                           {6, 0},
+                           {4, 1},
+                           {6, 1},
+                           {4, 2},
+                           {6, 2},
+                           {8, 0},
+                           {8, 1},
+                           {8, 2}}));
+  g_stage_log = nullptr;
+
+  const auto unstaged = run_staged(1, 4, false, 80);
+  ASSERT_EQ(unstaged.size(), 80U);
+  EXPECT_NE(unstaged.front(), unstaged.back());
+  for (const auto& [tc, chunk] :
+       std::vector<std::pair<unsigned, std::size_t>>{{1, 4}, {1, 0}, {2, 3}, {3, 3}, {2, 0}}) {
+    expect_same_snapshots(unstaged, run_staged(tc, chunk, true, 80),
+                          "staged, " + std::to_string(tc) + " workers claiming " +
+                              std::to_string(chunk) + " at a time");
+  }
+}
+
 TEST(WorkerPool, RunsEveryWorkerOncePerLaunch) {
   WorkerPool pool(3, 1);
   std::array<std::atomic<int>, 4> hits{};

@@ -184,6 +184,38 @@ TEST(SwarmScenario, IdenticalAcrossThreadCounts) {
   expect_identical_across_thread_counts({{"SWARM_SIZE", "40"}, {"AGENT_RATE", "5"}}, 20 * 50, 43);
 }
 
+// The UAVs' three stages (autopilot, steps, publication: uav.hpp) run chunk by chunk give
+// the same snapshots as each UAV's frame run whole (set_staged(false)), with one worker in
+// blocks of 32 or 5, and with 2 workers claiming 5 at a time; 40 swarming UAVs and the 3
+// navigators, 10 s.
+TEST(SwarmScenario, StagedUavFramesAreIdenticalToWholeOnes) {
+  struct Run {
+    unsigned tc;
+    std::size_t claim_chunk;
+    bool staged;
+  };
+  std::vector<core::PlayerState> reference;
+  for (const Run& r : std::vector<Run>{{1, core::FrameScheduler::kClaimChunk, false},
+                                       {1, core::FrameScheduler::kClaimChunk, true},
+                                       {1, 5, true},
+                                       {2, 5, true}}) {
+    auto l = load(kDemo2, {{"SWARM_SIZE", "40"}, {"AGENT_RATE", "5"}});
+    l->sim().set_threads(r.tc, 0);
+    l->sim().initialize(3);
+    l->sim().scheduler().set_claim_chunk(r.claim_chunk);
+    l->sim().scheduler().set_staged(r.staged);
+    EXPECT_EQ(l->sim().players().front()->tc_stages(), 3U);
+    const auto out = run_frames(l->sim(), 10 * 50);
+    ASSERT_EQ(out.size(), 43U);
+    if (reference.empty()) {
+      reference = out;
+      continue;
+    }
+    EXPECT_EQ(std::memcmp(out.data(), reference.data(), out.size() * sizeof(core::PlayerState)), 0)
+        << r.tc << " TC, staged in blocks of " << r.claim_chunk << ", differs from unstaged";
+  }
+}
+
 // At the thesis's 0.2 Hz, players 51 to 152 (of 153) decide first at frame 1 + (index mod 50)
 // (firstDecisionWithin 1 s) rather than at their phase, frames 51 to 152.
 TEST(SwarmScenario, EarlyFirstDecisionsAreIdenticalAcrossThreadCounts) {
