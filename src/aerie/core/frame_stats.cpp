@@ -173,7 +173,7 @@ PhaseSummary PhaseRecorder::summarize(std::uint64_t sample_every) const {
       any = any || values[k] != 0;
     }
     // The core's phases always appear (a zero says it did not happen); others when used.
-    if (any || id <= phases::kHandoff) {
+    if (any || id <= phases::kPrefetch) {
       out.phases.push_back(stat(names[id], !phase_after_update(static_cast<PhaseId>(id))));
     }
   }

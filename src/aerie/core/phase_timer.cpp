@@ -11,8 +11,8 @@ thread_local constinit PhaseLaps* t_phase_laps = nullptr;
 namespace {
 struct Registry {
   std::mutex mutex;
-  std::vector<std::string> names{"other", "agents_applied", "snapshot_publish",
-                                 "wait",  "background",     "handoff"};
+  std::vector<std::string> names{"other",      "agents_applied", "snapshot_publish", "wait",
+                                 "background", "handoff",        "prefetch"};
 };
 Registry& registry() {
   static Registry r;

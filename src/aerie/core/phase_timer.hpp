@@ -33,6 +33,7 @@ inline constexpr PhaseId kPublish = 2;        // "snapshot_publish": states and 
 inline constexpr PhaseId kWait = 3;           // "wait": the main thread waits for the TC workers
 inline constexpr PhaseId kBackground = 4;     // "background": the background pass (after update)
 inline constexpr PhaseId kHandoff = 5;        // "handoff": snapshots copied to the I/O handlers
+inline constexpr PhaseId kPrefetch = 6;       // "prefetch": the next player's hot memory asked for
 }  // namespace phases
 
 // A phase of this name, registered on first use (set-up only: a reset(), the main thread).
@@ -63,6 +64,12 @@ class PhaseLaps final {
     last_ = at;
   }
   void add(PhaseId phase, std::int64_t ns) { ns_[phase] += ns; }
+  // The running phase.
+  PhaseId current() const { return current_; }
+  // Laps to `next` unless it is the running phase already (one clock read saved).
+  void enter(PhaseId next) {
+    if (next != current_) lap(next);
+  }
   const std::array<std::int64_t, kMaxPhases>& ns() const { return ns_; }
 
  private:

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "aerie/core/component.hpp"
+#include "aerie/core/phase_timer.hpp"
 #include "aerie/core/slot.hpp"
 #include "aerie/core/snapshot.hpp"
 #include "aerie/core/system.hpp"
@@ -109,6 +110,10 @@ class Player : public Component {
   // a player's stages still run in order, and it reads other players only in ctx.previous.
   // 1 for a player fed from elsewhere, else update_tc_stages(); fixed after reset.
   unsigned tc_stages() const { return state_source_ != nullptr ? 1U : update_tc_stages(); }
+  // The phase (phase_timer.hpp) a stage's time is charged to on a timed frame: the
+  // scheduler laps when it changes, once per stage of a chunk rather than once per player.
+  // The default: "other" (a player that laps itself in update_tc keeps its own phases).
+  virtual PhaseId tc_stage_phase(unsigned /*stage*/) const { return phases::kOther; }
   // Stage `stage` of `stages` (== tc_stages()); the last one stamps the state's time.
   void step_tc_stage(const FrameContext& ctx, unsigned stage, unsigned stages) {
     if (state_source_ != nullptr) {

@@ -310,6 +310,7 @@ void FrameScheduler::run_players(const FrameContext& ctx, std::size_t begin, std
         // the later ones find a block's data in the outer caches, where the first left it,
         // and prefetching it again cost more than it saved (docs/swarm.md).
         if (pass == 0 && prefetch_ahead_ > 0 && prefetch_ahead_ < end - i) {
+          if (laps != nullptr) laps->enter(phases::kPrefetch);
           const std::size_t next = i + prefetch_ahead_;
           for (std::uint32_t r = hot_begin_[next]; r < hot_begin_[next + 1]; ++r) {
             prefetch_region(hot_regions_[r]);
@@ -317,19 +318,21 @@ void FrameScheduler::run_players(const FrameContext& ctx, std::size_t begin, std
         }
         Player* p = players_[i];
         if (!staged_) {
+          if (laps != nullptr) laps->enter(phases::kOther);
           p->step_tc(ctx);
         } else if (pass < stages_[i]) {
+          if (laps != nullptr) laps->enter(p->tc_stage_phase(pass));
           p->step_tc_stage(ctx, pass, stages_[i]);
         }
         if (!last_pass) continue;
-        if (laps != nullptr) laps->lap(phases::kPublish);
+        if (laps != nullptr) laps->enter(phases::kPublish);
         out[i] = p->state();
         if (details) p->write_detail(write.detail_data(i));
         worker_of_player_[i] = w16;
-        if (laps != nullptr) laps->lap(phases::kOther);
       }
     }
   }
+  if (laps != nullptr) laps->enter(phases::kOther);
 }
 
 void FrameScheduler::run_bg(unsigned worker, unsigned workers) {

@@ -95,9 +95,17 @@ void UAV::hot_memory(core::HotMemory& out) const {
 }
 
 bool UAV::begin_tc(const core::FrameContext& ctx) {
+  core::lap(tc_stage_phase(0));
   run_before_dynamics(ctx);
+  core::lap(tc_stage_phase(1));
   advance_dynamics(ctx);
-  return finish_dynamics(ctx);
+  const bool done = finish_dynamics(ctx);
+  core::lap(core::phases::kOther);
+  return done;
+}
+
+core::PhaseId UAV::tc_stage_phase(unsigned stage) const {
+  return stage == 0 ? kAutopilotPhase : kDynamicsPhase;
 }
 
 void UAV::update_tc_stage(const core::FrameContext& ctx, unsigned stage) {
@@ -115,19 +123,13 @@ void UAV::run_before_dynamics(const core::FrameContext& ctx) {
     nav_->steer(state(), *pilot_);
   }
   for (core::System* s : before_dynamics_) s->update_tc(ctx);
-  if (pilot_ != nullptr) {
-    core::lap(kAutopilotPhase);
-    pilot_->update_tc(ctx);
-    core::lap(core::phases::kOther);
-  }
+  if (pilot_ != nullptr) pilot_->update_tc(ctx);
   if (oca_ != nullptr) oca_->update_tc(ctx);
 }
 
 void UAV::advance_dynamics(const core::FrameContext& ctx) {
   if (dynamics_ != nullptr) {
-    core::lap(kDynamicsPhase);
     dynamics_->advance_tc(ctx);
-    core::lap(core::phases::kOther);
   } else {
     integrate_constant_velocity(ctx.dt_s);
   }
@@ -135,9 +137,7 @@ void UAV::advance_dynamics(const core::FrameContext& ctx) {
 
 bool UAV::finish_dynamics(const core::FrameContext& ctx) {
   if (dynamics_ != nullptr) {
-    core::lap(kDynamicsPhase);
     dynamics_->publish_tc();
-    core::lap(core::phases::kOther);
     if (dynamics_->step_held()) return false;
   }
   for (core::System* s : after_dynamics_) s->update_tc(ctx);

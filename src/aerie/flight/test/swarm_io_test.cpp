@@ -97,8 +97,8 @@ TEST(SwarmIo, StatsJsonHasThePhasesOfTheUpdateAndTheyAddUp) {
   const std::uint64_t every = p.at("sample_every").get<std::uint64_t>();
   ASSERT_GT(every, 0U);
   EXPECT_EQ(p.at("frames").get<std::uint64_t>(), 300U / every);
-  const char* in_update[] = {"dynamics",         "autopilot", "agents_applied", "neighbour_index",
-                             "snapshot_publish", "wait",      "other"};
+  const char* in_update[] = {"dynamics", "autopilot",        "agents_applied", "neighbour_index",
+                             "prefetch", "snapshot_publish", "wait",           "other"};
   double sum = 0.0;
   for (const char* name : in_update) {
     ASSERT_TRUE(p.contains(name)) << name << " missing in " << p.dump();
