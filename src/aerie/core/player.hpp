@@ -112,8 +112,10 @@ class Player : public Component {
   unsigned tc_stages() const { return state_source_ != nullptr ? 1U : update_tc_stages(); }
   // The phase (phase_timer.hpp) a stage's time is charged to on a timed frame: the
   // scheduler laps when it changes, once per stage of a chunk rather than once per player.
-  // The default: "other" (a player that laps itself in update_tc keeps its own phases).
-  virtual PhaseId tc_stage_phase(unsigned /*stage*/) const { return phases::kOther; }
+  // "other" for a player fed from elsewhere, else update_tc_stage_phase(stage).
+  PhaseId tc_stage_phase(unsigned stage) const {
+    return state_source_ != nullptr ? phases::kOther : update_tc_stage_phase(stage);
+  }
   // Stage `stage` of `stages` (== tc_stages()); the last one stamps the state's time.
   void step_tc_stage(const FrameContext& ctx, unsigned stage, unsigned stages) {
     if (state_source_ != nullptr) {
@@ -147,6 +149,9 @@ class Player : public Component {
   // update_tc.
   virtual unsigned update_tc_stages() const { return 1; }
   virtual void update_tc_stage(const FrameContext& ctx, unsigned /*stage*/) { update_tc(ctx); }
+  // See tc_stage_phase. The default: "other" (a player that laps itself in update_tc keeps
+  // its own phases).
+  virtual PhaseId update_tc_stage_phase(unsigned /*stage*/) const { return phases::kOther; }
   void update_systems_tc(const FrameContext& ctx) {
     for (System* s : tc_systems_) s->update_tc(ctx);
   }

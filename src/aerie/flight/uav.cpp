@@ -95,16 +95,16 @@ void UAV::hot_memory(core::HotMemory& out) const {
 }
 
 bool UAV::begin_tc(const core::FrameContext& ctx) {
-  core::lap(tc_stage_phase(0));
+  core::lap(update_tc_stage_phase(0));
   run_before_dynamics(ctx);
-  core::lap(tc_stage_phase(1));
+  core::lap(update_tc_stage_phase(1));
   advance_dynamics(ctx);
   const bool done = finish_dynamics(ctx);
   core::lap(core::phases::kOther);
   return done;
 }
 
-core::PhaseId UAV::tc_stage_phase(unsigned stage) const {
+core::PhaseId UAV::update_tc_stage_phase(unsigned stage) const {
   return stage == 0 ? kAutopilotPhase : kDynamicsPhase;
 }
 

@@ -62,7 +62,7 @@ class UAV final : public core::Player {
   unsigned update_tc_stages() const override { return 3; }
   void update_tc_stage(const core::FrameContext& ctx, unsigned stage) override;
   // Stage 0 is "autopilot" in phases_ms, the others "dynamics".
-  core::PhaseId tc_stage_phase(unsigned stage) const override;
+  core::PhaseId update_tc_stage_phase(unsigned stage) const override;
 
  private:
   // begin_tc's three stages; the last is false when the dynamics held a step.
