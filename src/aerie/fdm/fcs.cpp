@@ -330,11 +330,63 @@ void FcsFunction::pass(double* p, double /*dt*/, bool /*trimming*/) const {
 
 namespace {
 
+// One component's pass, called directly for the known families: pass() is not virtual, so each
+// one (defined above in this file) is inlined here.
+[[gnu::always_inline]] inline void run_component(const FcsComponent& c, double* p, double dt,
+                                                 bool trimming) {
+  using Family = FcsComponent::Family;
+  switch (c.family) {
+    case Family::kSummer:
+      static_cast<const fcs::Summer&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kGain:
+      static_cast<const fcs::Gain&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kFilter:
+      static_cast<const fcs::Filter&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kPid:
+      static_cast<const fcs::Pid&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kDeadBand:
+      static_cast<const fcs::DeadBand&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kSwitch:
+      static_cast<const fcs::Switch&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kKinematic:
+      static_cast<const fcs::Kinematic&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kActuator:
+      static_cast<const fcs::Actuator&>(c).pass(p, dt, trimming);
+      return;
+    case Family::kFunction:
+      static_cast<const fcs::FcsFunction&>(c).pass(p, dt, trimming);
+      return;
+  }
+}
+
+// The steps of a channel are threaded: each pass ends by calling the next step's pass as its
+// tail call (a jump: no loop, no return per step, no registers saved around each call), and a
+// channel's steps end with one whose pass returns.
+[[gnu::always_inline]] inline void run_next(const Step* s, double* p, double dt, bool trimming) {
+  s[1].pass(s + 1, p, dt, trimming);
+}
+
+void end_of_channel(const Step* /*s*/, double* /*p*/, double /*dt*/, bool /*trimming*/) {}
+
+// Any other component: its own pass().
+void generic_pass(const Step* s, double* p, double dt, bool trimming) {
+  run_component(*s->generic, p, dt, trimming);
+  run_next(s, p, dt, trimming);
+}
+
 // A flattened step's pass with the operations of its component's pass() (inputs as
 // Param::get, the gain and clip limits as the constants they are), for one shape of step.
 template <Step::Op kOp, std::size_t kInputs, bool kClip, std::size_t kOutputs>
-void flat_pass(const Step& s, double* p) {
+void flat_pass(const Step* step, double* p, double dt, bool trimming) {
   using Op = Step::Op;
+  const Step& s = *step;
   double out = 0.0;
   if constexpr (kOp == Op::kSummer) {
     for (std::size_t i = 0; i < kInputs; ++i) out += s.input_sign[i] * p[s.input[i]];
@@ -359,6 +411,7 @@ void flat_pass(const Step& s, double* p) {
   }
   if constexpr (kClip) out = s.clip_to_min ? s.clip_min : constrain(s.clip_min, out, s.clip_max);
   for (std::size_t i = 0; i < kOutputs; ++i) write_output(s.outputs[i], p, out);
+  run_next(step, p, dt, trimming);
 }
 
 template <Step::Op kOp, std::size_t kInputs, bool kClip>
@@ -397,7 +450,7 @@ Step::Pass flat_pass_of(const Step& s) {
   using Op = Step::Op;
   switch (s.op) {
     case Op::kGeneric:
-      return nullptr;
+      return &generic_pass;
     case Op::kSummer:
       return pass_for_inputs<Op::kSummer>(s.input_count, s.clip, s.output_count);
     case Op::kPureGain:
@@ -407,14 +460,21 @@ Step::Pass flat_pass_of(const Step& s) {
     case Op::kAeroScale:
       return pass_for_inputs<Op::kAeroScale>(s.input_count, s.clip, s.output_count);
   }
-  return nullptr;
+  return &generic_pass;
 }
 
 }  // namespace
 
+Step end_of_channel_step() {
+  Step s;
+  s.pass = &end_of_channel;
+  return s;
+}
+
 Step flatten(const FcsComponent& c) {
   Step s;
   s.generic = &c;
+  s.pass = &generic_pass;
   const auto* const basic = dynamic_cast<const BasicComponent*>(&c);
   if (basic == nullptr || basic->inputs.size() > Step::kMaxInputs ||
       basic->outputs.size() > Step::kMaxOutputs) {
@@ -470,58 +530,8 @@ Step flatten(const FcsComponent& c) {
 
 }  // namespace fcs
 
-namespace {
-
-// One component's pass, called directly for the known families: pass() is not virtual, so each
-// one (defined above in this file) is inlined here.
-[[gnu::always_inline]] inline void run_component(const FcsComponent& c, double* p, double dt,
-                                                 bool trimming) {
-  using Family = FcsComponent::Family;
-  switch (c.family) {
-    case Family::kSummer:
-      static_cast<const fcs::Summer&>(c).pass(p, dt, trimming);
-      return;
-    case Family::kGain:
-      static_cast<const fcs::Gain&>(c).pass(p, dt, trimming);
-      return;
-    case Family::kFilter:
-      static_cast<const fcs::Filter&>(c).pass(p, dt, trimming);
-      return;
-    case Family::kPid:
-      static_cast<const fcs::Pid&>(c).pass(p, dt, trimming);
-      return;
-    case Family::kDeadBand:
-      static_cast<const fcs::DeadBand&>(c).pass(p, dt, trimming);
-      return;
-    case Family::kSwitch:
-      static_cast<const fcs::Switch&>(c).pass(p, dt, trimming);
-      return;
-    case Family::kKinematic:
-      static_cast<const fcs::Kinematic&>(c).pass(p, dt, trimming);
-      return;
-    case Family::kActuator:
-      static_cast<const fcs::Actuator&>(c).pass(p, dt, trimming);
-      return;
-    case Family::kFunction:
-      static_cast<const fcs::FcsFunction&>(c).pass(p, dt, trimming);
-      return;
-  }
-}
-
-// One step: a flattened one by its compiled pass, the others by their component's pass().
-[[gnu::always_inline]] inline void run_step(const fcs::Step& s, double* p, double dt,
-                                            bool trimming) {
-  if (s.pass != nullptr) {
-    s.pass(s, p);
-    return;
-  }
-  run_component(*s.generic, p, dt, trimming);
-}
-
-}  // namespace
-
 void FcsComponent::run(double* props, double dt, bool trimming) const {
-  run_component(*this, props, dt, trimming);
+  fcs::run_component(*this, props, dt, trimming);
 }
 
 // ---- FlightControlSystem -----------------------------------------------------------------------
@@ -556,10 +566,8 @@ void FlightControlSystem::run(double* props, double dt, bool trimming) const {
     }
     if (trimming || count >= ch.exec_rate) {
       const double channel_dt = step * ch.exec_rate;
-      const fcs::Step* const first = steps_.data() + ch.first;
-      for (const fcs::Step* s = first; s != first + ch.count; ++s) {
-        run_step(*s, props, channel_dt, trimming);
-      }
+      const fcs::Step* const first = steps_.data() + ch.first_step;
+      first->pass(first, props, channel_dt, trimming);
     }
   }
   for (const Function& f : post_functions_) f.eval_and_store(props);

@@ -118,13 +118,15 @@ class FlightControlSystem final {
   struct Channel {
     std::string name;
     std::size_t first = 0, count = 0;  // range in components_
+    std::size_t first_step = 0;        // its steps in steps_, then an end-of-channel step
     int exec_rate = 1;                 // run every exec_rate-th pass, with dt * exec_rate
     PropertyId counter = 0;            // hidden slot: passes since the channel last ran
     bool has_switch = false;           // execute="property" given
     PropertyId on_off = 0;
   };
   std::vector<std::unique_ptr<const FcsComponent>> components_;
-  // components_ flattened for run(), one step each (same indices); built at the end of load().
+  // The channels' components flattened for run(), one step each in order and an end-of-channel
+  // step after each channel's; built at the end of load().
   std::vector<fcs::Step> steps_;
   std::vector<Channel> channels_;
   std::vector<std::pair<PropertyId, PropertyId>> passthrough_;

@@ -268,12 +268,15 @@ struct Step {
   std::array<OutputSlot, kMaxOutputs> outputs{};
   const FcsComponent* generic = nullptr;
   // The pass of a flattened step, compiled for its op, input and output counts and clip (no
-  // loops or tests on them at run time); null for kGeneric.
-  using Pass = void (*)(const Step&, double*);
+  // loops or tests on them at run time), or one that calls `generic`; each ends by running the
+  // step after it (a channel's steps lie in order, followed by end_of_channel_step()).
+  using Pass = void (*)(const Step* step, double* p, double dt, bool trimming);
   Pass pass = nullptr;
 };
 
 // The step of a loaded component (defined in fcs.cpp).
 Step flatten(const FcsComponent& c);
+// The step after a channel's last one: its pass returns.
+Step end_of_channel_step();
 
 }  // namespace aerie::fdm::fcs

@@ -677,8 +677,14 @@ FlightControlSystem FlightControlSystem::load(const std::vector<pugi::xml_node>&
   catalog.set_initial(fcs.dt_slot_, 1.0 / 120.0);  // JSBSim's default step until the first run
   FcsLoader loader(fcs, aircraft_dir, catalog, report);
   for (const pugi::xml_node el : elements) loader.load_element(el, doc);
-  fcs.steps_.reserve(fcs.components_.size());
-  for (const auto& c : fcs.components_) fcs.steps_.push_back(fcs::flatten(*c));
+  fcs.steps_.reserve(fcs.components_.size() + fcs.channels_.size());
+  for (Channel& ch : fcs.channels_) {
+    ch.first_step = fcs.steps_.size();
+    for (std::size_t i = ch.first; i != ch.first + ch.count; ++i) {
+      fcs.steps_.push_back(fcs::flatten(*fcs.components_[i]));
+    }
+    fcs.steps_.push_back(fcs::end_of_channel_step());
+  }
   return fcs;
 }
 
