@@ -381,9 +381,34 @@ void generic_pass(const Step* s, double* p, double dt, bool trimming) {
   run_next(s, p, dt, trimming);
 }
 
+// How a flattened step writes one output: the two kinds most components have compiled in, any
+// other by write_output()'s tests.
+enum class OutputKind : std::uint8_t { kPlain, kRadWithMagnitude, kAny };
+
+OutputKind kind_of(const OutputSlot& o) {
+  if (o.link == OutputSlot::Link::kNone) return OutputKind::kPlain;
+  if (o.link == OutputSlot::Link::kRad && o.has_mag) return OutputKind::kRadWithMagnitude;
+  return OutputKind::kAny;
+}
+
+// write_output() for an output of kind kKind: the same stores in the same order.
+template <OutputKind kKind>
+[[gnu::always_inline]] inline void write_as(const OutputSlot& o, double* p, double out) {
+  if constexpr (kKind == OutputKind::kPlain) {
+    p[o.slot] = out;
+  } else if constexpr (kKind == OutputKind::kRadWithMagnitude) {
+    p[o.slot] = out;
+    p[o.other] = out * kRadToDeg;
+    p[o.mag] = std::fabs(out);
+  } else {
+    write_output(o, p, out);
+  }
+}
+
 // A flattened step's pass with the operations of its component's pass() (inputs as
-// Param::get, the gain and clip limits as the constants they are), for one shape of step.
-template <Step::Op kOp, std::size_t kInputs, bool kClip, std::size_t kOutputs>
+// Param::get, the gain and clip limits as the constants they are), for one shape of step
+// (kOutputs: the kind of each output, in order).
+template <Step::Op kOp, std::size_t kInputs, bool kClip, OutputKind... kOutputs>
 void flat_pass(const Step* step, double* p, double dt, bool trimming) {
   using Op = Step::Op;
   const Step& s = *step;
@@ -410,39 +435,52 @@ void flat_pass(const Step* step, double* p, double dt, bool trimming) {
     out *= s.gain;
   }
   if constexpr (kClip) out = s.clip_to_min ? s.clip_min : constrain(s.clip_min, out, s.clip_max);
-  for (std::size_t i = 0; i < kOutputs; ++i) write_output(s.outputs[i], p, out);
+  [[maybe_unused]] std::size_t i = 0;  // unused by a step without outputs
+  (write_as<kOutputs>(s.outputs[i++], p, out), ...);
   run_next(step, p, dt, trimming);
 }
 
-template <Step::Op kOp, std::size_t kInputs, bool kClip>
-Step::Pass pass_for_outputs(std::size_t outputs) {
-  static_assert(Step::kMaxOutputs == 2);
-  if (outputs == 0) return &flat_pass<kOp, kInputs, kClip, 0>;
-  if (outputs == 1) return &flat_pass<kOp, kInputs, kClip, 1>;
-  return &flat_pass<kOp, kInputs, kClip, 2>;
+// The pass for the kinds of s's outputs, those from the first one after kKnown.
+template <Step::Op kOp, std::size_t kInputs, bool kClip, OutputKind... kKnown>
+Step::Pass pass_for_outputs(const Step& s) {
+  constexpr std::size_t kCount = sizeof...(kKnown);
+  if constexpr (kCount == Step::kMaxOutputs) {
+    return &flat_pass<kOp, kInputs, kClip, kKnown...>;
+  } else {
+    if (s.output_count == kCount) return &flat_pass<kOp, kInputs, kClip, kKnown...>;
+    switch (kind_of(s.outputs[kCount])) {
+      case OutputKind::kPlain:
+        return pass_for_outputs<kOp, kInputs, kClip, kKnown..., OutputKind::kPlain>(s);
+      case OutputKind::kRadWithMagnitude:
+        return pass_for_outputs<kOp, kInputs, kClip, kKnown..., OutputKind::kRadWithMagnitude>(s);
+      case OutputKind::kAny:
+        break;
+    }
+    return pass_for_outputs<kOp, kInputs, kClip, kKnown..., OutputKind::kAny>(s);
+  }
 }
 
 template <Step::Op kOp, std::size_t kInputs>
-Step::Pass pass_for_clip(bool clip, std::size_t outputs) {
-  return clip ? pass_for_outputs<kOp, kInputs, true>(outputs)
-              : pass_for_outputs<kOp, kInputs, false>(outputs);
+Step::Pass pass_for_clip(const Step& s) {
+  return s.clip ? pass_for_outputs<kOp, kInputs, true>(s)
+                : pass_for_outputs<kOp, kInputs, false>(s);
 }
 
 template <Step::Op kOp>
-Step::Pass pass_for_inputs(std::size_t inputs, bool clip, std::size_t outputs) {
+Step::Pass pass_for_inputs(const Step& s) {
   static_assert(Step::kMaxInputs == 4);
-  if constexpr (kOp != Step::Op::kSummer) return pass_for_clip<kOp, 1>(clip, outputs);
-  switch (inputs) {
+  if constexpr (kOp != Step::Op::kSummer) return pass_for_clip<kOp, 1>(s);
+  switch (s.input_count) {
     case 0:
-      return pass_for_clip<kOp, 0>(clip, outputs);
+      return pass_for_clip<kOp, 0>(s);
     case 1:
-      return pass_for_clip<kOp, 1>(clip, outputs);
+      return pass_for_clip<kOp, 1>(s);
     case 2:
-      return pass_for_clip<kOp, 2>(clip, outputs);
+      return pass_for_clip<kOp, 2>(s);
     case 3:
-      return pass_for_clip<kOp, 3>(clip, outputs);
+      return pass_for_clip<kOp, 3>(s);
     default:
-      return pass_for_clip<kOp, 4>(clip, outputs);
+      return pass_for_clip<kOp, 4>(s);
   }
 }
 
@@ -452,13 +490,13 @@ Step::Pass flat_pass_of(const Step& s) {
     case Op::kGeneric:
       return &generic_pass;
     case Op::kSummer:
-      return pass_for_inputs<Op::kSummer>(s.input_count, s.clip, s.output_count);
+      return pass_for_inputs<Op::kSummer>(s);
     case Op::kPureGain:
-      return pass_for_inputs<Op::kPureGain>(s.input_count, s.clip, s.output_count);
+      return pass_for_inputs<Op::kPureGain>(s);
     case Op::kAeroScaleCentered:
-      return pass_for_inputs<Op::kAeroScaleCentered>(s.input_count, s.clip, s.output_count);
+      return pass_for_inputs<Op::kAeroScaleCentered>(s);
     case Op::kAeroScale:
-      return pass_for_inputs<Op::kAeroScale>(s.input_count, s.clip, s.output_count);
+      return pass_for_inputs<Op::kAeroScale>(s);
   }
   return &generic_pass;
 }
