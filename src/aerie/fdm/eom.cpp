@@ -1,6 +1,8 @@
 #include "aerie/fdm/eom.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "aerie/fdm/earth.hpp"
@@ -101,9 +103,38 @@ void add_local_frame(Kinematics& k) {
   k.vned_fps = transposed_times(k.tl2b, k.uvw_fps);
 }
 
+namespace {
+
+struct CosSin {
+  double c, s;
+};
+
+// cos and sin of the Earth position angle. The angle is the time's, so every aircraft stepped at
+// one time has the same: the values for the last angle this thread saw are kept and libm is
+// called for a new angle only (the same calls with the same argument: the same results; the
+// angle compared bit for bit, so -0 is not +0). Per thread: no sharing, deterministic.
+CosSin cos_sin_of_earth_angle(double epa) {
+  struct Last {
+    std::uint64_t epa_bits = 0;
+    bool valid = false;
+    CosSin cs{};
+  };
+  thread_local Last last;
+  const auto bits = std::bit_cast<std::uint64_t>(epa);
+  if (!last.valid || last.epa_bits != bits) {
+    last.cs = {std::cos(epa), std::sin(epa)};
+    last.epa_bits = bits;
+    last.valid = true;
+  }
+  return last.cs;
+}
+
+}  // namespace
+
 void compute_inertial_kinematics(const EomState& s, Kinematics& k) {
-  const double c = std::cos(s.epa_rad);
-  const double sn = std::sin(s.epa_rad);
+  const CosSin rotation = cos_sin_of_earth_angle(s.epa_rad);
+  const double c = rotation.c;
+  const double sn = rotation.s;
   k.ti2ec.m[0][0] = c;
   k.ti2ec.m[0][1] = sn;
   k.ti2ec.m[1][0] = -sn;

@@ -131,6 +131,32 @@ TEST(Eom, ReusedInertialKinematicsWithTheLocalFrameAreComputeKinematicsBitForBit
             std::bit_cast<std::uint64_t>(expected.gravity_ecef.z));
 }
 
+// compute_inertial_kinematics keeps the cos and sin of the last Earth angle it saw (per thread):
+// whatever came before, the rotation is libm's cos and sin of this state's angle, and -0 is not
+// taken for +0 (their sines differ in sign).
+TEST(Eom, TheEarthRotationIsTheCosAndSinOfTheAngleWhateverCameBefore) {
+  EomState s;
+  set_initial_state(s, earth::from_geodetic_msl(39.0 * kD2R, -105.0 * kD2R, 5000.0), 0.1, -0.2, 1.0,
+                    {80.0, 2.0, -3.0}, {0.01, -0.02, 0.03});
+  Kinematics k;
+  for (const double epa : {0.7, 0.7, 1.3, 0.7, 0.0, -0.0, -0.0, 0.0, 1e-300}) {
+    s.epa_rad = epa;
+    compute_inertial_kinematics(s, k);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(k.ti2ec.m[0][0]),
+              std::bit_cast<std::uint64_t>(std::cos(epa)))
+        << "cos of " << epa;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(k.ti2ec.m[0][1]),
+              std::bit_cast<std::uint64_t>(std::sin(epa)))
+        << "sin of " << epa;
+  }
+  s.epa_rad = -0.0;
+  compute_inertial_kinematics(s, k);
+  EXPECT_TRUE(std::signbit(k.ti2ec.m[0][1]));
+  s.epa_rad = 0.0;
+  compute_inertial_kinematics(s, k);
+  EXPECT_FALSE(std::signbit(k.ti2ec.m[0][1]));
+}
+
 TEST(Eom, AdamsBashforthIntegratesPolynomialsExactly) {
   // With a constant inertial acceleration a, AB2 gives v exactly and AB3 the position exactly
   // once the history holds the true past values.
