@@ -1014,6 +1014,7 @@ void CoefficientSums::eval(double* props, double* sums) const {
   const Node* const nodes = nodes_.data();
   const std::size_t n = nodes_.size();
   for (std::size_t i = 0; i < roots_; ++i) product[i] = props[nodes[i].slot];
+#pragma GCC unroll 4
   for (std::size_t i = roots_; i < n; ++i) {
     product[i] = product[nodes[i].parent] * props[nodes[i].slot];
   }
@@ -1021,6 +1022,7 @@ void CoefficientSums::eval(double* props, double* sums) const {
   const Term* t = terms_.data();
   for (std::size_t l = 0; l < lists_; ++l) {
     double sum = 0.0;  // concatenate()'s running sum: 0, plus each value in order
+#pragma GCC unroll 4
     for (const Term* const end = terms_.data() + list_end_[l]; t != end; ++t) {
       const double run = product[t->node];
       const double v = t->table < 0 ? run * t->value : run * tables[t->table].eval(props);
