@@ -221,6 +221,7 @@ class AircraftModel final {
   // mass balance (constant: electric engines burn no fuel)
   double weight_lbf_ = 0.0, mass_slug_ = 0.0;
   Vec3 cg_in_;
+  Vec3 aero_rp_body_;  // structural_to_body(aero_rp_in_, cg_in_), set at the end of the load
   Mat3 j_, jinv_;
   // aerodynamics
   ForceAxes force_axes_ = ForceAxes::kWind;

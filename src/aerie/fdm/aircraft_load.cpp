@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -351,6 +352,12 @@ bool AircraftLoader::thruster(pugi::xml_node el, Engine& e, std::size_t index) {
   Propeller& p = e.prop;
   p.ixx_slug_ft2 = quantity(root, "ixx", "SLUG*FT2", 0.0, Need::kPositive, tdoc);
   p.diameter_ft = quantity(root, "diameter", "FT", 0.0, Need::kPositive, tdoc);
+  {
+    const double d = p.diameter_ft;
+    p.d4 = d * d * d * d;
+    p.d5 = p.d4 * d;
+    p.disk_area_ft2 = 0.25 * d * d * std::numbers::pi;
+  }
   const double blades = quantity(root, "numblades", "", 2.0, Need::kPositive, tdoc);
   if (blades >= 1.0 && blades <= 100.0 && blades == std::floor(blades)) {
     p.blades = static_cast<int>(blades);
@@ -723,6 +730,11 @@ void AircraftLoader::load() {
   }
   for (const DerivedSlotSpec& d : kDerivedSlotSpecs) {
     s.*(d.field) = late(d.name, m_.derived_stored_[static_cast<int>(d.group)]);
+  }
+  // Lever arms of the model's constant points (the CG is fixed): once here, not every step.
+  m_.aero_rp_body_ = structural_to_body(m_.aero_rp_in_, m_.cg_in_);
+  for (Engine& e : m_.engines_) {
+    e.thruster_location_body = structural_to_body(e.thruster_location_in, m_.cg_in_);
   }
   m_.catalog_.report_unwritten(report_);
 }

@@ -390,8 +390,7 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, Kinematic
   Vec3 m_body = m_mrc;
   if (moment_axes_ == MomentAxes::kStability) m_body = ts2b * m_mrc;
   if (moment_axes_ == MomentAxes::kWind) m_body = tw2b * m_mrc;
-  const Vec3 rp = structural_to_body(aero_rp_in_, cg_in_);
-  const Vec3 aero_moment = m_body + cross(rp, aero_force);
+  const Vec3 aero_moment = m_body + cross(aero_rp_body_, aero_force);
   aero_force += aero_force_cg;
   const Vec3 fw = transposed_times(tw2b, aero_force);
   s.lift_lbf = -fw.z;

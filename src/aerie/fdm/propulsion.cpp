@@ -129,7 +129,7 @@ void run_engine(const Engine& e, const PropulsionInputs& in, double* props, Vec3
   props[e.power_hp] = hp;
   const double engine_power = hp * kHpToFtLbfPerSec;
   const Mat3& mt = e.thruster_transform;
-  const Vec3 loc_body = structural_to_body(e.thruster_location_in, in.cg_in);
+  const Vec3& loc_body = e.thruster_location_body;
 
   Vec3 fn;  // native force
   Vec3 mn;  // native moment (already in body axes)
@@ -149,9 +149,9 @@ void run_engine(const Engine& e, const PropulsionInputs& in, double* props, Vec3
     double rpm = props[e.rpm];
     const double rps = rpm / 60.0;
     const double d = p.diameter_ft;
-    const double d4 = d * d * d * d;
-    const double d5 = d4 * d;
-    const double area = 0.25 * d * d * std::numbers::pi;
+    const double d4 = p.d4;
+    const double d5 = p.d5;
+    const double area = p.disk_area_ft2;
     const double vtip = rps * d * std::numbers::pi;
     const double tip_mach = std::sqrt(vtip * vtip + vel * vel) / in.sound_speed;
     const double j = rps > 0.01 ? vel / (d * rps) : vel / d;

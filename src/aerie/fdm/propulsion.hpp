@@ -39,6 +39,8 @@ struct LookupTable {
 struct Propeller {
   double ixx_slug_ft2 = 0.0;
   double diameter_ft = 0.0;
+  // Of the diameter, with the operations run_engine() used each step (set with it at load).
+  double d4 = 0.0, d5 = 0.0, disk_area_ft2 = 0.0;
   int blades = 2;
   double gear_ratio = 1.0;
   double min_pitch_deg = 0.0, max_pitch_deg = 0.0;
@@ -61,6 +63,8 @@ struct Engine {
   ThrusterKind thruster = ThrusterKind::kPropeller;
   Propeller prop;
   Vec3 thruster_location_in;  // structural frame
+  // structural_to_body(thruster_location_in, the CG): set at the end of the load, the CG fixed.
+  Vec3 thruster_location_body;
   Mat3 thruster_transform = Mat3::identity();
 
   // Slots (per-aircraft values).
