@@ -37,7 +37,7 @@ inline std::filesystem::path find_tool(const std::string& script, const char* en
   const char* data_env = std::getenv("AERIE_DATA_DIR");
   for (const char* dir : {data_env, AERIE_APP_INSTALL_DATA_DIR, AERIE_APP_SOURCE_DIR}) {
     if (dir == nullptr || *dir == '\0') continue;
-    const fs::path c = fs::path(dir) / "tools" / script;
+    fs::path c = fs::path(dir) / "tools" / script;
     if (fs::exists(c, ec)) return c;
   }
   return {};
