@@ -404,6 +404,9 @@ bool AircraftLoader::thruster(pugi::xml_node el, Engine& e, std::size_t index) {
     report_.error(tdoc.where(root), "propeller needs a positive <diameter> and <ixx>");
     return false;
   }
+  p.thrust_power_share_rows = !p.variable_pitch() && p.c_thrust.col_bp.empty() &&
+                              p.c_power.col_bp.empty() && p.c_thrust.row_bp.size() > 1 &&
+                              p.c_thrust.row_bp == p.c_power.row_bp;
   const PropertyId pitch = e.pitch;
   m_.catalog_.set_initial(pitch, p.min_pitch_deg);
   (void)index;

@@ -41,13 +41,6 @@ inline void locate(const std::vector<double>& bp, double x, std::size_t& r, doub
 
 }  // namespace
 
-inline double LookupTable::interpolate_rows(std::size_t r, double f) const {
-  const std::size_t cols = std::max<std::size_t>(1, col_bp.size());
-  const double a = values[(r - 1) * cols];
-  const double b = values[r * cols];
-  return a + f * (b - a);
-}
-
 double LookupTable::operator()(double row) const {
   if (row_bp.size() == 1) return values[0];
   std::size_t r = 1;
@@ -56,28 +49,33 @@ double LookupTable::operator()(double row) const {
   return interpolate_rows(r, f);
 }
 
-double LookupTable::lookup_near(double row, double& hint) const {
+LookupTable::RowPosition LookupTable::row_near(double row, double& hint) const {
   const std::size_t n = row_bp.size();
-  if (n == 1) return values[0];
   const double* const bp = row_bp.data();
-  std::uint32_t r = 1;
-  double f = 0.0;
+  RowPosition at;
   if (row <= bp[0]) {
-    r = 1;  // f = 0: as locate()
+    at.r = 1;  // f = 0: as locate()
   } else if (row >= bp[n - 1]) {
-    r = static_cast<std::uint32_t>(n - 1);
-    f = 1.0;
+    at.r = static_cast<std::uint32_t>(n - 1);
+    at.f = 1.0;
   } else {
     // The same r as locate() (the only one with bp[r-1] <= row < bp[r]), walking from the hint;
     // any hint is safe (one outside [1, n-1], or NaN, starts at row 1) and both walks stop
     // inside [1, n-1] since bp[0] < row < bp[n-1].
+    std::uint32_t r = 1;
     if (hint >= 1.0 && hint <= static_cast<double>(n - 1)) r = static_cast<std::uint32_t>(hint);
     while (bp[r - 1] > row) --r;
     while (bp[r] <= row) ++r;
-    f = (row - bp[r - 1]) / (bp[r] - bp[r - 1]);
+    at.r = r;
+    at.f = (row - bp[r - 1]) / (bp[r] - bp[r - 1]);
   }
-  hint = static_cast<double>(r);
-  return interpolate_rows(r, f);
+  hint = static_cast<double>(at.r);
+  return at;
+}
+
+double LookupTable::lookup_near(double row, double& hint) const {
+  if (row_bp.size() == 1) return values[0];
+  return at(row_near(row, hint));
 }
 
 double LookupTable::operator()(double row, double col) const {
@@ -160,7 +158,13 @@ void run_engine(const Engine& e, const PropulsionInputs& in, double* props, Vec3
     // FGPropeller::GetPowerRequired (pitch governor for constant-speed propellers).
     double pitch = props[e.pitch];
     double cp_req = 0.0;
-    if (!p.variable_pitch()) {
+    // C_THRUST's row when it shares C_POWER's breakpoints (the same r and f, so the same bits).
+    LookupTable::RowPosition shared_row;
+    if (p.thrust_power_share_rows) {
+      shared_row = p.c_power.row_near(j, props[e.c_power_row]);
+      props[e.c_thrust_row] = props[e.c_power_row];
+      cp_req = p.c_power.at(shared_row);
+    } else if (!p.variable_pitch()) {
       cp_req = p.c_power.lookup_near(j, props[e.c_power_row]);
     } else {
       if (p.constant_speed) {
@@ -179,8 +183,9 @@ void run_engine(const Engine& e, const PropulsionInputs& in, double* props, Vec3
     props[e.power_required] = power_required;
     const double power_available = engine_power - power_required;
 
-    double ct = p.variable_pitch() ? p.c_thrust(j, pitch)
-                                   : p.c_thrust.lookup_near(j, props[e.c_thrust_row]);
+    double ct = p.thrust_power_share_rows ? p.c_thrust.at(shared_row)
+                : p.variable_pitch()      ? p.c_thrust(j, pitch)
+                                          : p.c_thrust.lookup_near(j, props[e.c_thrust_row]);
     ct *= p.ct_factor;
     if (!p.ct_mach.empty()) ct *= p.ct_mach(tip_mach);
     const double thrust = ct * rps * rps * d4 * rho;

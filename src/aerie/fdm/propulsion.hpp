@@ -32,8 +32,23 @@ struct LookupTable {
   // comparisons replace the search. The same value, bit for bit.
   [[nodiscard]] double lookup_near(double row, double& hint) const;
 
+  // Where lookup_near() interpolates: row r (bp[r-1] <= row < bp[r], clamped) and the factor f.
+  // For a table of two rows or more; any hint is valid, and the hint becomes r.
+  struct RowPosition {
+    std::uint32_t r = 1;
+    double f = 0.0;
+  };
+  [[nodiscard]] RowPosition row_near(double row, double& hint) const;
+  // The value at a row position of a table with the same row breakpoints: lookup_near()'s value.
+  [[nodiscard]] double at(RowPosition at) const { return interpolate_rows(at.r, at.f); }
+
  private:
-  [[nodiscard]] double interpolate_rows(std::size_t r, double f) const;
+  [[nodiscard]] double interpolate_rows(std::size_t r, double f) const {
+    const std::size_t cols = col_bp.size() > 1 ? col_bp.size() : 1;
+    const double a = values[(r - 1) * cols];
+    const double b = values[r * cols];
+    return a + f * (b - a);
+  }
 };
 
 struct Propeller {
@@ -50,6 +65,9 @@ struct Propeller {
   double sense = 1.0;
   double p_factor = 0.0;
   LookupTable c_thrust, c_power, ct_mach, cp_mach;
+  // C_THRUST(J) and C_POWER(J) of a fixed-pitch propeller with the same J breakpoints (most
+  // propeller files): a step finds the row once for both (set at load).
+  bool thrust_power_share_rows = false;
   [[nodiscard]] bool variable_pitch() const { return max_pitch_deg != min_pitch_deg; }
 };
 

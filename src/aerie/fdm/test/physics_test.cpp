@@ -231,6 +231,27 @@ TEST(Propulsion, LookupNearTheLastRowIsTheSameLookup) {
   EXPECT_EQ(compared, 8 * 191);
 }
 
+// C_POWER's row position read in C_THRUST (same breakpoints, as a step does for a propeller
+// whose two tables share them) is C_THRUST's own lookup, bit for bit, the hint becoming the row.
+TEST(Propulsion, ARowPositionOfOneTableInterpolatesAnotherWithTheSameBreakpoints) {
+  LookupTable power, thrust;
+  power.row_bp = thrust.row_bp = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0, 1.4};
+  power.values = {0.0902, 0.0893, 0.0880, 0.0860, 0.0810, 0.0742,
+                  0.0681, 0.0572, 0.0467, 0.0167, -0.0803};
+  thrust.values = {0.0776, 0.0744, 0.0712, 0.0655,  0.0588, 0.0518,
+                   0.0419, 0.0318, 0.0172, -0.0058, -0.0549};
+  double shared_hint = 4.0, own_hint = 7.0;
+  for (int i = -20; i <= 170; ++i) {
+    const double j = i * 0.01;
+    const LookupTable::RowPosition at = power.row_near(j, shared_hint);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(power.at(at)), std::bit_cast<std::uint64_t>(power(j)));
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(thrust.at(at)),
+              std::bit_cast<std::uint64_t>(thrust.lookup_near(j, own_hint)))
+        << "J " << j;
+    ASSERT_EQ(shared_hint, own_hint) << "J " << j;
+  }
+}
+
 TEST(Propulsion, StructuralToBody) {
   const Vec3 b = structural_to_body({24.0, 12.0, 0.0}, {36.0, 0.0, 12.0});
   EXPECT_DOUBLE_EQ(b.x, 1.0);  // 12 in ahead of the CG is +x body
