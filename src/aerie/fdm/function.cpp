@@ -948,10 +948,7 @@ std::optional<CoefficientSums> CoefficientSums::build(std::span<const Function* 
   std::vector<PropertyId> outputs;
   for (std::size_t l = 0; l < lists.size(); ++l) {
     const Function& f = *lists[l];
-    if (f.code_.empty()) {  // no functions: the sum is 0
-      sums.list_end_.push_back(sums.terms_.size());
-      continue;
-    }
+    if (f.code_.empty()) continue;  // no functions: the sum is 0
     // concatenate() begins with the sum's 0, then one instruction per function.
     if (f.code_[0].op != Op::kConst || f.code_[0].value != 0.0) return std::nullopt;
     for (std::size_t i = 1; i < f.code_.size(); ++i) {
@@ -978,7 +975,7 @@ std::optional<CoefficientSums> CoefficientSums::build(std::span<const Function* 
       t.node = node;
       sums.terms_.push_back(t);
     }
-    sums.list_end_.push_back(sums.terms_.size());
+    if (f.code_.size() > 1) sums.terms_.back().ends_list = static_cast<std::uint32_t>(l + 1);
   }
   if (sums.nodes_.size() > kMaxProducts) return std::nullopt;
   // Roots first (they need no parent), the others after them in the order they were made (a
@@ -1019,17 +1016,20 @@ void CoefficientSums::eval(double* props, double* sums) const {
     product[i] = product[nodes[i].parent] * props[nodes[i].slot];
   }
   const Table* const tables = tables_.data();
-  const Term* t = terms_.data();
-  for (std::size_t l = 0; l < lists_; ++l) {
-    double sum = 0.0;  // concatenate()'s running sum: 0, plus each value in order
+  // One pass over the terms of every list, each list's sum stored after its last term (a list
+  // without terms sums to 0).
+  for (std::size_t l = 0; l < lists_; ++l) sums[l] = 0.0;
+  double sum = 0.0;  // concatenate()'s running sum: 0, plus each value in order
 #pragma GCC unroll 4
-    for (const Term* const end = terms_.data() + list_end_[l]; t != end; ++t) {
-      const double run = product[t->node];
-      const double v = t->table < 0 ? run * t->value : run * tables[t->table].eval(props);
-      props[t->output] = v;
-      sum = sum + v;
+  for (const Term& t : terms_) {
+    const double run = product[t.node];
+    const double v = t.table < 0 ? run * t.value : run * tables[t.table].eval(props);
+    props[t.output] = v;
+    sum = sum + v;
+    if (t.ends_list != 0) {
+      sums[t.ends_list - 1] = sum;
+      sum = 0.0;
     }
-    sums[l] = sum;
   }
 }
 

@@ -138,12 +138,14 @@ class CoefficientSums final {
     std::uint32_t node = 0;  // the product of the term's properties
     PropertyId output = 0;
     std::int32_t table = -1;  // times tables_[table], or (when -1) times value
+    // 1 + the list whose last term this is (its sum is then complete), else 0.
+    std::uint32_t ends_list = 0;
     double value = 0.0;
   };
   std::vector<Node> nodes_;  // the leading products at the root first, then the rest in order
   std::size_t roots_ = 0;
   std::vector<Term> terms_;
-  std::vector<std::size_t> list_end_;  // terms_ of list i: [list_end_[i - 1], list_end_[i])
+  // The terms of every list, in list order; a list's sum is 0 plus its terms' values in order.
   std::vector<Table> tables_;
   std::size_t lists_ = 0;
 };
