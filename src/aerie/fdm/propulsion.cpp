@@ -151,7 +151,8 @@ void run_engine(const Engine& e, const PropulsionInputs& in, double* props, Vec3
     const double d5 = p.d5;
     const double area = p.disk_area_ft2;
     const double vtip = rps * d * std::numbers::pi;
-    const double tip_mach = std::sqrt(vtip * vtip + vel * vel) / in.sound_speed;
+    // Only the Mach tables read it (a square root and a division a step without them).
+    auto tip_mach = [&] { return std::sqrt(vtip * vtip + vel * vel) / in.sound_speed; };
     const double j = rps > 0.01 ? vel / (d * rps) : vel / d;
     props[e.advance_ratio] = j;
 
@@ -177,7 +178,7 @@ void run_engine(const Engine& e, const PropulsionInputs& in, double* props, Vec3
       cp_req = p.c_power(j, pitch);
     }
     cp_req *= p.cp_factor;
-    if (!p.cp_mach.empty()) cp_req *= p.cp_mach(tip_mach);
+    if (!p.cp_mach.empty()) cp_req *= p.cp_mach(tip_mach());
     const double local_rps = rps < 0.01 ? 0.01 : rps;
     const double power_required = cp_req * local_rps * local_rps * local_rps * d5 * rho;
     props[e.power_required] = power_required;
@@ -187,7 +188,7 @@ void run_engine(const Engine& e, const PropulsionInputs& in, double* props, Vec3
                 : p.variable_pitch()      ? p.c_thrust(j, pitch)
                                           : p.c_thrust.lookup_near(j, props[e.c_thrust_row]);
     ct *= p.ct_factor;
-    if (!p.ct_mach.empty()) ct *= p.ct_mach(tip_mach);
+    if (!p.ct_mach.empty()) ct *= p.ct_mach(tip_mach());
     const double thrust = ct * rps * rps * d4 * rho;
     props[e.thrust] = thrust;
 
