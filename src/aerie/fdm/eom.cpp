@@ -150,7 +150,8 @@ void compute_inertial_kinematics(const EomState& s, Kinematics& k) {
   k.tec2b = times_z_rotation(k.ti2b, c, sn);
   const double w = kEarthOmega.z;
   k.omega_body = {w * k.ti2b.m[0][2], w * k.ti2b.m[1][2], w * k.ti2b.m[2][2]};
-  k.uvw_fps = k.ti2b * (s.vel_eci_fps - cross(kEarthOmega, s.pos_eci_ft));
+  k.omega_cross_pos = cross(kEarthOmega, s.pos_eci_ft);
+  k.uvw_fps = k.ti2b * (s.vel_eci_fps - k.omega_cross_pos);
   k.pqr_rad_s = s.pqr_eci_rad_s - k.omega_body;
 }
 
@@ -197,7 +198,7 @@ void accelerations(EomState& s, const Kinematics& k, const Vec3& force_lbf,
   s.pqr_dot = s.pqri_dot + cross(w, k.omega_body);
   const Vec3 body_accel = force_lbf / mass_slug;
   Vec3 uvw_dot = body_accel - cross(k.pqr_rad_s + 2.0 * k.omega_body, k.uvw_fps);
-  uvw_dot -= k.ti2b * cross(kEarthOmega, cross(kEarthOmega, s.pos_eci_ft));
+  uvw_dot -= k.ti2b * cross(kEarthOmega, k.omega_cross_pos);
   uvw_dot += k.tec2b * gravity_ecef;
   s.uvw_dot = uvw_dot;
   s.uvwi_dot = transposed_times(k.ti2b, body_accel) + transposed_times(k.ti2ec, gravity_ecef);

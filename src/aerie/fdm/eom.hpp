@@ -47,6 +47,7 @@ struct Kinematics {
   Vec3 pqr_rad_s;           // body rates relative to ECEF
   Vec3 vned_fps;            // velocity relative to ECEF in the local frame
   Vec3 omega_body;          // Earth rate in body axes
+  Vec3 omega_cross_pos;     // cross(kEarthOmega, pos_eci_ft): for uvw and for accelerations()
   Vec3 gravity_ecef;        // J2 gravitation at the position (ft/s^2)
   double radius_ft = 0.0;   // norm(ecef_ft)
   double sin_lat_gc = 0.0;  // ecef_ft.z / radius_ft: sine of the geocentric latitude
@@ -82,7 +83,8 @@ void set_initial_state(EomState& s, const Vec3& ecef_ft, double phi, double thet
 // updates the quaternion derivative for the new state.
 void propagate(EomState& s, double dt);
 
-// FGAccelerations::CalculatePQRdot / CalculateUVWdot for total body forces and moments.
+// FGAccelerations::CalculatePQRdot / CalculateUVWdot for total body forces and moments; k is
+// the kinematics of s as it is (compute_inertial_kinematics(s, k)).
 struct MassProperties;
 void accelerations(EomState& s, const Kinematics& k, const Vec3& force_lbf,
                    const Vec3& moment_lbf_ft, double mass_slug, const Mat3& j, const Mat3& jinv,
