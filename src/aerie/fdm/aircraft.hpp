@@ -220,6 +220,7 @@ class AircraftModel final {
   Vec3 aero_rp_in_, eyepoint_in_, vrp_in_;
   // mass balance (constant: electric engines burn no fuel)
   double weight_lbf_ = 0.0, mass_slug_ = 0.0;
+  double inverse_mass_ = 0.0;  // 1 / mass_slug_: a step multiplies the force by it
   Vec3 cg_in_;
   Vec3 aero_rp_body_;  // structural_to_body(aero_rp_in_, cg_in_), set at the end of the load
   Mat3 j_, jinv_;

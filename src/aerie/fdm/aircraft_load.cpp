@@ -651,6 +651,7 @@ void AircraftLoader::load() {
   }
   m_.weight_lbf_ = weight;
   m_.mass_slug_ = weight * kLbToSlug;
+  m_.inverse_mass_ = 1.0 / m_.mass_slug_;  // as Vec3's division by the mass computes it
   m_.cg_in_ = moment / weight;
   Mat3 j = base_j_ + point_mass_inertia(kLbToSlug * empty_weight_, empty_cg_, m_.cg_in_);
   for (const MassItem& it : items_)

@@ -438,7 +438,7 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, Kinematic
   p[sl.l_total] = moment.x;
   p[sl.m_total] = moment.y;
   p[sl.n_total] = moment.z;
-  accelerations(eom, k, force, moment, mass_slug_, j_, jinv_, gravity);
+  accelerations(eom, k, force, moment, inverse_mass_, j_, jinv_, gravity);
   if (store_totals) {
     store(p, late.fbx_total, late.fby_total, late.fbz_total, force);
     store(p, late.udot, late.vdot, late.wdot, eom.uvw_dot);

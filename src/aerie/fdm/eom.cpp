@@ -191,12 +191,13 @@ void propagate(EomState& s, double dt) {
 }
 
 void accelerations(EomState& s, const Kinematics& k, const Vec3& force_lbf,
-                   const Vec3& moment_lbf_ft, double mass_slug, const Mat3& j, const Mat3& jinv,
+                   const Vec3& moment_lbf_ft, double inverse_mass, const Mat3& j, const Mat3& jinv,
                    const Vec3& gravity_ecef) {
   const Vec3& w = s.pqr_eci_rad_s;
   s.pqri_dot = jinv * (moment_lbf_ft - cross(w, j * w));
   s.pqr_dot = s.pqri_dot + cross(w, k.omega_body);
-  const Vec3 body_accel = force_lbf / mass_slug;
+  // force / mass, which Vec3 computes as force * (1 / mass): the same bits.
+  const Vec3 body_accel = force_lbf * inverse_mass;
   Vec3 uvw_dot = body_accel - cross(k.pqr_rad_s + 2.0 * k.omega_body, k.uvw_fps);
   uvw_dot -= k.ti2b * cross(kEarthOmega, k.omega_cross_pos);
   uvw_dot += k.tec2b * gravity_ecef;

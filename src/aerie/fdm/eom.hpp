@@ -84,10 +84,11 @@ void set_initial_state(EomState& s, const Vec3& ecef_ft, double phi, double thet
 void propagate(EomState& s, double dt);
 
 // FGAccelerations::CalculatePQRdot / CalculateUVWdot for total body forces and moments; k is
-// the kinematics of s as it is (compute_inertial_kinematics(s, k)).
+// the kinematics of s as it is (compute_inertial_kinematics(s, k)); inverse_mass is 1.0 / mass
+// (computed once per model, as Vec3's division by the mass would compute it each step).
 struct MassProperties;
 void accelerations(EomState& s, const Kinematics& k, const Vec3& force_lbf,
-                   const Vec3& moment_lbf_ft, double mass_slug, const Mat3& j, const Mat3& jinv,
+                   const Vec3& moment_lbf_ft, double inverse_mass, const Mat3& j, const Mat3& jinv,
                    const Vec3& gravity_ecef);
 
 // FGPropagate::InitializeDerivatives: fills the integrator history with the current values.
