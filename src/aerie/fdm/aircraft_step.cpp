@@ -533,7 +533,10 @@ std::string_view describe(Failure f) {
 }
 
 void AircraftModel::step_all(std::span<AircraftState> aircraft, double dt) const {
-  Kinematics k;  // one for the fleet: a step overwrites what it reads (no zeroing per aircraft)
+  // One per thread, for every fleet and call: a step overwrites what it reads, and the zeros of
+  // Ti2ec are never written (compute_inertial_kinematics), so neither an aircraft nor a call
+  // needs a new, zeroed one (63 doubles: about 90 instructions a call, the most at 1 aircraft).
+  thread_local Kinematics k;
   for (AircraftState& s : aircraft) step(s, dt, k);
 }
 
