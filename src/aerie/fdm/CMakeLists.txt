@@ -4,7 +4,7 @@ aerie_add_library(fdm
   SOURCES
     text_file.cpp xml.cpp property.cpp table.cpp function.cpp fcs.cpp fcs_load.cpp
     atmosphere.cpp earth.cpp eom.cpp propulsion.cpp ground.cpp
-    aircraft_load.cpp aircraft_step.cpp trim.cpp flight.cpp
+    aircraft_load.cpp aircraft_step.cpp aircraft_data.cpp trim.cpp flight.cpp
   DEPS aerie_base pugixml::pugixml nlohmann_json::nlohmann_json)
 # -O3 for the flight model only (Release): 2.6 % fewer instructions a Rascal step under
 # callgrind (docs/fdm.md), the same bits (no FMA on x86-64 baseline, no fast-math). Not for the
