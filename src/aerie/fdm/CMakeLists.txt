@@ -22,6 +22,7 @@ aerie_add_test(aerie_fdm_fcs_tests
 # physics, the aircraft, and the replay of the real-JSBSim reference flights
 aerie_add_test(aerie_fdm_physics_tests SOURCES test/physics_test.cpp DEPS aerie_fdm PREFIX fdm)
 aerie_add_test(aerie_fdm_aircraft_tests SOURCES test/aircraft_test.cpp test/bit_exact_test.cpp
+    test/vehicle_data_test.cpp
   DEPS aerie_fdm PREFIX fdm)
 aerie_add_test(aerie_fdm_validation_tests SOURCES test/validation_test.cpp DEPS aerie_fdm PREFIX fdm)
 

@@ -106,6 +106,21 @@ struct FlightData {
   Vec3 force_body_lbf;  // total of aerodynamic, propulsive and ground forces (no gravity)
 };
 
+// What a vehicle interface publishes after each step (flight's FlightModel): the fields of
+// FlightData it reads, the same bits as data() gives, at a third of the cost. It reads what
+// the last step stored (h-sl and the atmosphere there, alpha, beta, the airspeed, qbar, the
+// forces) instead of working it out again, and leaves out what only logs want (the geocentric
+// latitude, ECEF, body velocities, the engine's figures).
+struct VehicleData {
+  double time_s = 0.0;
+  double lat_deg = 0.0, lon_deg = 0.0, alt_msl_ft = 0.0, alt_geod_ft = 0.0;
+  double phi_deg = 0.0, theta_deg = 0.0, psi_deg = 0.0;
+  Vec3 pqr_rad_s, vned_fps;
+  double vtrue_kts = 0.0, alpha_deg = 0.0, beta_deg = 0.0, qbar_psf = 0.0;
+  Vec3 force_body_lbf;
+  AtmosphereSample air;  // at h-sl: atmosphere().at(data().alt_msl_ft)
+};
+
 class AircraftModel final {
  public:
   // Loads X.xml, or folder X/ holding X.xml (a case-insensitive name match is accepted).
@@ -150,6 +165,10 @@ class AircraftModel final {
   void step_all(std::span<AircraftState> aircraft, double dt) const;
 
   [[nodiscard]] FlightData data(const AircraftState& s) const;
+  // data()'s fields for a vehicle interface, and the atmosphere at h-sl, the same bits. From
+  // the slots the last step() (or initialize(), evaluate()) stored: valid until the state is
+  // changed otherwise (set_property of a slot a step writes, a new EOM state).
+  [[nodiscard]] VehicleData vehicle_data(const AircraftState& s) const;
   // Slot of a property, or nullopt.
   [[nodiscard]] std::optional<PropertyId> find_property(std::string_view name) const {
     return catalog_.find(name);

@@ -6,22 +6,33 @@
 
 namespace aerie::fdm {
 
+using jsbsim::kFpsToKts;
 using units::kRadToDeg;
+
+namespace {
+
+// Geodetic position and Euler angles (degrees) of k into FlightData or VehicleData.
+template <class Data>
+void set_position_and_attitude(const Kinematics& k, Data& d) {
+  const earth::GeodeticPoint g = earth::to_geodetic(k.ecef_ft);
+  d.lat_deg = g.lat_rad * kRadToDeg;
+  d.lon_deg = g.lon_rad * kRadToDeg;
+  d.alt_geod_ft = g.alt_ft;
+  const Vec3 e = euler_angles(k.tl2b);
+  d.phi_deg = e.x * kRadToDeg;
+  d.theta_deg = e.y * kRadToDeg;
+  d.psi_deg = e.z * kRadToDeg;
+}
+
+}  // namespace
 
 FlightData AircraftModel::data(const AircraftState& s) const {
   const Kinematics k = compute_kinematics(s.eom);
   FlightData d;
   d.time_s = s.eom.time_s;
-  const earth::GeodeticPoint g = earth::to_geodetic(k.ecef_ft);
-  d.lat_deg = g.lat_rad * kRadToDeg;
-  d.lon_deg = g.lon_rad * kRadToDeg;
-  d.alt_geod_ft = g.alt_ft;
+  set_position_and_attitude(k, d);
   d.alt_msl_ft = earth::altitude_msl(k.ecef_ft);
   d.lat_gc_deg = earth::geocentric_latitude(k.ecef_ft) * kRadToDeg;
-  const Vec3 e = euler_angles(k.tl2b);
-  d.phi_deg = e.x * kRadToDeg;
-  d.theta_deg = e.y * kRadToDeg;
-  d.psi_deg = e.z * kRadToDeg;
   d.uvw_fps = k.uvw_fps;
   d.pqr_rad_s = k.pqr_rad_s;
   d.vned_fps = k.vned_fps;
@@ -38,6 +49,39 @@ FlightData AircraftModel::data(const AircraftState& s) const {
     d.thrust_lbs = p[engines_[0].thrust];
     d.engine_power_hp = p[engines_[0].power_hp];
   }
+  return d;
+}
+
+VehicleData AircraftModel::vehicle_data(const AircraftState& s) const {
+  // data()'s expressions, where they compute; where data() reads a derived slot (property():
+  // stored by a step, or worked out by shared_value), the expression both use, on the slots.
+  // compute_kinematics() into a scratch of this thread's: the same bits, without building a
+  // new Kinematics (70 doubles) each time. Nothing reads what its previous use left (ti2ec's
+  // zeros, unwritten, are not read).
+  thread_local Kinematics k;
+  compute_inertial_kinematics(s.eom, k);
+  add_local_frame(k);
+  VehicleData d;
+  d.time_s = s.eom.time_s;
+  set_position_and_attitude(k, d);
+  d.pqr_rad_s = k.pqr_rad_s;
+  d.vned_fps = k.vned_fps;
+  constexpr ModelSlots sl = kModelSlots;
+  const double* p = s.props.data();
+  // h-sl is earth::altitude_msl of the step's position, and the step sampled the atmosphere
+  // there (run_forces).
+  d.alt_msl_ft = p[sl.h_sl];
+  d.air.temperature_R = p[sl.temperature];
+  d.air.pressure_psf = p[sl.pressure];
+  d.air.density_slug_ft3 = p[sl.rho];
+  d.air.sound_speed_fps = p[sl.sound_speed];
+  d.vtrue_kts = p[sl.vt_fps] * kFpsToKts;
+  d.alpha_deg = p[sl.alpha] * kRadToDeg;
+  d.beta_deg = p[sl.beta] * kRadToDeg;
+  d.qbar_psf = p[sl.qbar];
+  d.force_body_lbf = Vec3{p[sl.fbx_aero], p[sl.fby_aero], p[sl.fbz_aero]} +
+                     Vec3{p[sl.fbx_prop], p[sl.fby_prop], p[sl.fbz_prop]} +
+                     Vec3{p[sl.fbx_gear], p[sl.fby_gear], p[sl.fbz_gear]};
   return d;
 }
 

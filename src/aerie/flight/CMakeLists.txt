@@ -19,7 +19,8 @@ target_compile_definitions(aerie_flight PRIVATE AERIE_FLIGHT_SOURCE_DATA_DIR="${
 
 set(AERIE_FLIGHT_TESTS test/neighbour_index_test.cpp test/reynolds_test.cpp
   test/swarm_summary_test.cpp test/simap_flight_test.cpp test/swarm_scenario_test.cpp
-  test/swarm_io_test.cpp test/large_start_test.cpp test/step_phase_test.cpp)
+  test/swarm_io_test.cpp test/large_start_test.cpp test/step_phase_test.cpp
+  test/publication_test.cpp)
 aerie_add_test(aerie_flight_tests SOURCES ${AERIE_FLIGHT_TESTS} DEPS aerie_flight)
 
 # The plugin example, as a user builds it: install into a fresh prefix, build

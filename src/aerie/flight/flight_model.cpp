@@ -200,7 +200,7 @@ void FlightModel::publish() {
     s.flags = static_cast<std::uint8_t>(s.flags & ~core::player_flags::kAlive);
     return;
   }
-  const fdm::FlightData d = model_->data(state_);
+  const fdm::VehicleData d = model_->vehicle_data(state_);
   VehicleState& v = vehicle_;
   v.time_s = d.time_s;
   v.position = {units::deg_to_rad(d.lat_deg), units::deg_to_rad(d.lon_deg), d.alt_geod_ft * kFtToM};
@@ -216,10 +216,9 @@ void FlightModel::publish() {
   v.alpha_rad = units::deg_to_rad(d.alpha_deg);
   v.beta_rad = units::deg_to_rad(d.beta_deg);
   v.dynamic_pressure_pa = d.qbar_psf * kPsfToPa;
-  const fdm::AtmosphereSample air = model_->atmosphere().at(d.alt_msl_ft);
-  v.static_pressure_pa = air.pressure_psf * kPsfToPa;
-  v.air_temperature_k = air.temperature_R / 1.8;
-  v.air_density_kg_m3 = air.density_slug_ft3 * kSlugFt3ToKgM3;
+  v.static_pressure_pa = d.air.pressure_psf * kPsfToPa;
+  v.air_temperature_k = d.air.temperature_R / 1.8;
+  v.air_density_kg_m3 = d.air.density_slug_ft3 * kSlugFt3ToKgM3;
   // EAS from the dynamic pressure and sea-level density: sqrt(2 q / rho0).
   v.equivalent_airspeed_mps = std::sqrt(
       2.0 * v.dynamic_pressure_pa / (model_->atmosphere().sea_level_density() * kSlugFt3ToKgM3));
