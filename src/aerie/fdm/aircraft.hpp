@@ -107,10 +107,10 @@ struct FlightData {
 };
 
 // What a vehicle interface publishes after each step (flight's FlightModel): the fields of
-// FlightData it reads, the same bits as data() gives, at a third of the cost. It reads what
-// the last step stored (h-sl and the atmosphere there, alpha, beta, the airspeed, qbar, the
-// forces) instead of working it out again, and leaves out what only logs want (the geocentric
-// latitude, ECEF, body velocities, the engine's figures).
+// FlightData it reads, the same bits as data() gives, for three fifths of its cost. It reads
+// what the last step stored (h-sl and the atmosphere there, alpha, beta, the airspeed, qbar,
+// the forces) instead of working it out again, and leaves out what only logs want (the
+// geocentric latitude, ECEF, body velocities, the engine's figures).
 struct VehicleData {
   double time_s = 0.0;
   double lat_deg = 0.0, lon_deg = 0.0, alt_msl_ft = 0.0, alt_geod_ft = 0.0;
