@@ -4,7 +4,7 @@ aerie_add_library(fdm
   SOURCES
     text_file.cpp xml.cpp property.cpp table.cpp function.cpp fcs.cpp fcs_load.cpp
     atmosphere.cpp earth.cpp eom.cpp propulsion.cpp ground.cpp
-    aircraft_load.cpp aircraft_step.cpp trim.cpp flight.cpp
+    aircraft_load.cpp aircraft_step.cpp aircraft_data.cpp trim.cpp flight.cpp
   DEPS aerie_base pugixml::pugixml nlohmann_json::nlohmann_json)
 # -O3 for the flight model only (Release): 2.6 % fewer instructions a Rascal step under
 # callgrind (docs/fdm.md), the same bits (no FMA on x86-64 baseline, no fast-math). Not for the
@@ -22,6 +22,7 @@ aerie_add_test(aerie_fdm_fcs_tests
 # physics, the aircraft, and the replay of the real-JSBSim reference flights
 aerie_add_test(aerie_fdm_physics_tests SOURCES test/physics_test.cpp DEPS aerie_fdm PREFIX fdm)
 aerie_add_test(aerie_fdm_aircraft_tests SOURCES test/aircraft_test.cpp test/bit_exact_test.cpp
+    test/vehicle_data_test.cpp
   DEPS aerie_fdm PREFIX fdm)
 aerie_add_test(aerie_fdm_validation_tests SOURCES test/validation_test.cpp DEPS aerie_fdm PREFIX fdm)
 
