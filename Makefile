@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 SCENARIO ?= scenarios/thesis/demo2.epp
 DURATION ?= 60
 
-.PHONY: all deps build demo test test-asan format format-check tidy fuzz bench clean
+.PHONY: all deps build build-asan demo test test-asan format format-check tidy fuzz bench clean
 
 all: build
 
@@ -22,9 +22,12 @@ demo: build
 test: build format-check
 	ctest --preset release -j $(JOBS)
 
-test-asan: deps
+# The sanitizer tree (asan+ubsan), built alone so CI times the build apart from the tests.
+build-asan: deps
 	@cmake --preset asan-ubsan >/dev/null
 	@cmake --build --preset asan-ubsan -j $(JOBS)
+
+test-asan: build-asan
 	@# The `realtime` tests (multi-process runs paced to the wall clock, a browser) run in the
 	@# release suite; under the sanitizers they would mostly wait for the clock.
 	ctest --preset asan-ubsan -j $(JOBS) -LE realtime
