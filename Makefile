@@ -22,7 +22,7 @@ demo: build
 test: build format-check
 	ctest --preset release -j $(JOBS)
 
-# The sanitizer tree (asan+ubsan), built alone so CI times the build apart from the tests.
+# The sanitizer tree (clang, asan+ubsan): its tests and the libFuzzer targets in one build.
 build-asan: deps
 	@cmake --preset asan-ubsan >/dev/null
 	@cmake --build --preset asan-ubsan -j $(JOBS)
@@ -41,9 +41,11 @@ format-check: deps
 tidy: build
 	@scripts/run-tidy.sh
 
+# The fuzz targets live in the sanitizer tree (build-asan); after `make test-asan` this only
+# runs them.
 fuzz: deps
-	@cmake --preset fuzz >/dev/null
-	@cmake --build --preset fuzz -j $(JOBS) --target fuzzers
+	@cmake --preset asan-ubsan >/dev/null
+	@cmake --build --preset asan-ubsan -j $(JOBS) --target fuzzers
 	@scripts/run-fuzzers.sh $(FUZZ_SECONDS)
 
 bench: build

@@ -8,8 +8,15 @@ if(AERIE_WERROR)
   target_compile_options(aerie_options INTERFACE -Werror)
 endif()
 if(AERIE_BUILD_FUZZERS)
-  # Module libraries get coverage instrumentation so libFuzzer can steer into them.
-  target_compile_options(aerie_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
+  # libFuzzer's coverage instrumentation in the libraries (where libFuzzer steers), not in the
+  # executables: tests and apps link the sanitizer runtime's no-op coverage callbacks, so one tree
+  # serves both the sanitizer tests and the fuzzers (the asan-ubsan preset); each fuzz target
+  # adds -fsanitize=fuzzer itself (fuzz/CMakeLists.txt).
+  target_compile_options(aerie_options INTERFACE
+    $<$<NOT:$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>>:-fsanitize=fuzzer-no-link>)
+  if(NOT AERIE_SANITIZE)
+    target_compile_options(aerie_options INTERFACE -fsanitize=address,undefined)
+  endif()
 endif()
 if(AERIE_SANITIZE)
   target_compile_options(aerie_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
@@ -56,7 +63,8 @@ function(aerie_boundary_test from to header code)
   if(code EQUAL 0)
     set(pattern "Linking|no work to do")
   else()
-    set(pattern "aerie/${to}/${header}: No such file or directory")
+    # gcc's words, then clang's (the sanitizer tree).
+    set(pattern "aerie/${to}/${header}(: No such file or directory|' file not found)")
   endif()
   aerie_expect(boundary.${from}_uses_${to} ${code} "${pattern}"
     ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${target})

@@ -1,6 +1,7 @@
-# Every fuzz_<module>_<name>.cpp here is one libFuzzer target (clang: cmake --preset fuzz),
-# linked against aerie_<module> only. Its seed corpus lives in fuzz/corpus/<module>_<name>/;
-# scripts/run-fuzzers.sh runs each for a bounded time. `fuzzers` builds them all.
+# Every fuzz_<module>_<name>.cpp here is one libFuzzer target, linked against aerie_<module>
+# only. They build in the sanitizer tree (clang, build-asan: cmake --preset asan-ubsan, or its
+# alias fuzz). Its seed corpus lives in fuzz/corpus/<module>_<name>/; scripts/run-fuzzers.sh
+# runs each for a bounded time. `fuzzers` builds them all.
 file(GLOB AERIE_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 add_custom_target(fuzzers)
 foreach(src ${AERIE_FUZZ_SOURCES})
