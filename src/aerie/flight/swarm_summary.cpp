@@ -272,8 +272,11 @@ int SwarmSummary::count_groups(const SummaryFrame& /*f*/) {
     lo.z = std::min(lo.z, p.z);
   }
   constexpr std::uint64_t kMaxAxis = (1U << 20U) - 1;
+  // NaN (a position that takes no part) and far-off positions go to the last cell; casting
+  // them to an integer would be undefined behaviour (clang's UBSan: float-cast-overflow).
   auto axis = [&](double v, double o) {
-    return std::min(static_cast<std::uint64_t>((v - o) / cell), kMaxAxis);
+    const double c = (v - o) / cell;
+    return c < static_cast<double>(kMaxAxis) ? static_cast<std::uint64_t>(c) : kMaxAxis;
   };
   keyed_.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) {
