@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 SCENARIO ?= scenarios/thesis/demo2.epp
 DURATION ?= 60
 
-.PHONY: all deps build demo test test-asan format format-check tidy fuzz bench clean
+.PHONY: all deps build build-asan demo test test-asan format format-check tidy fuzz bench clean
 
 all: build
 
@@ -22,9 +22,12 @@ demo: build
 test: build format-check
 	ctest --preset release -j $(JOBS)
 
-test-asan: deps
+# The sanitizer tree (clang, asan+ubsan): its tests and the libFuzzer targets in one build.
+build-asan: deps
 	@cmake --preset asan-ubsan >/dev/null
 	@cmake --build --preset asan-ubsan -j $(JOBS)
+
+test-asan: build-asan
 	@# The `realtime` tests (multi-process runs paced to the wall clock, a browser) run in the
 	@# release suite; under the sanitizers they would mostly wait for the clock.
 	ctest --preset asan-ubsan -j $(JOBS) -LE realtime
@@ -38,9 +41,11 @@ format-check: deps
 tidy: build
 	@scripts/run-tidy.sh
 
+# The fuzz targets live in the sanitizer tree (build-asan); after `make test-asan` this only
+# runs them.
 fuzz: deps
-	@cmake --preset fuzz >/dev/null
-	@cmake --build --preset fuzz -j $(JOBS) --target fuzzers
+	@cmake --preset asan-ubsan >/dev/null
+	@cmake --build --preset asan-ubsan -j $(JOBS) --target fuzzers
 	@scripts/run-fuzzers.sh $(FUZZ_SECONDS)
 
 bench: build
