@@ -142,7 +142,12 @@ TEST_F(Tcp, HostNameIsResolvedOnTheIoThread) {
 
 TEST_F(Tcp, ANewConnectionReplacesTheCurrentPeer) {
   auto server = open_server(io);
-  auto first = io.open(loopback_url("tcpout", server->local_port()), quick());
+  // The old connection's process is gone, so it must not connect again within the test: with a
+  // quick retry it came back 10 ms after being replaced and, on a loaded machine, became the
+  // peer again before the traffic check below.
+  TransportOptions gone = quick();
+  gone.retry_initial_s = gone.retry_max_s = 600.0;
+  auto first = io.open(loopback_url("tcpout", server->local_port()), gone);
   ASSERT_TRUE(wait_for_state(*first, LinkState::Connected));
   ASSERT_TRUE(wait_until([&] { return server->peer().has_value(); }));
   // A peer that rebooted comes back on a new connection before the old one is seen to end.
