@@ -57,6 +57,9 @@ block()
   aerie_expect(flight.check_refuses_bad_large_start_slots 2
     "bad_large_start.edl:5:78: error: value out of range for slot 'headingSpread'.*bad_large_start.edl:7:68: error: value out of range for slot 'firstDecisionWithin': -1 s.*bad_large_start.edl:8:78: error: wrong value type for slot 'headingSpread'.*3 error"
     $<TARGET_FILE:aerie> check ${bad}/bad_large_start.edl)
+  aerie_expect(flight.check_refuses_a_swarm_that_does_not_fit 2
+    "crowded_swarm.edl:4:12: error: cannot place 50 UAVs 100 m apart within a radius of 150 m between altitudes 4000 m and 4060 m: gave up after placing [0-9]+ \\(widen radius"
+    $<TARGET_FILE:aerie> check ${bad}/crowded_swarm.edl)
   aerie_expect(flight.check_counts_players_after_expansion 0
     "demo2.epp: OK \\(67 players\\)"
     $<TARGET_FILE:aerie> check ${CMAKE_SOURCE_DIR}/scenarios/thesis/demo2.epp)

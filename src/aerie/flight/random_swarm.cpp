@@ -1,7 +1,9 @@
 #include "aerie/flight/random_swarm.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +17,16 @@
 namespace aerie::flight {
 
 namespace {
+
+// "100 m", "5556 m", "4175.8 m": metres to 0.1 m without trailing zeros, for messages.
+std::string format_metres(double m) {
+  std::ostringstream out;
+  out << std::setprecision(1) << std::fixed << m;
+  std::string text = out.str();
+  if (text.size() > 2 && text.compare(text.size() - 2, 2, ".0") == 0) text.resize(text.size() - 2);
+  return text + " m";
+}
+
 const core::Registration<RandomSwarm, core::Player> kRandomSwarmType{
     "RandomSwarm",
     "Stands for `count` copies of a UAV template, placed at random (seeded) within `radius` of a "
@@ -161,6 +173,7 @@ std::vector<core::Player*> RandomSwarm::expand(core::Simulation& /*sim*/, std::u
                            std::llround(std::floor(p.z / cell)));
   };
   const double sep2 = min_separation_m_ * min_separation_m_;
+  std::size_t placed_count = 0;
   for (core::Player* m : members_) {
     Vec3 p;
     bool placed = false;
@@ -187,12 +200,17 @@ std::vector<core::Player*> RandomSwarm::expand(core::Simulation& /*sim*/, std::u
       }
     }
     if (!placed) {
-      throw core::ScenarioError(*this, "cannot place " + std::to_string(count_) + " UAVs " +
-                                           std::to_string(min_separation_m_) +
-                                           " m apart in the given volume (radius, minAltitude, "
-                                           "maxAltitude, minSeparation)");
+      // Say how far placement got and in what volume, so the user knows how much to widen it.
+      throw core::ScenarioError(
+          *this, "cannot place " + std::to_string(count_) + " UAVs " +
+                     format_metres(min_separation_m_) + " apart within a radius of " +
+                     format_metres(radius_m_) + " between altitudes " + format_metres(min_alt_m_) +
+                     " and " + format_metres(max_alt_m_) + ": gave up after placing " +
+                     std::to_string(placed_count) +
+                     " (widen radius or the altitude band, or lower minSeparation)");
     }
     grid[key(p)].push_back(p);
+    ++placed_count;
     set_slot(*m, "initXPos", p.x);
     set_slot(*m, "initYPos", p.y);
     set_slot(*m, "initAlt", p.z);
