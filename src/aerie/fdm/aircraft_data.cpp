@@ -1,12 +1,12 @@
 // The read side of an aircraft: the values reported for logs and for the vehicle interface,
 // from the state a step left (kept apart from the step itself, aircraft_step.cpp).
+#include "aerie/base/units.hpp"
 #include "aerie/fdm/aircraft.hpp"
 #include "aerie/fdm/earth.hpp"
-#include "aerie/fdm/jsbsim_units.hpp"
+#include "aerie/fdm/stored_values.hpp"
 
 namespace aerie::fdm {
 
-using jsbsim::kFpsToKts;
 using units::kRadToDeg;
 
 namespace {
@@ -54,7 +54,7 @@ FlightData AircraftModel::data(const AircraftState& s) const {
 
 VehicleData AircraftModel::vehicle_data(const AircraftState& s) const {
   // data()'s expressions, where they compute; where data() reads a derived slot (property():
-  // stored by a step, or worked out by shared_value), the expression both use, on the slots.
+  // stored by a step, or worked out by shared_value), shared_value's own (stored_values.hpp).
   // compute_kinematics() into a scratch of this thread's: the same bits, without building a
   // new Kinematics (70 doubles) each time. Nothing reads what its previous use left (ti2ec's
   // zeros, unwritten, are not read).
@@ -75,13 +75,11 @@ VehicleData AircraftModel::vehicle_data(const AircraftState& s) const {
   d.air.pressure_psf = p[sl.pressure];
   d.air.density_slug_ft3 = p[sl.rho];
   d.air.sound_speed_fps = p[sl.sound_speed];
-  d.vtrue_kts = p[sl.vt_fps] * kFpsToKts;
-  d.alpha_deg = p[sl.alpha] * kRadToDeg;
-  d.beta_deg = p[sl.beta] * kRadToDeg;
+  d.vtrue_kts = stored::vtrue_kts(p, sl);
+  d.alpha_deg = stored::alpha_deg(p, sl);
+  d.beta_deg = stored::beta_deg(p, sl);
   d.qbar_psf = p[sl.qbar];
-  d.force_body_lbf = Vec3{p[sl.fbx_aero], p[sl.fby_aero], p[sl.fbz_aero]} +
-                     Vec3{p[sl.fbx_prop], p[sl.fby_prop], p[sl.fbz_prop]} +
-                     Vec3{p[sl.fbx_gear], p[sl.fby_gear], p[sl.fbz_gear]};
+  d.force_body_lbf = stored::total_force(p, sl);
   return d;
 }
 

@@ -10,6 +10,7 @@
 #include "aerie/fdm/aircraft.hpp"
 #include "aerie/fdm/earth.hpp"
 #include "aerie/fdm/jsbsim_units.hpp"
+#include "aerie/fdm/stored_values.hpp"
 
 namespace aerie::fdm {
 
@@ -69,12 +70,12 @@ double AircraftModel::shared_value(const AircraftState& s, std::size_t i) const 
   if (is(&ModelSlots::h_agl)) return p[sl.h_sl];
   if (is(&ModelSlots::rho_sl)) return rho_sl;
   if (is(&ModelSlots::sigma)) return p[sl.rho] / rho_sl;
-  if (is(&ModelSlots::alpha_deg)) return p[sl.alpha] * kRadToDeg;
-  if (is(&ModelSlots::beta_deg)) return p[sl.beta] * kRadToDeg;
+  if (is(&ModelSlots::alpha_deg)) return stored::alpha_deg(p, sl);
+  if (is(&ModelSlots::beta_deg)) return stored::beta_deg(p, sl);
   if (is(&ModelSlots::mag_beta)) return std::fabs(p[sl.beta]);
   if (is(&ModelSlots::alphadot_deg)) return p[sl.alphadot] * kRadToDeg;
   if (is(&ModelSlots::betadot_deg)) return p[sl.betadot] * kRadToDeg;
-  if (is(&ModelSlots::vtrue_kts)) return p[sl.vt_fps] * kFpsToKts;
+  if (is(&ModelSlots::vtrue_kts)) return stored::vtrue_kts(p, sl);
   const double ua = p[sl.u_aero], va = p[sl.v_aero], wa = p[sl.w_aero];
   if (is(&ModelSlots::qbar_uw)) return 0.5 * p[sl.rho] * (ua * ua + wa * wa);
   if (is(&ModelSlots::qbar_uv)) return 0.5 * p[sl.rho] * (ua * ua + va * va);
@@ -86,9 +87,7 @@ double AircraftModel::shared_value(const AircraftState& s, std::size_t i) const 
     const double fw_x = -p[sl.drag], fw_z = -p[sl.lift];
     return fw_x != 0.0 ? std::fabs(fw_z / fw_x) : 0.0;
   }
-  const Vec3 force = Vec3{p[sl.fbx_aero], p[sl.fby_aero], p[sl.fbz_aero]} +
-                     Vec3{p[sl.fbx_prop], p[sl.fby_prop], p[sl.fbz_prop]} +
-                     Vec3{p[sl.fbx_gear], p[sl.fby_gear], p[sl.fbz_gear]};
+  const Vec3 force = stored::total_force(p, sl);
   if (const auto c = component(field, &ModelSlots::fbx_total, &ModelSlots::fby_total,
                                &ModelSlots::fbz_total, force))
     return *c;

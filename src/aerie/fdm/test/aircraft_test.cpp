@@ -335,19 +335,10 @@ TEST(Trim, ImpossibleSpeedFailsWithAReason) {
 // slots are interned after all others: a step writes them to their own slots (and to nothing
 // else: the pilot commands, the first slots, keep their values).
 TEST(Aircraft, AttitudeAndFlightPathAnglesGoToTheirOwnSlotsWhenRead) {
-  pugi::xml_document doc;
-  ASSERT_TRUE(doc.load_string(rascal_xml().c_str()));
-  pugi::xml_node aero = doc.child("fdm_config").child("aerodynamics");
-  pugi::xml_document probe;
-  ASSERT_TRUE(probe.load_string(
+  auto m = testing::rascal_reading(
       "<function name='aero/probe-angles'><sum><property>attitude/phi-rad</property>"
-      "<property>flight-path/gamma-rad</property></sum></function>"));
-  aero.prepend_copy(probe.first_child());
-  std::ostringstream out;
-  doc.save(out);
-  LoadReport report;
-  auto m = AircraftModel::load_string(out.str(), testing::rascal_dir(), report);
-  ASSERT_NE(m, nullptr) << report.format();
+      "<property>flight-path/gamma-rad</property></sum></function>");
+  ASSERT_NE(m, nullptr);
   InitialState ic;
   ic.lat_deg = 39.0;
   ic.lon_deg = -105.0;

@@ -32,6 +32,22 @@ inline std::shared_ptr<const AircraftModel> rascal() {
   return m;
 }
 
+// The Rascal with `function_xml` (one <function>) first in its aerodynamics: a probe that makes
+// the model read slots it would not read otherwise, so that its steps store them. Null, with a
+// test failure, when the text does not load.
+inline std::shared_ptr<const AircraftModel> rascal_reading(const std::string& function_xml) {
+  std::string xml = rascal_xml();
+  const std::string tag = "<aerodynamics>";
+  const std::size_t at = xml.find(tag);
+  EXPECT_NE(at, std::string::npos) << "rascal110.xml has no " << tag;
+  if (at == std::string::npos) return nullptr;
+  xml.insert(at + tag.size(), function_xml);
+  LoadReport report;
+  auto model = AircraftModel::load_string(xml, rascal_dir(), report);
+  EXPECT_NE(model, nullptr) << report.format();
+  return model;
+}
+
 inline TrimRequest request(double kts, double alt_ft, double turn = 0.0) {
   TrimRequest r;
   r.vtrue_kts = kts;

@@ -13,8 +13,6 @@
 #include <sstream>
 #include <string>
 
-#include <pugixml.hpp>
-
 #include "aerie/fdm/aircraft.hpp"
 #include "rascal_model.hpp"
 
@@ -33,6 +31,15 @@ constexpr double kDt = 1.0 / 120.0;
   return ::testing::AssertionFailure() << out.str();
 }
 
+::testing::AssertionResult same_bits(const char* what, const Vec3& expected, const Vec3& actual) {
+  for (int i = 0; i < 3; ++i) {
+    const std::string axis = std::string(what) + "[" + std::to_string(i) + "]";
+    auto r = same_bits(axis.c_str(), expected[i], actual[i]);
+    if (!r) return r;
+  }
+  return ::testing::AssertionSuccess();
+}
+
 // Every field of `v` against data() and the atmosphere at data()'s h-sl; the step's number in
 // the message.
 void expect_same(const AircraftModel& m, const AircraftState& s, int step) {
@@ -48,19 +55,13 @@ void expect_same(const AircraftModel& m, const AircraftState& s, int step) {
   EXPECT_TRUE(same_bits("phi_deg", d.phi_deg, v.phi_deg));
   EXPECT_TRUE(same_bits("theta_deg", d.theta_deg, v.theta_deg));
   EXPECT_TRUE(same_bits("psi_deg", d.psi_deg, v.psi_deg));
-  EXPECT_TRUE(same_bits("p", d.pqr_rad_s.x, v.pqr_rad_s.x));
-  EXPECT_TRUE(same_bits("q", d.pqr_rad_s.y, v.pqr_rad_s.y));
-  EXPECT_TRUE(same_bits("r", d.pqr_rad_s.z, v.pqr_rad_s.z));
-  EXPECT_TRUE(same_bits("v_north", d.vned_fps.x, v.vned_fps.x));
-  EXPECT_TRUE(same_bits("v_east", d.vned_fps.y, v.vned_fps.y));
-  EXPECT_TRUE(same_bits("v_down", d.vned_fps.z, v.vned_fps.z));
+  EXPECT_TRUE(same_bits("pqr_rad_s", d.pqr_rad_s, v.pqr_rad_s));
+  EXPECT_TRUE(same_bits("vned_fps", d.vned_fps, v.vned_fps));
   EXPECT_TRUE(same_bits("vtrue_kts", d.vtrue_kts, v.vtrue_kts));
   EXPECT_TRUE(same_bits("alpha_deg", d.alpha_deg, v.alpha_deg));
   EXPECT_TRUE(same_bits("beta_deg", d.beta_deg, v.beta_deg));
   EXPECT_TRUE(same_bits("qbar_psf", d.qbar_psf, v.qbar_psf));
-  EXPECT_TRUE(same_bits("fbx", d.force_body_lbf.x, v.force_body_lbf.x));
-  EXPECT_TRUE(same_bits("fby", d.force_body_lbf.y, v.force_body_lbf.y));
-  EXPECT_TRUE(same_bits("fbz", d.force_body_lbf.z, v.force_body_lbf.z));
+  EXPECT_TRUE(same_bits("force_body_lbf", d.force_body_lbf, v.force_body_lbf));
   EXPECT_TRUE(same_bits("temperature_R", air.temperature_R, v.air.temperature_R));
   EXPECT_TRUE(same_bits("pressure_psf", air.pressure_psf, v.air.pressure_psf));
   EXPECT_TRUE(same_bits("density", air.density_slug_ft3, v.air.density_slug_ft3));
@@ -149,22 +150,13 @@ TEST(VehicleData, FlightsCrossThePoleAndTheAntimeridian) {
 // steps store those groups, and data() reads the stored slots where the plain Rascal's
 // property() works them out; vehicle_data() gives the same either way.
 TEST(VehicleData, SameBitsWhenTheModelReadsTheDerivedSlots) {
-  pugi::xml_document doc;
-  ASSERT_TRUE(doc.load_string(testing::rascal_xml().c_str()));
-  pugi::xml_node aero = doc.child("fdm_config").child("aerodynamics");
-  pugi::xml_document probe;
-  ASSERT_TRUE(probe.load_string(
+  auto m = testing::rascal_reading(
       "<function name='aero/probe-derived'><sum>"
       "<property>velocities/vtrue-kts</property><property>aero/alpha-deg</property>"
       "<property>forces/fbx-total-lbs</property><property>velocities/v-north-fps</property>"
       "<property>atmosphere/sigma</property><property>aero/qbar-area</property>"
-      "<property>attitude/phi-rad</property></sum></function>"));
-  aero.prepend_copy(probe.first_child());
-  std::ostringstream out;
-  doc.save(out);
-  LoadReport report;
-  auto m = AircraftModel::load_string(out.str(), testing::rascal_dir(), report);
-  ASSERT_NE(m, nullptr) << report.format();
+      "<property>attitude/phi-rad</property></sum></function>");
+  ASSERT_NE(m, nullptr);
   ASSERT_LT(*m->find_property("velocities/vtrue-kts"), m->per_aircraft_slots())
       << "the model reads the slot, so each aircraft stores it";
   ASSERT_LT(*m->find_property("forces/fbx-total-lbs"), m->per_aircraft_slots());
