@@ -54,6 +54,16 @@ aerie_expect(disnet.cli.dis_refuses_a_port_out_of_range 2
   $<TARGET_FILE:aerie> run --fast --duration 0.1 ${CMAKE_SOURCE_DIR}/scenarios/demo/simple.edl
   --dis 127.0.0.1:0)
 
+# A packed DIS output that can send nothing (loopback down in a namespace of its own): the drops
+# are its 20 PDUs, not its 5 datagrams (DisNetIO::pdus_in_last_datagrams).
+if(AERIE_BUILD_TESTS)
+  add_test(NAME disnet.cli.unsent_datagrams_count_their_pdus_as_drops
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/unreachable.sh $<TARGET_FILE:aerie>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test/packed_unreachable.edl 20 5)
+  set_tests_properties(disnet.cli.unsent_datagrams_count_their_pdus_as_drops
+                       PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+endif()
+
 # A federation of two aerie processes on loopback multicast, one node killed and restarted
 # (real time, 36 s). The issue's 5-minute runs of 32 + 32 UAVs are below.
 if(AERIE_BUILD_TESTS)
