@@ -213,6 +213,13 @@ class AircraftModel final {
   // Shared slot i (slot per_aircraft_slots() + i): a constant, or a derived slot computed from
   // the aircraft's state as a step would have stored it.
   [[nodiscard]] double shared_value(const AircraftState& s, std::size_t i) const;
+  // The kPosition slots as JSBSim's FGAuxiliary has them: the geocentric latitude and the
+  // longitude of the CG, its height above the terrain over the wingspan, and the same for the
+  // aerodynamic reference point (h_agl minus its down offset from the CG). k with its local frame.
+  struct PositionValues {
+    double lat_gc_rad, lon_rad, h_b_cg, h_b_mac;
+  };
+  [[nodiscard]] PositionValues position_values(const Kinematics& k, double h_agl_ft) const;
   // What the envelope check needs from the forces pass.
   struct GroundCheck {
     double cg_agl_ft = 0.0;  // CG height above the terrain (h-sl when far above any terrain)

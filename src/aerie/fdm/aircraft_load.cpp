@@ -732,6 +732,16 @@ void AircraftLoader::load() {
   for (const DerivedSlotSpec& d : kDerivedSlotSpecs) {
     if (m_.catalog_.find(d.name)) m_.derived_stored_[static_cast<int>(d.group)] = true;
   }
+  // A height over the wingspan needs one (JSBSim would divide by 0 and read inf or NaN).
+  for (const char* n : {"aero/h_b-cg-ft", "aero/h_b-mac-ft"}) {
+    if (m_.catalog_.find(n) && !(m_.wing_span_ > 0.0)) {
+      const pugi::xml_node metrics = root.child("metrics");
+      report_.error(doc_.where(metrics ? metrics : root),
+                    std::string(n) +
+                        " is read (the height over the wingspan): metrics needs "
+                        "<wingspan>");
+    }
+  }
   for (const DerivedSlotSpec& d : kDerivedSlotSpecs) {
     s.*(d.field) = late(d.name, m_.derived_stored_[static_cast<int>(d.group)]);
   }

@@ -58,6 +58,18 @@ AircraftState AircraftModel::make_state() const {
   return s;
 }
 
+AircraftModel::PositionValues AircraftModel::position_values(const Kinematics& k,
+                                                             double h_agl_ft) const {
+  PositionValues v{};
+  v.lat_gc_rad = earth::geocentric_latitude(k.ecef_ft);
+  v.lon_rad = std::atan2(k.ecef_ft.y, k.ecef_ft.x);
+  // The reference point's offset from the CG in the local frame (Tb2l * rp): its down part.
+  const double rp_down = (k.tl2b.transposed() * aero_rp_body_).z;
+  v.h_b_cg = h_agl_ft / wing_span_;
+  v.h_b_mac = (h_agl_ft - rp_down) / wing_span_;
+  return v;
+}
+
 double AircraftModel::shared_value(const AircraftState& s, std::size_t i) const {
   const SlotField field = derived_[i];
   if (field == nullptr) return shared_props_[i];
@@ -100,6 +112,13 @@ double AircraftModel::shared_value(const AircraftState& s, std::size_t i) const 
           component(field, &ModelSlots::pdot, &ModelSlots::qdot, &ModelSlots::rdot, e.pqr_dot))
     return *c;
   const Kinematics k = compute_kinematics(e);
+  if (is(&ModelSlots::lat_gc) || is(&ModelSlots::lon) || is(&ModelSlots::h_b_cg) ||
+      is(&ModelSlots::h_b_mac)) {
+    const PositionValues v = position_values(k, p[sl.h_sl]);
+    if (is(&ModelSlots::lat_gc)) return v.lat_gc_rad;
+    if (is(&ModelSlots::lon)) return v.lon_rad;
+    return is(&ModelSlots::h_b_cg) ? v.h_b_cg : v.h_b_mac;
+  }
   if (const auto c = component(field, &ModelSlots::u, &ModelSlots::v, &ModelSlots::w, k.uvw_fps))
     return *c;
   if (const auto c = component(field, &ModelSlots::p, &ModelSlots::q, &ModelSlots::r, k.pqr_rad_s))
@@ -168,6 +187,7 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, Kinematic
   const bool store_air_data = derived_stored_[static_cast<int>(DerivedGroup::kAirData)];
   const bool store_aero = derived_stored_[static_cast<int>(DerivedGroup::kAero)];
   const bool store_totals = derived_stored_[static_cast<int>(DerivedGroup::kTotals)];
+  const bool store_position = derived_stored_[static_cast<int>(DerivedGroup::kPosition)];
   // k comes without its local frame (Tl2b, vned: an Earth-model evaluation and a matrix product
   // that most steps need not): it is added on the first use, the same bits as computed upfront.
   bool has_local_frame = false;
@@ -203,6 +223,14 @@ AircraftModel::GroundCheck AircraftModel::run_forces(AircraftState& s, Kinematic
     p[late.h_dot] = -k.vned_fps.z;
     p[late.vg_fps] = ground_speed();
     p[late.h_agl] = h_sl;
+  }
+  if (store_position) {
+    // Before the FCS and the aerodynamics, as JSBSim's FGAuxiliary runs before them.
+    const PositionValues v = position_values(local_frame(), h_sl);
+    p[late.lat_gc] = v.lat_gc_rad;
+    p[late.lon] = v.lon_rad;
+    p[late.h_b_cg] = v.h_b_cg;
+    p[late.h_b_mac] = v.h_b_mac;
   }
   if (euler_read_) {
     const Vec3 euler = euler_angles(local_frame().tl2b);

@@ -94,10 +94,6 @@ inline constexpr ModelSlotSpec kModelSlotSpecs[] = {
     {"velocities/v-aero-fps", &ModelSlots::v_aero, false},
     {"velocities/w-aero-fps", &ModelSlots::w_aero, false},
     {"position/h-sl-ft", &ModelSlots::h_sl, false},
-    {"position/lat-gc-rad", &ModelSlots::lat_gc, false},
-    {"position/long-gc-rad", &ModelSlots::lon, false},
-    {"aero/h_b-cg-ft", &ModelSlots::h_b_cg, false},
-    {"aero/h_b-mac-ft", &ModelSlots::h_b_mac, false},
     {"aero/cl-squared", &ModelSlots::cl_squared, false},
     {"aero/bi2vel", &ModelSlots::bi2vel, false},
     {"aero/ci2vel", &ModelSlots::ci2vel, false},
@@ -131,8 +127,15 @@ inline constexpr ModelSlotSpec kModelSlotSpecs[] = {
 // one of its slots (the loader interns the group last, like the attitude angles, and then
 // keeps it per aircraft); otherwise the slots are the model's and AircraftModel::property()
 // computes them on demand, the same bits as the step would have stored.
-enum class DerivedGroup : std::uint8_t { kKinematics, kAtmosphere, kAirData, kAero, kTotals };
-inline constexpr std::size_t kDerivedGroups = 5;
+enum class DerivedGroup : std::uint8_t {
+  kKinematics,
+  kAtmosphere,
+  kAirData,
+  kAero,
+  kTotals,
+  kPosition  // geocentric position and heights over the wingspan (ground-effect tables read them)
+};
+inline constexpr std::size_t kDerivedGroups = 6;
 struct DerivedSlotSpec {
   std::string_view name;
   PropertyId ModelSlots::*field;
@@ -164,6 +167,10 @@ inline constexpr DerivedSlotSpec kDerivedSlotSpecs[] = {
     {"velocities/v-down-fps", &ModelSlots::v_down, DerivedGroup::kKinematics},
     {"velocities/h-dot-fps", &ModelSlots::h_dot, DerivedGroup::kKinematics},
     {"position/h-agl-ft", &ModelSlots::h_agl, DerivedGroup::kKinematics},
+    {"position/lat-gc-rad", &ModelSlots::lat_gc, DerivedGroup::kPosition},
+    {"position/long-gc-rad", &ModelSlots::lon, DerivedGroup::kPosition},
+    {"aero/h_b-cg-ft", &ModelSlots::h_b_cg, DerivedGroup::kPosition},
+    {"aero/h_b-mac-ft", &ModelSlots::h_b_mac, DerivedGroup::kPosition},
     {"aero/alpha-wing-rad", &ModelSlots::alpha_wing, DerivedGroup::kAero},
     {"aero/qbar-area", &ModelSlots::qbar_area, DerivedGroup::kAero},
     {"forces/lod-norm", &ModelSlots::lod, DerivedGroup::kAero},

@@ -329,6 +329,20 @@ TEST(Trim, ImpossibleSpeedFailsWithAReason) {
   EXPECT_FALSE(t.message.empty());
 }
 
+// At 70 fps over 39 N 105 W, heading north, banked phi and pitched theta (rad), not trimmed.
+InitialState banked_and_pitched(double alt_msl_ft, double phi, double theta, Controls c) {
+  InitialState ic;
+  ic.lat_deg = 39.0;
+  ic.lon_deg = -105.0;
+  ic.alt_msl_ft = alt_msl_ft;
+  ic.phi_rad = phi;
+  ic.theta_rad = theta;
+  ic.uvw_fps = {70.0, 0.0, 0.0};
+  ic.prop_rpm = 4000.0;
+  ic.controls = c;
+  return ic;
+}
+
 // Potential energy per unit mass in the rotating frame: J2 gravitation plus the centrifugal
 // potential.
 // The attitude and flight-path angles are computed only for a model that reads them, and their
@@ -339,17 +353,8 @@ TEST(Aircraft, AttitudeAndFlightPathAnglesGoToTheirOwnSlotsWhenRead) {
       "<function name='aero/probe-angles'><sum><property>attitude/phi-rad</property>"
       "<property>flight-path/gamma-rad</property></sum></function>");
   ASSERT_NE(m, nullptr);
-  InitialState ic;
-  ic.lat_deg = 39.0;
-  ic.lon_deg = -105.0;
-  ic.alt_msl_ft = 5000.0;
-  ic.phi_rad = 0.3;
-  ic.theta_rad = 0.1;
-  ic.uvw_fps = {70.0, 0.0, 0.0};
-  ic.prop_rpm = 4000.0;
-  ic.controls = {0.125, -0.25, 0.0625, 0.5};
   AircraftState s = m->make_state();
-  m->initialize(s, ic);
+  m->initialize(s, banked_and_pitched(5000.0, 0.3, 0.1, {0.125, -0.25, 0.0625, 0.5}));
   auto slot = [&](const char* name) { return m->property(s, *m->find_property(name)); };
   for (int i = 0; i < 3; ++i) {
     const FlightData d = m->data(s);
@@ -449,6 +454,66 @@ TEST(Aircraft, ReadConstantsAndDeclaredPropertiesStayPerAircraft) {
   EXPECT_EQ(m->property(s, *probe), 3.28 * m->property(s, *m->find_property("aero/qbar-psf")));
 }
 
+// The position slots JSBSim's FGAuxiliary gives (ground-effect tables read aero/h_b-mac-ft):
+// the geocentric latitude and the longitude, and the heights of the CG and of the aerodynamic
+// reference point over the wingspan. Checked against the same quantities worked out here from
+// data() and the Rascal's metrics (its AERORP at x 37.4 in, y 0, z 0, against the CG of its mass
+// balance), near the ground, pitched and banked, where the two heights differ.
+TEST(Aircraft, PositionSlotsAreTheGeocentricPositionAndTheHeightsOverTheWingspan) {
+  auto m = testing::rascal_reading(
+      "<function name='aero/probe-position'><sum><property>aero/h_b-mac-ft</property>"
+      "<property>aero/h_b-cg-ft</property><property>position/lat-gc-rad</property>"
+      "<property>position/long-gc-rad</property></sum></function>");
+  ASSERT_NE(m, nullptr);
+  AircraftState s = m->make_state();
+  m->initialize(s, banked_and_pitched(30.0, 0.4, 0.2, {0.0, -0.1, 0.0, 0.5}));
+  auto slot = [&](const char* name) { return m->property(s, *m->find_property(name)); };
+  const double span = slot("metrics/bw-ft");
+  ASSERT_EQ(span, 9.17);
+  // The reference point from the CG in ft, body axes (x forward, z down; structural x aft, z up).
+  const Vec3 rp_body{(slot("inertia/cg-x-in") - 37.4) / 12.0,
+                     (0.0 - slot("inertia/cg-y-in")) / 12.0,
+                     (slot("inertia/cg-z-in") - 0.0) / 12.0};
+  for (int i = 0; i < 12; ++i) {
+    m->step(s, kDt);
+    const FlightData d = m->data(s);
+    const double h = slot("position/h-agl-ft");
+    const double lat_gc = std::atan2(d.ecef_ft.z, std::hypot(d.ecef_ft.x, d.ecef_ft.y));
+    EXPECT_NEAR(slot("position/lat-gc-rad"), lat_gc, 1e-15);
+    EXPECT_NEAR(slot("position/long-gc-rad"), d.lon_deg * std::numbers::pi / 180.0, 1e-15);
+    EXPECT_NEAR(slot("aero/h_b-cg-ft"), h / span, 1e-15);
+    // The down row of the body-to-local rotation, from the Euler angles.
+    const double phi = d.phi_deg * std::numbers::pi / 180.0;
+    const double theta = d.theta_deg * std::numbers::pi / 180.0;
+    const double rp_down = -std::sin(theta) * rp_body.x +
+                           std::sin(phi) * std::cos(theta) * rp_body.y +
+                           std::cos(phi) * std::cos(theta) * rp_body.z;
+    EXPECT_NEAR(slot("aero/h_b-mac-ft"), (h - rp_down) / span, 1e-12);
+    EXPECT_GT(slot("aero/h_b-cg-ft") - slot("aero/h_b-mac-ft"), 0.02)
+        << "the reference point is below the CG";
+    EXPECT_EQ(slot("aero/probe-position"), slot("aero/h_b-mac-ft") + slot("aero/h_b-cg-ft") +
+                                               slot("position/lat-gc-rad") +
+                                               slot("position/long-gc-rad"));
+  }
+}
+
+// A model whose functions read a height over the wingspan needs a wingspan.
+TEST(Aircraft, AHeightOverTheWingspanNeedsAWingspan) {
+  std::string xml = rascal_xml();
+  const std::string span = "<wingspan unit=\"FT\"> 9.17 </wingspan>";
+  ASSERT_NE(xml.find(span), std::string::npos);
+  xml.erase(xml.find(span), span.size());
+  const std::string aero = "<aerodynamics>";
+  xml.insert(xml.find(aero) + aero.size(),
+             "<function name='aero/probe-ge'><property>aero/h_b-mac-ft</property></function>");
+  LoadReport report;
+  EXPECT_EQ(AircraftModel::load_string(xml, testing::rascal_dir(), report), nullptr);
+  EXPECT_NE(report.format().find("aero/h_b-mac-ft is read (the height over the wingspan): "
+                                 "metrics needs <wingspan>"),
+            std::string::npos)
+      << report.format();
+}
+
 // The derived slots (alpha in degrees, knots, total forces, accelerations, ...: model_slots.hpp)
 // that the Rascal does not read are not stored by its steps; read by name they are computed
 // from the state. A Rascal that reads one slot of each group stores them all: over a flight
@@ -457,7 +522,7 @@ TEST(Aircraft, DerivedSlotsComputedOnReadEqualTheStoredOnes) {
   std::string xml = rascal_xml();
   std::string probe = "<function name=\"aero/probe-derived\"><sum>";
   for (const char* name : {"velocities/u-fps", "atmosphere/sigma", "velocities/vtrue-kts",
-                           "aero/qbar-area", "accelerations/Nz"})
+                           "aero/qbar-area", "accelerations/Nz", "aero/h_b-mac-ft"})
     probe += std::string("<property>") + name + "</property>";
   probe += "</sum></function>";
   const std::string aero = "<aerodynamics>";

@@ -5,7 +5,10 @@
 // The expected hashes were computed with the code of main before the flight model was optimised
 // for speed (issue 10): a change that moves any floating-point result by one bit fails here.
 // They hold for this platform's compiler and libm (x86-64, glibc); the failure message prints
-// the new hash.
+// the new hash. Three hashes that include every named property changed once, on purpose
+// (session 9): position/lat-gc-rad, position/long-gc-rad, aero/h_b-cg-ft and aero/h_b-mac-ft
+// read 0 before and are now computed; with the four read as 0 the old hashes still held, so
+// nothing else moved.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -392,14 +395,14 @@ TEST(BitExact, FleetSteppedTogetherAsBefore) {
   auto m = rascal();
   ASSERT_NE(m, nullptr);
   const std::uint64_t h = fleet_hash(*m, 7, 40.0);
-  EXPECT_EQ(h, 0x2f20e4209921c202ULL) << "the new hash is " << hex(h);
+  EXPECT_EQ(h, 0xf89f2ca6ffe02ed9ULL) << "the new hash is " << hex(h);
 }
 
 TEST(BitExact, ProbeAircraftWithEveryFcsFamilyAsBefore) {
   auto m = probe();
   ASSERT_NE(m, nullptr);
   const std::uint64_t h = fleet_hash(*m, 4, 30.0);
-  EXPECT_EQ(h, 0x6717093a76e53b6bULL) << "the new hash is " << hex(h);
+  EXPECT_EQ(h, 0xdcf269787e40c483ULL) << "the new hash is " << hex(h);
   // The probe's components are really there and moving: each output is non-zero after 2 s.
   const TrimResult t = trim(*m, request(45.0, 14000.0));
   AircraftState s = m->make_state();
@@ -462,7 +465,7 @@ TEST(BitExact, TakeoffRollWithBrakesAndAHardLandingAsBefore) {
   EXPECT_EQ(s.failure, Failure::kHardImpact);
   h.add(*m, s);
   h.add_u64(static_cast<std::uint64_t>(k));
-  EXPECT_HASH(h, 0x0d3407d6a58c7deaULL);
+  EXPECT_HASH(h, 0x899373eb876d990aULL);
 }
 
 }  // namespace
