@@ -71,6 +71,12 @@ class FcsComponent {
   PropertyId output = 0;  // the automatic output property fcs/<name> (or the given one)
 };
 
+// The most components one channel may have. A channel's steps are threaded (each pass ends in
+// the next one's as a tail call): an optimised build jumps, but a debug or sanitizer build may
+// nest a stack frame per step, so the chain is bounded. JSBSim's largest models have a few
+// hundred components in all.
+inline constexpr std::size_t kMaxChannelComponents = 10000;
+
 class FlightControlSystem final {
  public:
   FlightControlSystem();

@@ -176,6 +176,12 @@ class FcsLoader {
       for (pugi::xml_node comp = ch.first_child(); comp; comp = comp.next_sibling()) {
         if (comp.type() != pugi::node_element) continue;
         if (std::string_view(comp.name()) == "description") continue;
+        if (fcs_.components_.size() - c.first == kMaxChannelComponents) {
+          report_.error(doc.where(comp),
+                        str_cat({"channel '", c.name, "' has more than ",
+                                 std::to_string(kMaxChannelComponents), " components"}));
+          break;
+        }
         if (auto made = component(comp, doc)) fcs_.components_.push_back(std::move(made));
       }
       c.count = fcs_.components_.size() - c.first;

@@ -454,6 +454,32 @@ TEST(FcsErrors, ReportedWithFileLineAndElement) {
   EXPECT_TRUE(b.report.mentions("system file \"no_such_system\" not found"));
 }
 
+// A channel as long as the limit loads and runs (a chain of gains, each doubling the last); one
+// component more is refused at that component, and nothing of the channel beyond it is kept.
+TEST(FcsChannel, AtMostTheLimitOfComponents) {
+  auto chain = [](std::size_t n) {
+    std::string xml = "<pure_gain name=\"g0\"><input>fcs/in</input><gain>1</gain></pure_gain>\n";
+    for (std::size_t i = 1; i < n; ++i) {
+      xml += "<pure_gain name=\"g" + std::to_string(i) + "\"><input>fcs/g" + std::to_string(i - 1) +
+             "</input><gain>1</gain></pure_gain>\n";
+    }
+    return channel(xml);
+  };
+  Rig ok(chain(kMaxChannelComponents));
+  ASSERT_FALSE(ok.report.has_errors()) << ok.report.format();
+  EXPECT_EQ(ok.fcs.component_count(), kMaxChannelComponents);
+  ok.p("fcs/in") = 0.25;
+  ok.run(0.01);
+  EXPECT_EQ(ok.p(("fcs/g" + std::to_string(kMaxChannelComponents - 1)).c_str()), 0.25);
+  Rig over(chain(kMaxChannelComponents + 1));
+  // The channel opens on line 1 and each component takes a line: the extra one is on line
+  // kMaxChannelComponents + 2.
+  const std::string where = "fcs.xml:" + std::to_string(kMaxChannelComponents + 2) + ":";
+  EXPECT_TRUE(over.report.mentions(where + " <pure_gain>")) << over.report.format();
+  EXPECT_TRUE(over.report.mentions("channel 'c' has more than 10000 components"))
+      << over.report.format();
+}
+
 TEST(FcsSystemFiles, FoundInTheSystemsFolder) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("aerie_fcs_test_" + std::to_string(::getpid()));
