@@ -6,6 +6,8 @@
 
 namespace aerie::core {
 
+Component::Component() : cold_(std::make_unique<Cold>()) {}
+
 Component::~Component() = default;
 
 Component* Component::root() {
@@ -21,24 +23,25 @@ std::string_view Component::type_name() const {
 Component* Component::adopt(std::unique_ptr<Component> child, std::string slot_name,
                             std::string label) {
   child->parent_ = this;
-  child->slot_name_ = std::move(slot_name);
-  child->label_ = std::move(label);
-  children_.push_back(std::move(child));
-  return children_.back().get();
+  child->cold_->slot_name = std::move(slot_name);
+  child->cold_->label = std::move(label);
+  cold_->children.push_back(std::move(child));
+  return cold_->children.back().get();
 }
 
 void Component::set_origin(const TypeInfo* type, const edl::Location& location, std::string origin,
                            std::filesystem::path source_dir) {
   type_ = type;
-  location_ = location;
-  origin_ = std::move(origin);
-  source_dir_ = std::move(source_dir);
+  cold_->location = location;
+  cold_->origin = std::move(origin);
+  cold_->source_dir = std::move(source_dir);
 }
 
 void Component::validate(edl::Diagnostics& /*diags*/) const {}
 
 bool Component::slot_given(std::string_view name) const {
-  return std::find(slots_given_.begin(), slots_given_.end(), name) != slots_given_.end();
+  const auto& given = cold_->slots_given;
+  return std::find(given.begin(), given.end(), name) != given.end();
 }
 
 }  // namespace aerie::core

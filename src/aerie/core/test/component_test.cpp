@@ -97,5 +97,36 @@ TEST(Tree, PlayersStartWhereTheyAreTold) {
   EXPECT_NEAR(sim.snapshot()[0].time_s, 1.0, 1e-15);
 }
 
+// The tree and origin members live in a block behind a pointer (component.hpp): a component
+// built in code, adopted and given an origin still reports all of them, each its own.
+TEST(Tree, ColdMembersAreKeptPerComponent) {
+  Component parent;
+  auto* a = parent.adopt(std::make_unique<System>(), "systems", "radio");
+  auto* b = parent.adopt(std::make_unique<System>(), "systems");
+  a->set_origin(nullptr, edl::Location{3, 7, 11}, "x.edl:7:11", "/scenarios/x");
+  a->note_slot_given("rate");
+  EXPECT_EQ(a->label(), "radio");
+  EXPECT_EQ(a->slot_name(), "systems");
+  EXPECT_EQ(a->origin(), "x.edl:7:11");
+  EXPECT_EQ(a->location().file_id, 3U);
+  EXPECT_EQ(a->location().line, 7U);
+  EXPECT_EQ(a->location().column, 11U);
+  EXPECT_EQ(a->source_dir(), std::filesystem::path("/scenarios/x"));
+  EXPECT_TRUE(a->slot_given("rate"));
+  EXPECT_EQ(a->type_name(), "(unregistered)");
+  // The sibling shares none of it.
+  EXPECT_EQ(b->label(), "");
+  EXPECT_EQ(b->origin(), "");
+  EXPECT_EQ(b->location().line, 0U);
+  EXPECT_TRUE(b->source_dir().empty());
+  EXPECT_FALSE(b->slot_given("rate"));
+  ASSERT_EQ(parent.children().size(), 2U);
+  EXPECT_EQ(parent.children()[0].get(), a);
+  EXPECT_EQ(a->parent(), &parent);
+  EXPECT_TRUE(a->children().empty());
+  // What every derived class's hot members come after: the vptr, parent, type and the block.
+  EXPECT_LE(sizeof(Component), 4 * sizeof(void*));
+}
+
 }  // namespace
 }  // namespace aerie::core
