@@ -126,7 +126,9 @@ void FlightModel::reset(core::Simulation& sim) {
 }
 
 void FlightModel::hot_memory(core::HotMemory& out) const {
-  out.add_object(*this);
+  // The members from aircraft_ on are set-up only (flight_model.hpp): their lines need no fetch.
+  const auto* self = reinterpret_cast<const std::byte*>(this);
+  out.add(self, static_cast<std::size_t>(reinterpret_cast<const std::byte*>(&aircraft_) - self));
   out.add(state_.props.data(), state_.props.size() * sizeof(double));
 }
 

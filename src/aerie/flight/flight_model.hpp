@@ -47,7 +47,8 @@ class FlightModel final : public VehicleDynamics {
   // and publish_tc does nothing.
   void advance_tc(const core::FrameContext& ctx) override;
   void publish_tc() override;
-  // This object and the engine's property array (its per-aircraft state beside the EOM).
+  // This object's frame members (not its set-up ones) and the engine's property array (its
+  // per-aircraft state beside the EOM).
   void hot_memory(core::HotMemory& out) const override;
 
   // The vehicle interface.
@@ -80,23 +81,25 @@ class FlightModel final : public VehicleDynamics {
 
   enum class StepPhase : std::uint8_t { Auto, Aligned, Spread };
 
-  std::string aircraft_ = "aircraft/rascal110";
-  double rate_hz_ = 120.0;
-  StepPhase step_phase_ = StepPhase::Auto;
-  double step_lag_s_ = 0.0;    // how far short of each frame's end this engine stops
-  double cruise_mps_ = 23.15;  // 45 kt
-
-  std::filesystem::path resolved_;
+  // What a frame reads or writes, first: hot_memory lists the object up to aircraft_.
   std::shared_ptr<const fdm::AircraftModel> model_;
+  double rate_hz_ = 120.0;
+  double step_lag_s_ = 0.0;  // how far short of each frame's end this engine stops
   fdm::AircraftState state_;
   VehicleState vehicle_;
   ActuatorCommands commands_;
-  ActuatorCommands trim_commands_;
-  double trim_pitch_rad_ = 0.0;
   std::uint64_t steps_ = 0;
   double frame_end_s_ = 0.0;      // the frame being stepped ends here
   bool fresh_ = true;             // vehicle_ holds the state the next step starts from
   bool publish_pending_ = false;  // advance_tc stepped: publish_tc publishes
+
+  // Set-up only (slots, reset, the autopilot's engage): no frame reads these.
+  std::string aircraft_ = "aircraft/rascal110";
+  StepPhase step_phase_ = StepPhase::Auto;
+  double cruise_mps_ = 23.15;  // 45 kt
+  std::filesystem::path resolved_;
+  ActuatorCommands trim_commands_;
+  double trim_pitch_rad_ = 0.0;
 };
 
 }  // namespace aerie::flight

@@ -50,6 +50,15 @@ void ReynoldsAgent::publish_staged() {
   has_vectors_ = true;
 }
 
+void ReynoldsAgent::hot_memory(core::HotMemory& out) const {
+  const OnboardControlAgent& base = *this;
+  out.add(&base, sizeof(OnboardControlAgent));
+  // The published members are the object's last (reynolds_agent.hpp).
+  const auto* published = reinterpret_cast<const std::byte*>(&vectors_);
+  const auto* end = reinterpret_cast<const std::byte*>(this) + sizeof(*this);
+  out.add(published, static_cast<std::size_t>(end - published));
+}
+
 void ReynoldsAgent::write_detail(UavDetail& detail) const {
   if (!has_vectors_) return;
   detail.flags |= detail_flags::kVectorsValid;

@@ -24,8 +24,9 @@ class ReynoldsAgent final : public OnboardControlAgent, private ReynoldsParams {
   const ReynoldsParams& params() const { return *this; }
   void write_detail(UavDetail& detail) const override;
   void reset(core::Simulation& sim) override;
-  // The UAV's frame asks has_waypoint() and write_detail() of every agent.
-  void hot_memory(core::HotMemory& out) const override { out.add_object(*this); }
+  // The UAV's frame asks has_waypoint() and write_detail() of every agent: the agent's base
+  // and the published vectors, not the parameters and staging copies of the background pass.
+  void hot_memory(core::HotMemory& out) const override;
 
  protected:
   bool decide(const AgentView& view, Vec3& waypoint_ned_m) override;
@@ -36,7 +37,9 @@ class ReynoldsAgent final : public OnboardControlAgent, private ReynoldsParams {
   bool uavs_only_ = false;
   ReynoldsVectors staged_vectors_;  // background pass only
   Vec3 staged_result_m_;
-  ReynoldsVectors vectors_;  // published: main thread writes, time-critical pass reads
+  // Published: main thread writes, time-critical pass reads. Kept last: hot_memory lists
+  // them from vectors_ to the object's end.
+  ReynoldsVectors vectors_;
   Vec3 result_m_;
   bool has_vectors_ = false;
 };

@@ -224,7 +224,8 @@ TEST(SwarmScenario, EarlyFirstDecisionsAreIdenticalAcrossThreadCounts) {
 
 // What the scheduler prefetches one player ahead (core/hot_memory.hpp): every UAV of demo 2
 // lists its own object, its autopilot, agent and flight model, and the flight model's property
-// array, the per-aircraft block a step reads and writes most.
+// array, the per-aircraft block a step reads and writes most. The flight model's set-up
+// members and the agent's parameters and staging copies (background pass) are left out.
 TEST(SwarmScenario, UavHotMemoryCoversItsSystemsAndFlightModelState) {
   auto l = load(kDemo2, {{"SWARM_SIZE", "4"}});
   l->sim().initialize(3);
@@ -246,12 +247,21 @@ TEST(SwarmScenario, UavHotMemoryCoversItsSystemsAndFlightModelState) {
     uav->hot_memory(hot);
     EXPECT_TRUE(covered(hot, uav, sizeof(UAV))) << uav->id();
     EXPECT_TRUE(covered(hot, uav->pilot(), sizeof(SimAP))) << uav->id();
-    EXPECT_TRUE(covered(hot, fm, sizeof(FlightModel))) << uav->id();
+    EXPECT_TRUE(covered(hot, fm, sizeof(VehicleDynamics))) << uav->id();
+    EXPECT_TRUE(covered(hot, &fm->aircraft_state(), sizeof(fdm::AircraftState))) << uav->id();
+    EXPECT_TRUE(covered(hot, &fm->vehicle_state(), sizeof(VehicleState))) << uav->id();
+    EXPECT_TRUE(covered(hot, &fm->commands(), sizeof(ActuatorCommands))) << uav->id();
+    EXPECT_FALSE(covered(hot, &fm->aircraft_path(), sizeof(std::filesystem::path))) << uav->id();
+    EXPECT_FALSE(covered(hot, &fm->trim_commands(), sizeof(ActuatorCommands))) << uav->id();
     const std::vector<double>& props = fm->aircraft_state().props;
     ASSERT_FALSE(props.empty());
     EXPECT_TRUE(covered(hot, props.data(), props.size() * sizeof(double))) << uav->id();
     if (uav->agent() != nullptr) {
-      EXPECT_TRUE(covered(hot, uav->agent(), sizeof(ReynoldsAgent))) << uav->id();
+      EXPECT_TRUE(covered(hot, uav->agent(), sizeof(OnboardControlAgent))) << uav->id();
+      const auto* agent = dynamic_cast<const ReynoldsAgent*>(uav->agent());
+      ASSERT_NE(agent, nullptr);
+      EXPECT_TRUE(covered(hot, &agent->vectors(), sizeof(ReynoldsVectors))) << uav->id();
+      EXPECT_FALSE(covered(hot, &agent->params(), sizeof(ReynoldsParams))) << uav->id();
     }
     if (uav->navigation() != nullptr) {
       EXPECT_TRUE(covered(hot, uav->navigation(), sizeof(Navigation))) << uav->id();
