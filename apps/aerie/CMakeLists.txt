@@ -142,7 +142,7 @@ if(AERIE_BUILD_TESTS)
            COMMAND sh ${cli_tests}/experiment.sh $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_experiment $<TARGET_FILE:aerie_metric_test_plugin>)
   set_tests_properties(cli.experiment_grid_resume_plan_metric PROPERTIES TIMEOUT 300
-    PASS_REGULAR_EXPRESSION "built-in runner: 4 rows\nuser metric column: max_altitude_m\nframes seen: 1001\n4 already finished\ninterrupted with some runs left\ninterrupted. [123] of 4 runs finished\n[123] already finished\nresumed: same CSVs\nwrote 4 runs\n4 runs collected, 0 not finished\nparallel plan: same CSVs")
+    PASS_REGULAR_EXPRESSION "built-in runner: 4 rows\nuser metric column: max_altitude_m\nframes seen: 30001\n4 already finished\ninterrupted with some runs left\ninterrupted. [123] of 4 runs finished\n[123] already finished\nresumed: same CSVs\nwrote 4 runs\n4 runs collected, 0 not finished\nparallel plan: same CSVs")
   # With a DisNetIO each run also writes its summary (its "dis" section), as `aerie run` does.
   add_test(NAME cli.experiment_writes_the_dis_summary_of_each_run
            COMMAND sh ${cli_tests}/experiment_dis.sh $<TARGET_FILE:aerie> ${CMAKE_SOURCE_DIR}

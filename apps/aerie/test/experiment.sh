@@ -8,13 +8,15 @@
 set -eu
 aerie=$1 src=$2 out=$3 plugin=$4
 rm -rf "$out" && mkdir -p "$out"
-grid="$src/scenarios/thesis/demo2.epp -D SWARM_SIZE=8 --vary COHESION_WEIGHT=1,4 --seeds 1-2 --duration 20 --plugin $plugin --metric MaxAltitude --no-plots"
+grid="$src/scenarios/thesis/demo2.epp -D SWARM_SIZE=8 --vary COHESION_WEIGHT=1,4 --seeds 1-2 --duration 600 --plugin $plugin --metric MaxAltitude --no-plots"
 
 "$aerie" experiment $grid --jobs 2 --out "$out/a" >"$out/a.out" 2>"$out/a.err"
 rows=$(($(wc -l <"$out/a/runs.csv") - 1))
 echo "built-in runner: $rows rows"
 head -1 "$out/a/runs.csv" | tr ',' '\n' | grep -x 'max_altitude_m' >/dev/null && echo "user metric column: max_altitude_m"
-# MaxAltitude saw every frame: 20 s at 50 Hz and the initial one.
+# MaxAltitude saw every frame: 600 s at 50 Hz and the initial one. (600 s so that a run takes
+# a good part of a second even on a fast machine: step 3's interrupt must land while runs are
+# left; with 20 s all four could finish within one poll of the loop below.)
 awk -F, 'NR==1{for(i=1;i<=NF;i++) if($i=="max_altitude_frames") c=i} NR>1{print "frames seen: " $c}' "$out/a/runs.csv" | sort -u
 
 "$aerie" experiment $grid --jobs 2 --out "$out/a" 2>&1 | grep -o '4 already finished'
@@ -24,8 +26,8 @@ awk -F, 'NR==1{for(i=1;i<=NF;i++) if($i=="max_altitude_frames") c=i} NR>1{print 
 pid=$!
 i=0
 until [ "$(find "$out/b/runs" -name metrics.json 2>/dev/null | wc -l)" -ge 1 ]; do
-  i=$((i + 1)); [ $i -lt 600 ] || { echo "no run finished"; kill $pid; exit 1; }
-  sleep 0.1
+  i=$((i + 1)); [ $i -lt 6000 ] || { echo "no run finished"; kill $pid; exit 1; }
+  sleep 0.01
 done
 kill -INT $pid
 wait $pid || true
