@@ -1,9 +1,7 @@
 #include "aerie/flight/random_swarm.hpp"
 
 #include <cmath>
-#include <iomanip>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -12,20 +10,12 @@
 #include "aerie/core/errors.hpp"
 #include "aerie/core/factory.hpp"
 #include "aerie/core/simulation.hpp"
+#include "aerie/core/slot.hpp"
 #include "aerie/edl/source.hpp"
 
 namespace aerie::flight {
 
 namespace {
-
-// "100 m", "5556 m", "4175.8 m": metres to 0.1 m without trailing zeros, for messages.
-std::string format_metres(double m) {
-  std::ostringstream out;
-  out << std::setprecision(1) << std::fixed << m;
-  std::string text = out.str();
-  if (text.size() > 2 && text.compare(text.size() - 2, 2, ".0") == 0) text.resize(text.size() - 2);
-  return text + " m";
-}
 
 const core::Registration<RandomSwarm, core::Player> kRandomSwarmType{
     "RandomSwarm",
@@ -203,10 +193,10 @@ std::vector<core::Player*> RandomSwarm::expand(core::Simulation& /*sim*/, std::u
       // Say how far placement got and in what volume, so the user knows how much to widen it.
       throw core::ScenarioError(
           *this, "cannot place " + std::to_string(count_) + " UAVs " +
-                     format_metres(min_separation_m_) + " apart within a radius of " +
-                     format_metres(radius_m_) + " between altitudes " + format_metres(min_alt_m_) +
-                     " and " + format_metres(max_alt_m_) + ": gave up after placing " +
-                     std::to_string(placed_count) +
+                     core::format_si(min_separation_m_, "m") + " apart within a radius of " +
+                     core::format_si(radius_m_, "m") + " between altitudes " +
+                     core::format_si(min_alt_m_, "m") + " and " + core::format_si(max_alt_m_, "m") +
+                     ": gave up after placing " + std::to_string(placed_count) +
                      " (widen radius or the altitude band, or lower minSeparation)");
     }
     grid[key(p)].push_back(p);
