@@ -349,14 +349,19 @@ std::optional<std::vector<ControlRow>> parse_controls_csv(std::string_view text,
     if (c_frame >= 0) {
       double f = 0.0;
       if (!get(c_frame, f)) return std::nullopt;
-      if (f != std::floor(f) || f < 1.0) {
-        error = "line " + std::to_string(line_no) + ": frame must be a whole number >= 1";
+      // 1e15 frames bound the cast to long (beyond it the conversion is undefined).
+      if (f != std::floor(f) || f < 1.0 || f > 1e15) {
+        error = "line " + std::to_string(line_no) + ": frame must be a whole number from 1 to 1e15";
         return std::nullopt;
       }
       row.frame = static_cast<long>(f);
     } else {
       double t = 0.0;
       if (!get(c_time, t)) return std::nullopt;
+      if (!(std::fabs(t / dt) <= 1e15)) {
+        error = "line " + std::to_string(line_no) + ": time out of range";
+        return std::nullopt;
+      }
       row.frame = std::lround(t / dt);
     }
     if (!get(c_ail, current.aileron) || !get(c_elev, current.elevator) ||
